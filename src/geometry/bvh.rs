@@ -434,40 +434,71 @@ fn split(prims: &mut [Prim], bounds: &NodeBounds) -> Option<(usize, NodeBounds, 
     }
     // Smaller nodes use fewer bins: the fixed cost of a split matters more than its
     // precision there.
-    let bins_used = if n <= 64 { BINS / 2 } else { BINS };
-    let scale = Vec3A::select(extent.cmpgt(Vec3A::ZERO), Vec3A::splat(bins_used as f32) / extent, Vec3A::ZERO);
-    let top = Vec3A::splat((bins_used - 1) as f32);
-    let bin_index = |c: Vec3A| ((c - cmin) * scale).min(top).as_uvec3();
+    let binning = Binning::new(cmin, extent, if n <= 64 { BINS / 2 } else { BINS });
     // Large nodes are binned along their longest centroid axis only: three times less
     // work where the data is too big for the cache, at a negligible cost in quality.
     let axes: &[usize] = if n > SINGLE_AXIS_ABOVE { &[extent.max_position()] } else { &[0, 1, 2] };
-    let mut bins = [[Bin::EMPTY; BINS]; 3];
-    for p in prims.iter() {
-        let (lo, hi) = (p.min(), p.max());
-        let idx = bin_index(lo + hi);
-        for &axis in axes {
-            let b = &mut bins[axis][idx[axis] as usize & (BINS - 1)];
-            b.count += 1;
-            b.min = b.min.min(lo);
-            b.max = b.max.max(hi);
-        }
+    let bins = binning.fill(prims, axes);
+    let best =
+        axes.iter().filter(|&&axis| extent[axis] > 0.0).filter_map(|&axis| binning.sweep(&bins[axis], axis)).fold(
+            None,
+            |best: Option<Candidate>, c| if best.as_ref().is_none_or(|b| c.cost < b.cost) { Some(c) } else { best },
+        )?;
+    let split_cost = TRAVERSAL_COST + best.cost / bounds.boxes.area().max(f32::MIN_POSITIVE);
+    if n <= MAX_LEAF && split_cost >= n as f32 {
+        return None;
     }
-    let mut best: Option<Candidate> = None;
-    for &axis in axes {
-        if extent[axis] <= 0.0 {
-            continue;
+    Some(binning.partition(prims, &best))
+}
+
+/// Maps centres (stored doubled, as `min + max`) to bins along each axis.
+struct Binning {
+    cmin: Vec3A,
+    scale: Vec3A,
+    top: Vec3A,
+    used: usize,
+}
+
+impl Binning {
+    fn new(cmin: Vec3A, extent: Vec3A, used: usize) -> Binning {
+        let scale = Vec3A::select(extent.cmpgt(Vec3A::ZERO), Vec3A::splat(used as f32) / extent, Vec3A::ZERO);
+        Binning { cmin, scale, top: Vec3A::splat((used - 1) as f32), used }
+    }
+
+    fn index(&self, c: Vec3A) -> glam::UVec3 {
+        ((c - self.cmin) * self.scale).min(self.top).as_uvec3()
+    }
+
+    /// One pass over the primitives fills the bins of every axis in `axes`.
+    fn fill(&self, prims: &[Prim], axes: &[usize]) -> [[Bin; BINS]; 3] {
+        let mut bins = [[Bin::EMPTY; BINS]; 3];
+        for p in prims {
+            let (lo, hi) = (p.min(), p.max());
+            let idx = self.index(lo + hi);
+            for &axis in axes {
+                let b = &mut bins[axis][idx[axis] as usize & (BINS - 1)];
+                b.count += 1;
+                b.min = b.min.min(lo);
+                b.max = b.max.max(hi);
+            }
         }
-        let axis_bins = &bins[axis][..bins_used];
-        // Suffix unions from the right, then a sweep from the left.
+        bins
+    }
+
+    /// The cheapest split between bins of one axis: suffix unions from the right,
+    /// then a sweep from the left.
+    fn sweep(&self, bins: &[Bin; BINS], axis: usize) -> Option<Candidate> {
+        let bins = &bins[..self.used];
         let mut right = [Bin::EMPTY; BINS];
         let mut acc = Bin::EMPTY;
-        for i in (1..bins_used).rev() {
-            acc.add(&axis_bins[i]);
+        for i in (1..self.used).rev() {
+            acc.add(&bins[i]);
             right[i] = acc;
         }
+        let mut best: Option<Candidate> = None;
         let mut left = Bin::EMPTY;
-        for i in 0..bins_used - 1 {
-            left.add(&axis_bins[i]);
+        for i in 0..self.used - 1 {
+            left.add(&bins[i]);
             let r = &right[i + 1];
             if left.count == 0 || r.count == 0 {
                 continue;
@@ -477,26 +508,27 @@ fn split(prims: &mut [Prim], bounds: &NodeBounds) -> Option<(usize, NodeBounds, 
                 best = Some(Candidate { cost, axis, bin: i });
             }
         }
+        best
     }
-    let best = best?;
-    let split_cost = TRAVERSAL_COST + best.cost / bounds.boxes.area().max(f32::MIN_POSITIVE);
-    if n <= MAX_LEAF && split_cost >= n as f32 {
-        return None;
-    }
-    let empty = || NodeBounds { boxes: Box32::EMPTY, centres: (Vec3A::INFINITY, Vec3A::NEG_INFINITY) };
-    let (mut left, mut right) = (empty(), empty());
-    let (mut i, mut j) = (0, n);
-    while i < j {
-        if (bin_index(prims[i].centre2())[best.axis] as usize) <= best.bin {
-            left.include(&prims[i]);
-            i += 1;
-        } else {
-            j -= 1;
-            prims.swap(i, j);
-            right.include(&prims[j]);
+
+    /// Moves the primitives left of the split to the front, measuring both halves on
+    /// the way.
+    fn partition(&self, prims: &mut [Prim], split: &Candidate) -> (usize, NodeBounds, NodeBounds) {
+        let empty = || NodeBounds { boxes: Box32::EMPTY, centres: (Vec3A::INFINITY, Vec3A::NEG_INFINITY) };
+        let (mut left, mut right) = (empty(), empty());
+        let (mut i, mut j) = (0, prims.len());
+        while i < j {
+            if (self.index(prims[i].centre2())[split.axis] as usize) <= split.bin {
+                left.include(&prims[i]);
+                i += 1;
+            } else {
+                j -= 1;
+                prims.swap(i, j);
+                right.include(&prims[j]);
+            }
         }
+        (i, left, right)
     }
-    Some((i, left, right))
 }
 
 #[cfg(test)]
