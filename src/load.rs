@@ -8,7 +8,7 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use crate::diag::{Diagnostic, SourceMap};
+use crate::diag::{Diagnostic, FileId, SourceMap};
 use crate::eval::{self, Options};
 use crate::scene::dump::SceneDump;
 use crate::scene::{GraphSink, Scene, SceneBuilder};
@@ -99,7 +99,15 @@ pub fn dump_ast(path: &Path) -> Result<Loaded<String>, Failure> {
     on_big_stack(move || {
         let mut sources = SourceMap::default();
         let mut names = Interner::default();
-        let (ast, parse) = read_and_parse(&Input::File(path), &mut sources, &mut names)?;
+        let file = read_input(&Input::File(path), &mut sources)?;
+        let text = sources.get(file).text.clone();
+        let start = Instant::now();
+        let ast = syntax::parse(&text, file, &mut names).map_err(|diagnostics| Failure {
+            sources: std::mem::take(&mut sources),
+            diagnostics,
+            debug: String::new(),
+        })?;
+        let parse = start.elapsed();
         let text = syntax::printer::print(&ast, &names);
         let stats = LoadStats { parse, ..LoadStats::default() };
         Ok(Loaded { value: text, sources, warnings: Vec::new(), debug: String::new(), stats })
@@ -134,13 +142,39 @@ enum Input {
     Text { name: String, text: String },
 }
 
+/// Parses and evaluates one top-level item at a time, so that the syntax tree of a
+/// large flat scene is never held whole. A syntax error anywhere wins: evaluation stops
+/// at the first one, the rest of the file is still read for more, and only the syntax
+/// errors are reported, as if the whole file had been parsed first.
 fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink) -> Result<Evaluated, Failure> {
     let mut sources = SourceMap::default();
     let mut names = Interner::default();
-    let (ast, parse) = read_and_parse(input, &mut sources, &mut names)?;
+    let file = read_input(input, &mut sources)?;
+    let text = sources.get(file).text.clone();
     let start = Instant::now();
-    let (out, errors) = eval::evaluate(&ast, &mut names, &mut sources, options, sink);
-    let elapsed = start.elapsed();
+    let mut reader = match syntax::ItemReader::new(&text, file) {
+        Ok(reader) => reader,
+        Err(diagnostics) => return Err(Failure { sources, diagnostics, debug: String::new() }),
+    };
+    let mut parse = start.elapsed();
+    let mut evaluate = Duration::ZERO;
+    let mut ev = eval::Evaluator::new(&mut names, &mut sources, options, sink);
+    let mut evaluating = true;
+    loop {
+        let start = Instant::now();
+        let item = reader.next_item(ev.names());
+        parse += start.elapsed();
+        let Some(item) = item else { break };
+        if evaluating && !reader.has_errors() {
+            let start = Instant::now();
+            evaluating = ev.run_top_item(&item);
+            evaluate += start.elapsed();
+        }
+    }
+    let (out, errors) = ev.into_results();
+    if let Err(diagnostics) = reader.finish() {
+        return Err(Failure { sources, diagnostics, debug: String::new() });
+    }
     if !errors.is_empty() {
         let mut diagnostics = out.warnings;
         diagnostics.extend(errors);
@@ -148,49 +182,41 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
     }
     let stats = LoadStats {
         parse: parse + out.include_parse_time,
-        evaluate: elapsed.saturating_sub(out.include_parse_time),
+        evaluate: evaluate.saturating_sub(out.include_parse_time),
         flatten: Duration::ZERO,
         loop_iterations: out.loop_iterations,
     };
     Ok(Evaluated { out, stats, sources })
 }
 
-fn read_and_parse(
-    input: &Input,
-    sources: &mut SourceMap,
-    names: &mut Interner,
-) -> Result<(syntax::ast::Ast, Duration), Failure> {
+/// Reads the scene into `sources`; a missing or unreadable file, or one that is not
+/// UTF-8, is the failure.
+fn read_input(input: &Input, sources: &mut SourceMap) -> Result<FileId, Failure> {
     let fail = |sources: &mut SourceMap, d: Diagnostic| Failure {
         sources: std::mem::take(sources),
         diagnostics: vec![d],
         debug: String::new(),
     };
-    let file = match input {
-        Input::Text { name, text } => sources.add(name.clone(), None, text.as_str().into()),
+    match input {
+        Input::Text { name, text } => Ok(sources.add(name.clone(), None, text.as_str().into())),
         Input::File(path) => {
             let display = path.display().to_string();
             match read_source(path) {
-                Ok(text) => sources.add(display, Some(absolute(path)), text.into()),
+                Ok(text) => Ok(sources.add(display, Some(absolute(path)), text.into())),
                 Err(ReadError::Io(e)) => {
                     let d = Diagnostic::global(
                         "rayscene::read",
                         format!("cannot read scene file `{display}`: {}", io_reason(&e)),
                     )
                     .with_help("check the path; scene files are read relative to the current directory");
-                    return Err(fail(sources, d));
+                    Err(fail(sources, d))
                 }
                 Err(ReadError::Utf8 { text, offset }) => {
                     let file = sources.add(display, Some(path.to_path_buf()), text.into());
-                    return Err(fail(sources, utf8_error(file, offset)));
+                    Err(fail(sources, utf8_error(file, offset)))
                 }
             }
         }
-    };
-    let text = sources.get(file).text.clone();
-    let start = Instant::now();
-    match syntax::parse(&text, file, names) {
-        Ok(ast) => Ok((ast, start.elapsed())),
-        Err(diagnostics) => Err(Failure { sources: std::mem::take(sources), diagnostics, debug: String::new() }),
     }
 }
 

@@ -169,39 +169,71 @@ pub struct Evaluator<'a> {
     pub(crate) default_finish: Rc<Finish>,
 }
 
-/// Evaluates a parsed scene, delivering objects to `sink`. Returns what evaluation
-/// produced (warnings and `#debug` text even on failure) and the errors, if any.
-pub fn evaluate(
-    ast: &Ast,
-    names: &mut Interner,
-    sources: &mut SourceMap,
-    options: &Options,
-    sink: &mut dyn GraphSink,
-) -> (Output, Vec<Diagnostic>) {
-    let mut ev = Evaluator {
-        names,
-        sources,
-        sink,
-        options,
-        scopes: Scopes::default(),
-        out: Output::default(),
-        errors: Vec::new(),
-        loop_iterations: 0,
-        macro_calls: 0,
-        macro_depth: 0,
-        include_stack: Vec::new(),
-        include_cache: HashMap::new(),
-        rand_streams: Vec::new(),
-        version: 3.7,
-        default_finish: Rc::new(Finish::default()),
-    };
-    ev.define_command_line();
-    ev.run_top(&ast.items);
-    ev.out.loop_iterations = ev.loop_iterations;
-    (ev.out, ev.errors)
-}
+impl<'a> Evaluator<'a> {
+    /// An interpreter for one scene, with the command line's `-D` names declared.
+    /// Objects go to `sink` as their top-level items finish.
+    pub fn new(
+        names: &'a mut Interner,
+        sources: &'a mut SourceMap,
+        options: &'a Options,
+        sink: &'a mut dyn GraphSink,
+    ) -> Evaluator<'a> {
+        let mut ev = Evaluator {
+            names,
+            sources,
+            sink,
+            options,
+            scopes: Scopes::default(),
+            out: Output::default(),
+            errors: Vec::new(),
+            loop_iterations: 0,
+            macro_calls: 0,
+            macro_depth: 0,
+            include_stack: Vec::new(),
+            include_cache: HashMap::new(),
+            rand_streams: Vec::new(),
+            version: 3.7,
+            default_finish: Rc::new(Finish::default()),
+        };
+        ev.define_command_line();
+        ev
+    }
 
-impl Evaluator<'_> {
+    /// The names table, shared with the parser that reads the items.
+    pub fn names(&mut self) -> &mut Interner {
+        self.names
+    }
+
+    /// Runs one top-level item, recovering after an error so that several independent
+    /// mistakes are reported at once. Returns `false` once the scene must stop: after
+    /// `#error`, or when too many errors have been reported.
+    pub fn run_top_item(&mut self, item: &Item) -> bool {
+        match self.run_item(item, &mut objects::SceneItems) {
+            Ok(()) | Err(Stop::Poisoned) => {}
+            Err(Stop::Error(d)) => {
+                // `#error` halts the scene; anything else is reported and skipped.
+                let halt = d.code == flow::ERROR_DIRECTIVE;
+                self.errors.push(*d);
+                if halt {
+                    return false;
+                }
+            }
+            Err(Stop::Break(span)) => self.errors.push(
+                Diagnostic::error("rayscene::eval", "`#break` outside a loop or `#switch`", span)
+                    .with_label("nothing to break out of")
+                    .with_help("`#break` ends a `#switch` case, a `#while` or `#for` loop, or a macro"),
+            ),
+        }
+        self.errors.len() < MAX_ERRORS
+    }
+
+    /// What evaluation produced (warnings and `#debug` text even on failure) and the
+    /// errors, if any.
+    pub fn into_results(mut self) -> (Output, Vec<Diagnostic>) {
+        self.out.loop_iterations = self.loop_iterations;
+        (self.out, self.errors)
+    }
+
     fn define_command_line(&mut self) {
         for (name, value) in &self.options.defines {
             let sym = self.names.intern(name);
@@ -212,34 +244,9 @@ impl Evaluator<'_> {
             self.scopes.declare(sym, v);
         }
     }
+}
 
-    /// Runs the top-level items, recovering after an error at the next item so that
-    /// several independent mistakes are reported at once.
-    fn run_top(&mut self, items: &[Item]) {
-        let mut sink = objects::SceneItems;
-        for item in items {
-            match self.run_item(item, &mut sink) {
-                Ok(()) | Err(Stop::Poisoned) => {}
-                Err(Stop::Error(d)) => {
-                    // `#error` halts the scene; anything else is reported and skipped.
-                    let halt = d.code == flow::ERROR_DIRECTIVE;
-                    self.errors.push(*d);
-                    if halt {
-                        break;
-                    }
-                }
-                Err(Stop::Break(span)) => self.errors.push(
-                    Diagnostic::error("rayscene::eval", "`#break` outside a loop or `#switch`", span)
-                        .with_label("nothing to break out of")
-                        .with_help("`#break` ends a `#switch` case, a `#while` or `#for` loop, or a macro"),
-                ),
-            }
-            if self.errors.len() >= MAX_ERRORS {
-                break;
-            }
-        }
-    }
-
+impl Evaluator<'_> {
     /// Runs an item list in the context of `sink`.
     pub(crate) fn run(&mut self, items: &[Item], sink: &mut dyn Sink) -> EvalResult<()> {
         for item in items {

@@ -27,17 +27,19 @@ pub struct Item {
 }
 
 #[derive(Debug)]
+/// The directives are boxed: an item list is mostly blocks and settings, and an
+/// unboxed `#for` would make every item in every list three times larger.
 pub enum ItemKind {
-    Declare(Declare),
+    Declare(Box<Declare>),
     Undef(Ident),
     Version(Expr),
     Include(Expr),
     Message(MessageKind, Expr),
-    If(If),
-    IfDef(IfDef),
-    While(While),
-    For(For),
-    Switch(Switch),
+    If(Box<If>),
+    IfDef(Box<IfDef>),
+    While(Box<While>),
+    For(Box<For>),
+    Switch(Box<Switch>),
     /// `#break`, ending a `#switch` case or a loop.
     Break,
     Macro(Rc<MacroDef>),

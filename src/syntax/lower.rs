@@ -22,7 +22,7 @@ pub(super) struct Lowerer<'a> {
     /// Added to pest's offsets: items are parsed one at a time from a suffix of the file.
     pub offset: usize,
     pub interner: &'a mut Interner,
-    pub errors: Vec<Diagnostic>,
+    pub errors: &'a mut Vec<Diagnostic>,
     /// Nested `expr` calls, so that no input can build a tree deep enough to exhaust
     /// the stack of whatever walks it later.
     pub depth: usize,
@@ -50,23 +50,25 @@ impl Lowerer<'_> {
 
     /// Lowers the item pairs among `pairs`, skipping keyword and punctuation pairs.
     fn items(&mut self, pairs: Pairs<'_, Rule>) -> Vec<Item> {
-        pairs.filter_map(|p| self.item(p)).collect()
+        let mut items: Vec<Item> = pairs.filter_map(|p| self.item(p)).collect();
+        items.shrink_to_fit();
+        items
     }
 
     /// Lowers one item; `None` for pairs that are not items, or items that were errors.
     pub fn item(&mut self, pair: Pair<'_, Rule>) -> Option<Item> {
         let span = self.span(&pair);
         let kind = match pair.as_rule() {
-            Rule::declare => ItemKind::Declare(self.declare(pair)),
+            Rule::declare => ItemKind::Declare(Box::new(self.declare(pair))),
             Rule::undef => ItemKind::Undef(self.ident(first(pair.into_inner().skip(1)))),
             Rule::version => ItemKind::Version(self.expr(first(pair.into_inner().skip(1)))),
             Rule::include => ItemKind::Include(self.expr(first(pair.into_inner().skip(1)))),
             Rule::message => self.message(pair),
-            Rule::if_dir => ItemKind::If(self.if_dir(pair)),
-            Rule::ifdef_dir => ItemKind::IfDef(self.ifdef_dir(pair)),
+            Rule::if_dir => ItemKind::If(Box::new(self.if_dir(pair))),
+            Rule::ifdef_dir => ItemKind::IfDef(Box::new(self.ifdef_dir(pair))),
             Rule::while_dir => self.while_dir(pair),
-            Rule::for_dir => ItemKind::For(self.for_dir(pair)),
-            Rule::switch_dir => ItemKind::Switch(self.switch_dir(pair)),
+            Rule::for_dir => ItemKind::For(Box::new(self.for_dir(pair))),
+            Rule::switch_dir => ItemKind::Switch(Box::new(self.switch_dir(pair))),
             Rule::break_dir => ItemKind::Break,
             Rule::macro_dir => ItemKind::Macro(Rc::new(self.macro_dir(pair, span))),
             Rule::transform_op => self.transform_op(pair),
@@ -151,7 +153,7 @@ impl Lowerer<'_> {
         let mut inner = pair.into_inner();
         inner.next(); // kw_while
         let cond = self.expr(first(inner.next().expect("while: condition").into_inner()));
-        ItemKind::While(While { cond, body: self.items(inner) })
+        ItemKind::While(Box::new(While { cond, body: self.items(inner) }))
     }
 
     fn for_dir(&mut self, pair: Pair<'_, Rule>) -> For {
@@ -261,6 +263,10 @@ impl Lowerer<'_> {
                 _ => items.extend(self.item(p)),
             }
         }
+        // The tree lives until the scene is evaluated: spare capacity in every block of
+        // a large flat file would add up to several times the tree itself.
+        params.shrink_to_fit();
+        items.shrink_to_fit();
         Block { kind, keyword, params, items, span }
     }
 
