@@ -102,11 +102,10 @@ pub fn dump_ast(path: &Path) -> Result<Loaded<String>, Failure> {
         let file = read_input(&Input::File(path), &mut sources)?;
         let text = sources.get(file).text.clone();
         let start = Instant::now();
-        let ast = syntax::parse(&text, file, &mut names).map_err(|diagnostics| Failure {
-            sources: std::mem::take(&mut sources),
-            diagnostics,
-            debug: String::new(),
-        })?;
+        let ast =
+            syntax::parse(&text, file, &mut names, syntax::ReadPlan::for_len(text.len())).map_err(|diagnostics| {
+                Failure { sources: std::mem::take(&mut sources), diagnostics, debug: String::new() }
+            })?;
         let parse = start.elapsed();
         let text = syntax::printer::print(&ast, &names);
         let stats = LoadStats { parse, ..LoadStats::default() };
@@ -151,30 +150,27 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
     let mut names = Interner::default();
     let file = read_input(input, &mut sources)?;
     let text = sources.get(file).text.clone();
+    let plan = syntax::ReadPlan::for_len(text.len());
     let start = Instant::now();
-    let mut reader = match syntax::ItemReader::new(&text, file) {
-        Ok(reader) => reader,
+    let mut evaluate = Duration::ZERO;
+    let read = syntax::read_items(&text, file, plan, |items| {
+        let mut ev = eval::Evaluator::new(&mut names, &mut sources, options, sink);
+        let mut evaluating = true;
+        while let Some(item) = items.next_item(ev.names()) {
+            if evaluating && !items.has_errors() {
+                let start = Instant::now();
+                evaluating = ev.run_top_item(&item);
+                evaluate += start.elapsed();
+            }
+        }
+        ev.into_results()
+    });
+    // Reading and evaluation interleave: the reading is what is left.
+    let parse = start.elapsed().saturating_sub(evaluate);
+    let (out, errors) = match read {
+        Ok(results) => results,
         Err(diagnostics) => return Err(Failure { sources, diagnostics, debug: String::new() }),
     };
-    let mut parse = start.elapsed();
-    let mut evaluate = Duration::ZERO;
-    let mut ev = eval::Evaluator::new(&mut names, &mut sources, options, sink);
-    let mut evaluating = true;
-    loop {
-        let start = Instant::now();
-        let item = reader.next_item(ev.names());
-        parse += start.elapsed();
-        let Some(item) = item else { break };
-        if evaluating && !reader.has_errors() {
-            let start = Instant::now();
-            evaluating = ev.run_top_item(&item);
-            evaluate += start.elapsed();
-        }
-    }
-    let (out, errors) = ev.into_results();
-    if let Err(diagnostics) = reader.finish() {
-        return Err(Failure { sources, diagnostics, debug: String::new() });
-    }
     if !errors.is_empty() {
         let mut diagnostics = out.warnings;
         diagnostics.extend(errors);

@@ -2,7 +2,7 @@
 //! `fmod`, `int` and `div` truncate toward zero, angles are radians except in the
 //! vector rotation functions, which take degrees like `rotate`.
 
-use std::rc::Rc;
+use std::sync::Arc;
 
 use glam::{DQuat, DVec3};
 
@@ -316,7 +316,7 @@ impl Call<'_> {
         expect_vec3(&self.values[i], self.args[i].span, format_args!("argument to `{}`", self.f.text()))
     }
 
-    fn string(&self, i: usize) -> EvalResult<Rc<str>> {
+    fn string(&self, i: usize) -> EvalResult<Arc<str>> {
         match &self.values[i] {
             Value::Str(s) => Ok(s.clone()),
             Value::Poison => Err(Stop::Poisoned),

@@ -1,7 +1,7 @@
 //! Expression evaluation: arithmetic with POV-Ray's promotion rules, comparisons,
 //! component access and colour constructors.
 
-use std::rc::Rc;
+use std::sync::Arc;
 
 use glam::DVec3;
 
@@ -334,7 +334,7 @@ impl Evaluator<'_> {
         }
     }
 
-    pub(crate) fn eval_string(&mut self, e: &Expr, what: &str) -> EvalResult<Rc<str>> {
+    pub(crate) fn eval_string(&mut self, e: &Expr, what: &str) -> EvalResult<Arc<str>> {
         match self.eval(e)? {
             Value::Str(s) => Ok(s),
             Value::Poison => Err(Stop::Poisoned),

@@ -5,7 +5,7 @@
 //! limit, a `#while` whose condition reads only variables its body never writes is
 //! stopped after one iteration, and macro calls nest only so deep.
 
-use std::rc::Rc;
+use std::sync::Arc;
 
 use super::expr::truthy;
 use super::objects::ValueSink;
@@ -260,7 +260,7 @@ impl Evaluator<'_> {
         }
     }
 
-    fn lookup_macro(&self, name: Ident) -> EvalResult<Rc<MacroDef>> {
+    fn lookup_macro(&self, name: Ident) -> EvalResult<Arc<MacroDef>> {
         match self.scopes.get(name.sym) {
             Some(Value::Macro(m)) => Ok(m.clone()),
             Some(Value::Poison) => Err(Stop::Poisoned),

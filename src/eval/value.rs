@@ -6,6 +6,7 @@
 //! `color 0.5` trap (it is semi-transparent).
 
 use std::rc::Rc;
+use std::sync::Arc;
 
 use glam::{DAffine3, DVec3};
 
@@ -17,7 +18,7 @@ pub enum Value {
     Float(f64),
     Vector(Vector),
     Colour([f64; 5]),
-    Str(Rc<str>),
+    Str(Arc<str>),
     Object(Rc<ObjectNode>),
     Pigment(Rc<Pigment>),
     Finish(Rc<Finish>),
@@ -25,7 +26,7 @@ pub enum Value {
     Interior(Rc<Interior>),
     Transform(Rc<DAffine3>),
     Camera(Rc<CameraSpec>),
-    Macro(Rc<MacroDef>),
+    Macro(Arc<MacroDef>),
     /// Stands in for a value whose computation failed and was already reported, so that
     /// later uses stay silent instead of cascading into more errors.
     Poison,

@@ -2,7 +2,7 @@
 //! `rayscene dump --ast`. It records what was written, not what it means: `sphere` with
 //! a vector parameter is a `Block` whatever the vector holds.
 
-use std::rc::Rc;
+use std::sync::Arc;
 
 use super::intern::Symbol;
 use super::keywords::{BlockKind, Builtin, Channel, ColourModel, Constant, Member, SettingKw, TransformOp};
@@ -42,7 +42,7 @@ pub enum ItemKind {
     Switch(Box<Switch>),
     /// `#break`, ending a `#switch` case or a loop.
     Break,
-    Macro(Rc<MacroDef>),
+    Macro(Arc<MacroDef>),
     Block(Block),
     Transform(TransformOp, Expr),
     /// `checker [A [,] B]`: the entries are colour expressions or pigment blocks.
@@ -156,7 +156,7 @@ pub struct Expr {
 #[derive(Debug)]
 pub enum ExprKind {
     Number(f64),
-    Str(Rc<str>),
+    Str(Arc<str>),
     Ident(Symbol),
     Const(Constant),
     Vector(Vec<Expr>),

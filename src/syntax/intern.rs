@@ -2,7 +2,7 @@
 //! evaluator looks variables up by index instead of hashing strings.
 
 use std::collections::HashMap;
-use std::rc::Rc;
+use std::sync::Arc;
 
 /// An interned identifier. Only meaningful with the [`Interner`] that made it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -16,8 +16,8 @@ impl Symbol {
 
 #[derive(Debug, Default)]
 pub struct Interner {
-    map: HashMap<Rc<str>, Symbol>,
-    names: Vec<Rc<str>>,
+    map: HashMap<Arc<str>, Symbol>,
+    names: Vec<Arc<str>>,
 }
 
 impl Interner {
@@ -26,7 +26,7 @@ impl Interner {
             return sym;
         }
         let sym = Symbol(self.names.len() as u32);
-        let name: Rc<str> = Rc::from(name);
+        let name: Arc<str> = Arc::from(name);
         self.names.push(name.clone());
         self.map.insert(name, sym);
         sym

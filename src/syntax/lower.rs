@@ -4,7 +4,7 @@
 //! grammar invariants rather than handle user input. Mistakes the grammar deliberately
 //! matches (`1.2.3`, `sphear { }`, `phnog 1`, `#fopen`) become diagnostics here.
 
-use std::rc::Rc;
+use std::sync::Arc;
 
 use pest::iterators::{Pair, Pairs};
 
@@ -70,7 +70,7 @@ impl Lowerer<'_> {
             Rule::for_dir => ItemKind::For(Box::new(self.for_dir(pair))),
             Rule::switch_dir => ItemKind::Switch(Box::new(self.switch_dir(pair))),
             Rule::break_dir => ItemKind::Break,
-            Rule::macro_dir => ItemKind::Macro(Rc::new(self.macro_dir(pair, span))),
+            Rule::macro_dir => ItemKind::Macro(Arc::new(self.macro_dir(pair, span))),
             Rule::transform_op => self.transform_op(pair),
             Rule::checker => ItemKind::Checker(self.checker(pair)),
             Rule::setting => ItemKind::Setting(self.setting(pair)),

@@ -1,0 +1,557 @@
+//! Reading a file's top-level items, one at a time and, for large files, on several
+//! threads.
+//!
+//! Items are handed out one at a time so that a caller can evaluate each one and drop
+//! it before the next: a large flat scene never holds its whole tree.
+//!
+//! A large file is cut into stretches at top-level line starts, and worker threads read
+//! the stretches ahead of the caller, each with its own names table. A cut is only a
+//! guess at where an item starts (a line start at depth 0 can be inside a `#declare`
+//! written over several lines), so the caller accepts a stretch only when the reading
+//! before it ended exactly at the cut, with nothing but blanks in between; otherwise it
+//! reads that stretch again itself from where the reading really ended. What the caller
+//! receives, items and errors alike, is therefore exactly what one sequential reading
+//! gives, on any number of threads.
+
+use std::collections::{BTreeMap, VecDeque};
+use std::sync::{Condvar, Mutex, MutexGuard};
+
+use pest::Parser as _;
+
+use super::ast::Item;
+use super::balance::{self, Structure};
+use super::intern::{Interner, Symbol};
+use super::{MAX_ERRORS, Rule, SceneParser, errors, lower, remap};
+use crate::diag::{Diagnostic, FileId};
+
+/// How a file is read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ReadPlan {
+    /// Threads reading stretches ahead of the caller; 0 or 1 reads on the caller's
+    /// thread only.
+    pub threads: usize,
+    /// Roughly how many bytes one stretch holds.
+    pub stretch_bytes: usize,
+}
+
+impl ReadPlan {
+    /// Everything on the caller's thread.
+    pub const SEQUENTIAL: ReadPlan = ReadPlan { threads: 0, stretch_bytes: usize::MAX };
+
+    /// Several threads for files of more than a few stretches, when there are several
+    /// cores: one reader more than there are cores, since the caller's thread (which
+    /// evaluates the items and frees them) keeps part of a core busy. On 2 cores that
+    /// measured 2.3 to 2.7 s for a 21.7 MB flat scene, against 2.7 to 3.1 s with 2
+    /// readers and 3.9 to 4.2 s with none.
+    pub fn for_len(len: usize) -> ReadPlan {
+        const STRETCH_BYTES: usize = 256 << 10;
+        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        if len < 4 * STRETCH_BYTES || cores < 2 {
+            return ReadPlan::SEQUENTIAL;
+        }
+        ReadPlan { threads: (cores + 1).min(8), stretch_bytes: STRETCH_BYTES }
+    }
+}
+
+/// Stack for each reading thread: the parser and the lowering recurse once per level of
+/// nesting, which the structural scan bounds.
+const READER_STACK: usize = 64 << 20;
+
+/// Stretches each worker may be ahead of the caller: enough that no worker waits while
+/// another finishes a slow stretch, few enough to bound the memory held.
+const READ_AHEAD: usize = 4;
+
+/// Runs the structural scan on `text`, then calls `body` with the file's items. Returns
+/// what `body` returned, or the syntax errors if there were any (then `body`'s result is
+/// dropped: a file with a syntax error is only ever reported for its syntax errors).
+pub fn read_items<T>(
+    text: &str,
+    file: FileId,
+    plan: ReadPlan,
+    body: impl FnOnce(&mut Items<'_>) -> T,
+) -> Result<T, Vec<Diagnostic>> {
+    let structure = balance::check(text, file)?;
+    let cuts = cuts(text, &structure, plan.stretch_bytes);
+    if plan.threads < 2 || cuts.len() < 3 {
+        let mut items = Items::Sequential(Stretch::new(text, file, &structure, 0, usize::MAX));
+        let result = body(&mut items);
+        return items.finish().map(|()| result);
+    }
+    let workers = plan.threads.min(cuts.len() - 1);
+    let shared = Shared::new(READ_AHEAD * workers);
+    std::thread::scope(|scope| {
+        for _ in 0..workers {
+            let (structure, cuts, shared) = (&structure, &cuts, &shared);
+            std::thread::Builder::new()
+                .name("rayscene-read".into())
+                .stack_size(READER_STACK)
+                .spawn_scoped(scope, move || read_ahead(text, file, structure, cuts, shared))
+                .expect("cannot start a reading thread");
+        }
+        let mut items = Items::Parallel(Box::new(Parallel {
+            text,
+            file,
+            structure: &structure,
+            cuts: &cuts,
+            shared: &shared,
+            next: 0,
+            pos: 0,
+            ready: VecDeque::new(),
+            pending: Vec::new(),
+            errors: Vec::new(),
+        }));
+        // Stops the workers still reading ahead once `body` is done, even if it stopped
+        // early or panicked: the scope waits for every worker.
+        let _stop = StopOnDrop(&shared);
+        let result = body(&mut items);
+        items.finish().map(|()| result)
+    })
+}
+
+/// The top-level items of one file, in order.
+pub enum Items<'t> {
+    Sequential(Stretch<'t>),
+    Parallel(Box<Parallel<'t>>),
+}
+
+impl Items<'_> {
+    /// The next top-level item, or `None` at the end of the file (or after too many
+    /// errors). Items that fail to parse or lower are recorded as errors and skipped.
+    pub fn next_item(&mut self, names: &mut Interner) -> Option<Item> {
+        match self {
+            Items::Sequential(s) => s.next_item(names),
+            Items::Parallel(p) => p.next_item(names),
+        }
+    }
+
+    /// Whether a syntax error has been found before or in the last item returned.
+    pub fn has_errors(&self) -> bool {
+        match self {
+            Items::Sequential(s) => !s.errors.is_empty(),
+            Items::Parallel(p) => !p.errors.is_empty(),
+        }
+    }
+
+    fn finish(self) -> Result<(), Vec<Diagnostic>> {
+        let errors = match self {
+            Items::Sequential(s) => s.errors,
+            Items::Parallel(mut p) => {
+                p.take_pending_errors();
+                p.errors
+            }
+        };
+        if errors.is_empty() { Ok(()) } else { Err(errors) }
+    }
+}
+
+/// Reads items from `pos` until the reading reaches `limit`: the position of the next
+/// stretch's cut, or past the end of the file.
+pub struct Stretch<'t> {
+    text: &'t str,
+    file: FileId,
+    structure: &'t Structure,
+    pos: usize,
+    limit: usize,
+    errors: Vec<Diagnostic>,
+    /// How many errors there were after each step that added some: one step (an item,
+    /// or a syntax error and the skip after it) can add several.
+    group_ends: Vec<usize>,
+}
+
+impl<'t> Stretch<'t> {
+    fn new(text: &'t str, file: FileId, structure: &'t Structure, pos: usize, limit: usize) -> Stretch<'t> {
+        Stretch { text, file, structure, pos, limit, errors: Vec::new(), group_ends: Vec::new() }
+    }
+
+    fn next_item(&mut self, interner: &mut Interner) -> Option<Item> {
+        let item = self.step(interner);
+        if self.group_ends.last().copied().unwrap_or(0) != self.errors.len() {
+            self.group_ends.push(self.errors.len());
+        }
+        item
+    }
+
+    fn step(&mut self, interner: &mut Interner) -> Option<Item> {
+        while self.pos <= self.text.len() && self.errors.len() < MAX_ERRORS && !at_cut(self.text, self.pos, self.limit)
+        {
+            let pos = self.pos;
+            match SceneParser::parse(Rule::scene_step, &self.text[pos..]) {
+                Ok(mut pairs) => {
+                    let step = pairs.next().expect("scene_step matched");
+                    let Some(pair) = step.into_inner().find(|p| p.as_rule() != Rule::EOI) else {
+                        self.pos = self.text.len() + 1;
+                        break;
+                    };
+                    self.pos = pos + pair.as_span().end();
+                    let mut lowerer =
+                        lower::Lowerer { file: self.file, offset: pos, interner, errors: &mut self.errors, depth: 0 };
+                    if let Some(item) = lowerer.item(pair) {
+                        return Some(item);
+                    }
+                }
+                Err(err) => {
+                    let diag = errors::parse_error(&err, self.text, pos, self.file);
+                    let at = diag.span.map_or(pos, |s| s.start as usize);
+                    self.errors.push(diag);
+                    match self.structure.resume_after(at) {
+                        Some(next) => self.pos = next,
+                        None => {
+                            self.pos = self.text.len() + 1;
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        None
+    }
+
+    /// Reads the whole stretch with its own names table: the items before its first
+    /// error, then its errors.
+    fn read_all(mut self) -> StretchRead {
+        let mut names = Interner::default();
+        let mut items = Vec::new();
+        while let Some(item) = self.next_item(&mut names) {
+            if self.errors.is_empty() {
+                items.push(item);
+            }
+        }
+        let mut errors = self.errors.into_iter();
+        let mut start = 0;
+        let error_groups = self
+            .group_ends
+            .iter()
+            .map(|&end| {
+                let group = errors.by_ref().take(end - start).collect();
+                start = end;
+                group
+            })
+            .collect();
+        StretchRead { items, error_groups, end: self.pos, names }
+    }
+}
+
+/// Whether reading from `pos` has reached the cut at `limit`: it is there, past it, or
+/// separated from it by blanks only.
+fn at_cut(text: &str, pos: usize, limit: usize) -> bool {
+    pos >= limit || (limit <= text.len() && text.as_bytes()[pos..limit].iter().all(u8::is_ascii_whitespace))
+}
+
+/// What reading one stretch produced.
+struct StretchRead {
+    /// The items before the stretch's first error.
+    items: Vec<Item>,
+    /// The errors, grouped by the reading step that found them.
+    error_groups: Vec<Vec<Diagnostic>>,
+    /// Where the reading stopped.
+    end: usize,
+    /// The names the items' symbols refer to.
+    names: Interner,
+}
+
+/// The cuts between stretches: 0, then top-level line starts about `stretch_bytes`
+/// apart, then one past the end of the file.
+fn cuts(text: &str, structure: &Structure, stretch_bytes: usize) -> Vec<usize> {
+    let mut cuts = vec![0];
+    let mut target = stretch_bytes;
+    let line_starts = structure.resume_points.iter().copied().filter(|&p| p > 0 && text.as_bytes()[p - 1] == b'\n');
+    for p in line_starts {
+        if p >= target && p < text.len() {
+            cuts.push(p);
+            target = p.saturating_add(stretch_bytes);
+        }
+    }
+    cuts.push(text.len() + 1);
+    cuts
+}
+
+/// What the workers and the caller share: which stretch is next to read, and the
+/// stretches read but not yet taken.
+struct Shared {
+    state: Mutex<SharedState>,
+    changed: Condvar,
+    /// How far ahead of the caller the workers may read.
+    window: usize,
+}
+
+struct SharedState {
+    next_to_read: usize,
+    /// Stretches before this one have been taken by the caller.
+    taken: usize,
+    done: BTreeMap<usize, StretchRead>,
+    cancelled: bool,
+    /// A worker panicked: the stretch it was reading will never come.
+    failed: bool,
+}
+
+impl Shared {
+    fn new(window: usize) -> Shared {
+        let state = SharedState { next_to_read: 0, taken: 0, done: BTreeMap::new(), cancelled: false, failed: false };
+        Shared { state: Mutex::new(state), changed: Condvar::new(), window }
+    }
+
+    fn lock(&self) -> MutexGuard<'_, SharedState> {
+        // A worker that panicked has already failed the whole reading; the state itself
+        // is never left half-updated.
+        self.state.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    }
+
+    /// The next stretch for a worker to read, once it is within the window; `None` when
+    /// there is nothing left or the reading was cancelled.
+    fn claim(&self, stretches: usize) -> Option<usize> {
+        let mut state = self.lock();
+        loop {
+            if state.cancelled || state.next_to_read >= stretches {
+                return None;
+            }
+            if state.next_to_read < state.taken + self.window {
+                state.next_to_read += 1;
+                return Some(state.next_to_read - 1);
+            }
+            state = self.changed.wait(state).unwrap_or_else(|poisoned| poisoned.into_inner());
+        }
+    }
+
+    fn deliver(&self, i: usize, read: StretchRead) {
+        self.lock().done.insert(i, read);
+        self.changed.notify_all();
+    }
+
+    /// Waits for stretch `i`, the next one the caller needs.
+    fn take(&self, i: usize) -> StretchRead {
+        let mut state = self.lock();
+        loop {
+            if let Some(read) = state.done.remove(&i) {
+                state.taken = i + 1;
+                self.changed.notify_all();
+                return read;
+            }
+            assert!(!state.failed, "a reading thread failed");
+            state = self.changed.wait(state).unwrap_or_else(|poisoned| poisoned.into_inner());
+        }
+    }
+
+    fn cancel(&self) {
+        self.lock().cancelled = true;
+        self.changed.notify_all();
+    }
+}
+
+/// Cancels the reading when dropped.
+struct StopOnDrop<'a>(&'a Shared);
+
+impl Drop for StopOnDrop<'_> {
+    fn drop(&mut self) {
+        self.0.cancel();
+    }
+}
+
+/// Tells the caller when a worker unwinds, so that it fails instead of waiting forever.
+struct FailOnPanic<'a>(&'a Shared);
+
+impl Drop for FailOnPanic<'_> {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            self.0.lock().failed = true;
+            self.0.changed.notify_all();
+        }
+    }
+}
+
+/// A worker: reads whichever stretch is next until none is left.
+fn read_ahead(text: &str, file: FileId, structure: &Structure, cuts: &[usize], shared: &Shared) {
+    let _report = FailOnPanic(shared);
+    while let Some(i) = shared.claim(cuts.len() - 1) {
+        let read = Stretch::new(text, file, structure, cuts[i], cuts[i + 1]).read_all();
+        shared.deliver(i, read);
+    }
+}
+
+/// The caller's side of a parallel reading.
+pub struct Parallel<'t> {
+    text: &'t str,
+    file: FileId,
+    structure: &'t Structure,
+    cuts: &'t [usize],
+    shared: &'t Shared,
+    /// The next stretch to take.
+    next: usize,
+    /// Where a sequential reading would be now.
+    pos: usize,
+    /// Items of the current stretch, all before any error.
+    ready: VecDeque<Item>,
+    /// The current stretch's errors, which come after its ready items.
+    pending: Vec<Vec<Diagnostic>>,
+    errors: Vec<Diagnostic>,
+}
+
+impl Parallel<'_> {
+    fn next_item(&mut self, names: &mut Interner) -> Option<Item> {
+        loop {
+            if let Some(item) = self.ready.pop_front() {
+                return Some(item);
+            }
+            self.take_pending_errors();
+            if self.errors.len() >= MAX_ERRORS || self.next + 1 >= self.cuts.len() {
+                return None;
+            }
+            let read = self.take_stretch();
+            self.pos = read.end;
+            if self.errors.is_empty() {
+                self.ready.extend(in_scene_names(read.items, &read.names, names));
+            }
+            self.pending = read.error_groups;
+        }
+    }
+
+    /// Moves the pending errors to the reported ones, stopping where a sequential
+    /// reading would have stopped: at the first step that begins with too many.
+    fn take_pending_errors(&mut self) {
+        for group in std::mem::take(&mut self.pending) {
+            if self.errors.len() >= MAX_ERRORS {
+                break;
+            }
+            self.errors.extend(group);
+        }
+    }
+
+    /// The next stretch as a sequential reading would see it: the worker's reading if
+    /// the reading so far ended at its cut, otherwise a reading from where it did end.
+    fn take_stretch(&mut self) -> StretchRead {
+        let i = self.next;
+        self.next += 1;
+        let ahead = self.shared.take(i);
+        if at_cut(self.text, self.pos, self.cuts[i]) && self.pos <= self.cuts[i] {
+            ahead
+        } else {
+            Stretch::new(self.text, self.file, self.structure, self.pos, self.cuts[i + 1]).read_all()
+        }
+    }
+}
+
+/// The items with their symbols renumbered from the stretch's names to the scene's.
+fn in_scene_names(mut items: Vec<Item>, from: &Interner, to: &mut Interner) -> Vec<Item> {
+    let map: Vec<Symbol> = (0..from.len()).map(|i| to.intern(from.name(Symbol(i as u32)))).collect();
+    remap::remap_items(&mut items, &map);
+    items
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+    use crate::syntax::{parse, printer};
+
+    /// The printed tree, or the errors, of one reading.
+    fn read(text: &str, plan: ReadPlan) -> Result<String, Vec<Diagnostic>> {
+        let mut names = Interner::default();
+        parse(text, FileId(0), &mut names, plan).map(|ast| printer::print(&ast, &names))
+    }
+
+    /// Plans that cut at every top-level line start or nearly, on two and three threads.
+    const SMALL_STRETCHES: [ReadPlan; 4] = [
+        ReadPlan { threads: 2, stretch_bytes: 1 },
+        ReadPlan { threads: 3, stretch_bytes: 1 },
+        ReadPlan { threads: 2, stretch_bytes: 40 },
+        ReadPlan { threads: 3, stretch_bytes: 300 },
+    ];
+
+    fn assert_same_as_sequential(name: &str, text: &str) {
+        let sequential = read(text, ReadPlan::SEQUENTIAL);
+        for plan in SMALL_STRETCHES {
+            assert_eq!(read(text, plan), sequential, "{name} read with {plan:?}");
+        }
+    }
+
+    fn scene_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                scene_files(&path, out);
+            } else if path.extension().is_some_and(|e| e == "scn" || e == "pov" || e == "inc") {
+                out.push(path);
+            }
+        }
+    }
+
+    #[test]
+    fn every_project_scene_reads_the_same_on_several_threads() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut files = Vec::new();
+        for dir in ["scenes", "tests", "bench"] {
+            scene_files(&root.join(dir), &mut files);
+        }
+        assert!(files.len() > 50, "only {} scene files found", files.len());
+        for path in files {
+            // The invalid UTF-8 fixture is refused before any reading.
+            let Ok(text) = std::fs::read_to_string(&path) else { continue };
+            assert_same_as_sequential(&path.display().to_string(), &text);
+        }
+        for (name, text) in crate::eval::BUILTIN_INCLUDES {
+            assert_same_as_sequential(name, text);
+        }
+    }
+
+    /// Items written over several lines, `;` after a block, comments across cuts, and
+    /// errors: one, two in one item, and more than the report holds.
+    #[test]
+    fn cuts_inside_items_and_error_limits_read_the_same() {
+        let mut text = String::new();
+        for i in 0..60 {
+            text.push_str(&format!("sphere {{ <{i}, 0, 0>, 1 pigment {{ rgb 1 }} }}\n"));
+            match i % 6 {
+                0 => text.push_str("#declare A = 1 +\n  2 +\n  3;\n"),
+                1 => text.push_str("#declare S = sphere { 0, 1 }\n;\n"),
+                2 => text.push_str("/* a comment\n   over lines */ #declare C = <1, 2,\n3>;\n"),
+                3 => text.push_str("#macro M(X)\n  sphere { X, 0.1 }\n#end\nM(<1, 2, 3>)\n"),
+                _ => text.push_str("union {\n  sphere { 0, 1 }\n  box { 0, 1 }\n}\n"),
+            }
+        }
+        assert_same_as_sequential("valid", &text);
+        assert!(read(&text, ReadPlan::SEQUENTIAL).is_ok());
+        let mut with_errors = String::new();
+        for (n, line) in text.lines().enumerate() {
+            with_errors.push_str(line);
+            with_errors.push('\n');
+            if line.starts_with("sphere {") {
+                match n % 7 {
+                    2 => with_errors.push_str("sphere { 1.2.3, 4.5.6 }\n"),
+                    5 => with_errors.push_str("sphere { , }\n"),
+                    _ => {}
+                }
+            }
+        }
+        let errors = read(&with_errors, ReadPlan::SEQUENTIAL).unwrap_err();
+        assert!(errors.len() >= MAX_ERRORS, "{} errors", errors.len());
+        assert_same_as_sequential("with errors", &with_errors);
+
+        // Nine errors, then an item with two: the report stops after that item, with 11.
+        let mut over_the_limit = String::new();
+        for i in 0..14 {
+            over_the_limit.push_str(if i == 9 { "sphere { 1.2.3, 4.5.6 }\n" } else { "sphere { , }\n" });
+            over_the_limit.push_str("sphere { 0, 1 }\n");
+        }
+        assert_eq!(read(&over_the_limit, ReadPlan::SEQUENTIAL).unwrap_err().len(), MAX_ERRORS + 1);
+        assert_same_as_sequential("over the limit", &over_the_limit);
+    }
+
+    #[test]
+    fn cuts_are_top_level_line_starts_at_least_a_stretch_apart() {
+        let text = "a {\n b\n}\nc\nd { }\ne\n";
+        let structure = balance::check(text, FileId(0)).unwrap();
+        assert_eq!(cuts(text, &structure, 1), vec![0, 9, 11, 17, text.len() + 1]);
+        assert_eq!(cuts(text, &structure, 10), vec![0, 11, text.len() + 1]);
+        assert_eq!(cuts(text, &structure, 1000), vec![0, text.len() + 1]);
+    }
+
+    #[test]
+    fn a_reading_is_at_a_cut_when_only_blanks_separate_them() {
+        let text = "a }  \n\t b";
+        assert!(at_cut(text, 3, 3));
+        assert!(at_cut(text, 3, 8));
+        assert!(at_cut(text, 9, 8));
+        assert!(!at_cut(text, 1, 8));
+        assert!(!at_cut(text, 3, text.len() + 1));
+    }
+}
