@@ -15,8 +15,9 @@ use crate::scene::{GraphSink, Scene, SceneBuilder};
 use crate::source::{ReadError, io_reason, read_source, utf8_error};
 use crate::syntax::{self, intern::Interner};
 
-/// Stack for the parse-and-evaluate thread. Only the pages actually used are committed.
-const STACK_SIZE: usize = 1 << 30;
+/// Stack for the parse-and-evaluate thread, the same as for the parser's own threads.
+/// Only the pages actually used are committed.
+const STACK_SIZE: usize = syntax::PARSE_STACK;
 
 /// Times and counts of loading a scene.
 #[derive(Clone, Debug, Default)]

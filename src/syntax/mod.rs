@@ -30,6 +30,10 @@ use intern::Interner;
 #[grammar = "../grammar/scene.pest"]
 struct SceneParser;
 
+/// Stack for a thread that parses: pest recurses once per level of nesting, and some
+/// nesting (`rgb rgb rgb ...`) has no brackets for the structural scan to bound.
+pub const PARSE_STACK: usize = 1 << 30;
+
 /// At most this many syntax errors are reported for one file.
 const MAX_ERRORS: usize = 10;
 

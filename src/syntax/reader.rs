@@ -8,10 +8,11 @@
 //! the stretches ahead of the caller, each with its own names table. A cut is only a
 //! guess at where an item starts (a line start at depth 0 can be inside a `#declare`
 //! written over several lines), so the caller accepts a stretch only when the reading
-//! before it ended exactly at the cut, with nothing but blanks in between; otherwise it
-//! reads that stretch again itself from where the reading really ended. What the caller
-//! receives, items and errors alike, is therefore exactly what one sequential reading
-//! gives, on any number of threads.
+//! before it stopped at the stretch's first token, with nothing but blanks and comments
+//! in between; otherwise it reads that stretch again itself, from where the reading
+//! really stopped. Every parse starts at a token, so both ways parse from the same
+//! places: the caller receives exactly the items (up to the first error) and the errors
+//! of one sequential reading, on any number of threads.
 
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::{Condvar, Mutex, MutexGuard};
@@ -53,9 +54,10 @@ impl ReadPlan {
     }
 }
 
-/// Stack for each reading thread: the parser and the lowering recurse once per level of
-/// nesting, which the structural scan bounds.
-const READER_STACK: usize = 64 << 20;
+/// Stack for each reading thread: the same as the caller's, since pest fails a parse
+/// when its stack runs low, and a deeply nested item must fail the same way on any
+/// thread.
+const READER_STACK: usize = super::PARSE_STACK;
 
 /// Stretches each worker may be ahead of the caller: enough that no worker waits while
 /// another finishes a slow stretch, few enough to bound the memory held.
@@ -80,6 +82,9 @@ pub fn read_items<T>(
     let workers = plan.threads.min(cuts.len() - 1);
     let shared = Shared::new(READ_AHEAD * workers);
     std::thread::scope(|scope| {
+        // Stops the workers once the caller is done, even if it stopped early or
+        // panicked (or a worker could not be started): the scope waits for every worker.
+        let _stop = StopOnDrop(&shared);
         for _ in 0..workers {
             let (structure, cuts, shared) = (&structure, &cuts, &shared);
             std::thread::Builder::new()
@@ -99,10 +104,8 @@ pub fn read_items<T>(
             ready: VecDeque::new(),
             pending: Vec::new(),
             errors: Vec::new(),
+            exhausted: false,
         }));
-        // Stops the workers still reading ahead once `body` is done, even if it stopped
-        // early or panicked: the scope waits for every worker.
-        let _stop = StopOnDrop(&shared);
         let result = body(&mut items);
         items.finish().map(|()| result)
     })
@@ -116,7 +119,8 @@ pub enum Items<'t> {
 
 impl Items<'_> {
     /// The next top-level item, or `None` at the end of the file (or after too many
-    /// errors). Items that fail to parse or lower are recorded as errors and skipped.
+    /// errors). A syntax error is recorded and reading resumes after it. Once there is
+    /// an error, items may or may not still be handed out; callers must not use them.
     pub fn next_item(&mut self, names: &mut Interner) -> Option<Item> {
         match self {
             Items::Sequential(s) => s.next_item(names),
@@ -136,7 +140,10 @@ impl Items<'_> {
         let errors = match self {
             Items::Sequential(s) => s.errors,
             Items::Parallel(mut p) => {
-                p.take_pending_errors();
+                // Errors past the last item handed out only count if the caller read on.
+                if p.exhausted {
+                    p.take_pending_errors();
+                }
                 p.errors
             }
         };
@@ -153,8 +160,8 @@ pub struct Stretch<'t> {
     pos: usize,
     limit: usize,
     errors: Vec<Diagnostic>,
-    /// How many errors there were after each step that added some: one step (an item,
-    /// or a syntax error and the skip after it) can add several.
+    /// How many errors there were after each parse that added some: the lowering of one
+    /// item can add several.
     group_ends: Vec<usize>,
 }
 
@@ -164,46 +171,48 @@ impl<'t> Stretch<'t> {
     }
 
     fn next_item(&mut self, interner: &mut Interner) -> Option<Item> {
-        let item = self.step(interner);
-        if self.group_ends.last().copied().unwrap_or(0) != self.errors.len() {
-            self.group_ends.push(self.errors.len());
-        }
-        item
-    }
-
-    fn step(&mut self, interner: &mut Interner) -> Option<Item> {
-        while self.pos <= self.text.len() && self.errors.len() < MAX_ERRORS && !at_cut(self.text, self.pos, self.limit)
-        {
-            let pos = self.pos;
-            match SceneParser::parse(Rule::scene_step, &self.text[pos..]) {
-                Ok(mut pairs) => {
-                    let step = pairs.next().expect("scene_step matched");
-                    let Some(pair) = step.into_inner().find(|p| p.as_rule() != Rule::EOI) else {
-                        self.pos = self.text.len() + 1;
-                        break;
-                    };
-                    self.pos = pos + pair.as_span().end();
-                    let mut lowerer =
-                        lower::Lowerer { file: self.file, offset: pos, interner, errors: &mut self.errors, depth: 0 };
-                    if let Some(item) = lowerer.item(pair) {
-                        return Some(item);
-                    }
-                }
-                Err(err) => {
-                    let diag = errors::parse_error(&err, self.text, pos, self.file);
-                    let at = diag.span.map_or(pos, |s| s.start as usize);
-                    self.errors.push(diag);
-                    match self.structure.resume_after(at) {
-                        Some(next) => self.pos = next,
-                        None => {
-                            self.pos = self.text.len() + 1;
-                            break;
-                        }
-                    }
-                }
+        while self.pos <= self.text.len() && self.errors.len() < MAX_ERRORS {
+            // Every parse starts at a token, wherever the last one ended: pest words a
+            // mistake at the very start differently when blanks come before it.
+            self.pos = skip_trivia(self.text, self.pos);
+            if self.pos >= self.limit {
+                break;
+            }
+            let item = self.parse_one(interner);
+            if self.group_ends.last().copied().unwrap_or(0) != self.errors.len() {
+                self.group_ends.push(self.errors.len());
+            }
+            if item.is_some() {
+                return item;
             }
         }
         None
+    }
+
+    /// Parses and lowers the item at `pos`, or records the syntax error there and moves
+    /// to where reading can resume.
+    fn parse_one(&mut self, interner: &mut Interner) -> Option<Item> {
+        let pos = self.pos;
+        match SceneParser::parse(Rule::scene_step, &self.text[pos..]) {
+            Ok(mut pairs) => {
+                let step = pairs.next().expect("scene_step matched");
+                let Some(pair) = step.into_inner().find(|p| p.as_rule() != Rule::EOI) else {
+                    self.pos = self.text.len() + 1;
+                    return None;
+                };
+                self.pos = pos + pair.as_span().end();
+                let mut lowerer =
+                    lower::Lowerer { file: self.file, offset: pos, interner, errors: &mut self.errors, depth: 0 };
+                lowerer.item(pair)
+            }
+            Err(err) => {
+                let diag = errors::parse_error(&err, self.text, pos, self.file);
+                let at = diag.span.map_or(pos, |s| s.start as usize);
+                self.errors.push(diag);
+                self.pos = self.structure.resume_after(at).unwrap_or(self.text.len() + 1);
+                None
+            }
+        }
     }
 
     /// Reads the whole stretch with its own names table: the items before its first
@@ -231,10 +240,46 @@ impl<'t> Stretch<'t> {
     }
 }
 
-/// Whether reading from `pos` has reached the cut at `limit`: it is there, past it, or
-/// separated from it by blanks only.
-fn at_cut(text: &str, pos: usize, limit: usize) -> bool {
-    pos >= limit || (limit <= text.len() && text.as_bytes()[pos..limit].iter().all(u8::is_ascii_whitespace))
+/// The first token at or after `pos`: blanks and comments skipped, as the grammar skips
+/// them between tokens.
+fn skip_trivia(text: &str, mut pos: usize) -> usize {
+    let bytes = text.as_bytes();
+    loop {
+        while pos < bytes.len() && matches!(bytes[pos], b' ' | b'\t'..=b'\r') {
+            pos += 1;
+        }
+        match bytes.get(pos..pos + 2) {
+            Some(b"//") => pos += bytes[pos..].iter().position(|&b| b == b'\n').unwrap_or(bytes.len() - pos),
+            Some(b"/*") => match block_comment_end(bytes, pos) {
+                Some(end) => pos = end,
+                None => return pos,
+            },
+            _ => return pos,
+        }
+    }
+}
+
+/// Just past the block comment (comments nest) that starts at `start`.
+fn block_comment_end(bytes: &[u8], start: usize) -> Option<usize> {
+    let mut depth = 0;
+    let mut i = start;
+    while i + 1 < bytes.len() {
+        match &bytes[i..i + 2] {
+            b"/*" => {
+                depth += 1;
+                i += 2;
+            }
+            b"*/" => {
+                depth -= 1;
+                i += 2;
+                if depth == 0 {
+                    return Some(i);
+                }
+            }
+            _ => i += 1,
+        }
+    }
+    None
 }
 
 /// What reading one stretch produced.
@@ -376,13 +421,15 @@ pub struct Parallel<'t> {
     shared: &'t Shared,
     /// The next stretch to take.
     next: usize,
-    /// Where a sequential reading would be now.
+    /// Where the reading of the stretches taken so far stopped.
     pos: usize,
     /// Items of the current stretch, all before any error.
     ready: VecDeque<Item>,
     /// The current stretch's errors, which come after its ready items.
     pending: Vec<Vec<Diagnostic>>,
     errors: Vec<Diagnostic>,
+    /// The caller has been told there are no more items.
+    exhausted: bool,
 }
 
 impl Parallel<'_> {
@@ -393,6 +440,7 @@ impl Parallel<'_> {
             }
             self.take_pending_errors();
             if self.errors.len() >= MAX_ERRORS || self.next + 1 >= self.cuts.len() {
+                self.exhausted = true;
                 return None;
             }
             let read = self.take_stretch();
@@ -416,16 +464,18 @@ impl Parallel<'_> {
     }
 
     /// The next stretch as a sequential reading would see it: the worker's reading if
-    /// the reading so far ended at its cut, otherwise a reading from where it did end.
+    /// the reading so far stopped where the worker started (the same next token),
+    /// otherwise a reading from where it did stop.
     fn take_stretch(&mut self) -> StretchRead {
         let i = self.next;
         self.next += 1;
-        let ahead = self.shared.take(i);
-        if at_cut(self.text, self.pos, self.cuts[i]) && self.pos <= self.cuts[i] {
-            ahead
-        } else {
-            Stretch::new(self.text, self.file, self.structure, self.pos, self.cuts[i + 1]).read_all()
+        if skip_trivia(self.text, self.pos) == skip_trivia(self.text, self.cuts[i]) {
+            return self.shared.take(i);
         }
+        let read = Stretch::new(self.text, self.file, self.structure, self.pos, self.cuts[i + 1]).read_all();
+        // The worker's reading is not needed, but taking it moves the read-ahead window.
+        drop(self.shared.take(i));
+        read
     }
 }
 
@@ -534,6 +584,11 @@ mod tests {
         }
         assert_eq!(read(&over_the_limit, ReadPlan::SEQUENTIAL).unwrap_err().len(), MAX_ERRORS + 1);
         assert_same_as_sequential("over the limit", &over_the_limit);
+
+        // Mistakes with no good item between them: the report still stops at 10.
+        let in_a_row = "sphere { , }\n".repeat(15);
+        assert_eq!(read(&in_a_row, ReadPlan::SEQUENTIAL).unwrap_err().len(), MAX_ERRORS);
+        assert_same_as_sequential("in a row", &in_a_row);
     }
 
     #[test]
@@ -546,12 +601,21 @@ mod tests {
     }
 
     #[test]
-    fn a_reading_is_at_a_cut_when_only_blanks_separate_them() {
-        let text = "a }  \n\t b";
-        assert!(at_cut(text, 3, 3));
-        assert!(at_cut(text, 3, 8));
-        assert!(at_cut(text, 9, 8));
-        assert!(!at_cut(text, 1, 8));
-        assert!(!at_cut(text, 3, text.len() + 1));
+    fn trivia_is_blanks_and_comments_as_the_grammar_skips_them() {
+        let text = "a }  \n\t\x0b /* x /* y */ z */ // w\n b /* open";
+        assert_eq!(skip_trivia(text, 0), 0);
+        assert_eq!(skip_trivia(text, 3), text.find('b').unwrap());
+        assert_eq!(skip_trivia(text, text.find('b').unwrap() + 1), text.find("/* open").unwrap());
+        assert_eq!(skip_trivia(text, text.len()), text.len());
+        assert_eq!(skip_trivia("x / y", 1), 2);
+    }
+
+    /// A mistake at the start of a line is worded the same whether the reading comes to
+    /// it from the end of the line before or from a cut.
+    #[test]
+    fn a_mistake_right_after_a_cut_reads_the_same() {
+        let text = "sphere { 0, 1 }\n;\nsphere { 0, 1 } // note\n= 2\nsphere { 0, 1 }\n";
+        assert_same_as_sequential("after a cut", text);
+        assert_eq!(read(text, ReadPlan::SEQUENTIAL).unwrap_err().len(), 2);
     }
 }

@@ -2,8 +2,9 @@
 //!
 //! A stretch of a file read on a worker thread is lowered with that thread's own names
 //! table; before its items are used, every symbol in them is replaced by the symbol the
-//! same name has in the scene's table. The matches below name every variant, so a new
-//! kind of node cannot be forgotten here.
+//! same name has in the scene's table. The matches below name every variant and the
+//! patterns every field, so a new kind of node, or a new field, cannot be forgotten
+//! here.
 
 use std::sync::Arc;
 
@@ -28,7 +29,8 @@ impl Remap<'_> {
     }
 
     fn ident(&self, id: &mut Ident) {
-        self.symbol(&mut id.sym);
+        let Ident { sym, span: _ } = id;
+        self.symbol(sym);
     }
 
     fn items(&self, items: &mut [Item]) {
@@ -38,77 +40,89 @@ impl Remap<'_> {
     }
 
     fn item(&self, item: &mut Item) {
-        match &mut item.kind {
+        let Item { kind, span: _ } = item;
+        match kind {
             ItemKind::Declare(d) => {
-                self.ident(&mut d.name);
-                self.expr(&mut d.value);
+                let Declare { local: _, name, value, semicolon: _ } = &mut **d;
+                self.ident(name);
+                self.expr(value);
             }
             ItemKind::Undef(id) => self.ident(id),
             ItemKind::Version(e) | ItemKind::Include(e) | ItemKind::Message(_, e) | ItemKind::Value(e) => self.expr(e),
             ItemKind::Transform(_, e) => self.expr(e),
             ItemKind::If(i) => {
-                for (cond, body) in &mut i.branches {
+                let If { branches, otherwise } = &mut **i;
+                for (cond, body) in branches {
                     self.expr(cond);
                     self.items(body);
                 }
-                if let Some(body) = &mut i.otherwise {
-                    self.items(body);
-                }
+                self.optional_items(otherwise);
             }
             ItemKind::IfDef(i) => {
-                self.ident(&mut i.name);
-                self.items(&mut i.then);
-                if let Some(body) = &mut i.otherwise {
-                    self.items(body);
-                }
+                let IfDef { negated: _, name, then, otherwise } = &mut **i;
+                self.ident(name);
+                self.items(then);
+                self.optional_items(otherwise);
             }
             ItemKind::While(w) => {
-                self.expr(&mut w.cond);
-                self.items(&mut w.body);
+                let While { cond, body } = &mut **w;
+                self.expr(cond);
+                self.items(body);
             }
             ItemKind::For(f) => {
-                self.ident(&mut f.var);
-                self.expr(&mut f.start);
-                self.expr(&mut f.end);
-                if let Some(step) = &mut f.step {
+                let For { var, start, end, step, body } = &mut **f;
+                self.ident(var);
+                self.expr(start);
+                self.expr(end);
+                if let Some(step) = step {
                     self.expr(step);
                 }
-                self.items(&mut f.body);
+                self.items(body);
             }
             ItemKind::Switch(s) => {
-                self.expr(&mut s.value);
-                for clause in &mut s.clauses {
-                    match &mut clause.test {
+                let Switch { value, clauses, otherwise } = &mut **s;
+                self.expr(value);
+                for SwitchClause { test, span: _, body } in clauses {
+                    match test {
                         CaseTest::Case(e) => self.expr(e),
                         CaseTest::Range(a, b) => {
                             self.expr(a);
                             self.expr(b);
                         }
                     }
-                    self.items(&mut clause.body);
-                }
-                if let Some(body) = &mut s.otherwise {
                     self.items(body);
                 }
+                self.optional_items(otherwise);
             }
             ItemKind::Break => {}
             ItemKind::Macro(def) => {
                 let def = Arc::get_mut(def).expect("a freshly lowered macro has no other owner");
-                self.ident(&mut def.name);
-                for p in &mut def.params {
+                let MacroDef { name, params, body, span: _ } = def;
+                self.ident(name);
+                for p in params {
                     self.ident(p);
                 }
-                self.items(&mut def.body);
+                self.items(body);
             }
             ItemKind::Block(b) => self.block(b),
             ItemKind::Checker(entries) => self.exprs(entries),
-            ItemKind::Setting(s) => self.exprs(&mut s.args),
+            ItemKind::Setting(s) => {
+                let Setting { keyword: _, keyword_span: _, albedo: _, args } = s;
+                self.exprs(args);
+            }
+        }
+    }
+
+    fn optional_items(&self, items: &mut Option<Vec<Item>>) {
+        if let Some(items) = items {
+            self.items(items);
         }
     }
 
     fn block(&self, b: &mut Block) {
-        self.exprs(&mut b.params);
-        self.items(&mut b.items);
+        let Block { kind: _, keyword: _, params, items, span: _ } = b;
+        self.exprs(params);
+        self.items(items);
     }
 
     fn exprs(&self, exprs: &mut [Expr]) {
@@ -118,7 +132,8 @@ impl Remap<'_> {
     }
 
     fn expr(&self, e: &mut Expr) {
-        match &mut e.kind {
+        let Expr { kind, span: _ } = e;
+        match kind {
             ExprKind::Number(_) | ExprKind::Str(_) | ExprKind::Const(_) => {}
             ExprKind::Ident(s) => self.symbol(s),
             ExprKind::Vector(parts) | ExprKind::Call(_, parts) => self.exprs(parts),
