@@ -103,10 +103,9 @@ pub fn dump_ast(path: &Path) -> Result<Loaded<String>, Failure> {
         let file = read_input(&Input::File(path), &mut sources)?;
         let text = sources.get(file).text.clone();
         let start = Instant::now();
-        let ast =
-            syntax::parse(&text, file, &mut names, syntax::ReadPlan::for_len(text.len())).map_err(|diagnostics| {
-                Failure { sources: std::mem::take(&mut sources), diagnostics, debug: String::new() }
-            })?;
+        let ast = syntax::parse(&text, file, &mut names, syntax::ReadPlan::for_len(text.len(), None)).map_err(
+            |diagnostics| Failure { sources: std::mem::take(&mut sources), diagnostics, debug: String::new() },
+        )?;
         let parse = start.elapsed();
         let text = syntax::printer::print(&ast, &names);
         let stats = LoadStats { parse, ..LoadStats::default() };
@@ -151,7 +150,7 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
     let mut names = Interner::default();
     let file = read_input(input, &mut sources)?;
     let text = sources.get(file).text.clone();
-    let plan = syntax::ReadPlan::for_len(text.len());
+    let plan = syntax::ReadPlan::for_len(text.len(), options.threads);
     let start = Instant::now();
     let mut evaluate = Duration::ZERO;
     let read = syntax::read_items(&text, file, plan, |items| {

@@ -78,7 +78,8 @@ struct RenderArgs {
     /// otherwise) only pixels that differ from a neighbour by at least T.
     #[arg(long, value_name = "T", value_parser = parse_threshold)]
     aa_threshold: Option<f64>,
-    /// Number of render threads (default: all cores). The image is the same for any value.
+    /// Number of threads for rendering and for reading a large scene (default: all
+    /// cores). The image is the same for any value.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=1024))]
     threads: Option<u32>,
     /// Print times and ray counts on stderr.
@@ -168,6 +169,7 @@ impl SceneArgs {
                 max_macro_calls: self.max_macro_calls,
                 ..Limits::default()
             },
+            threads: None,
         }
     }
 }
@@ -200,7 +202,8 @@ fn render_command(a: RenderArgs) -> Result<(), ExitCode> {
         image::remove_partial_output();
         std::process::exit(130);
     });
-    let loaded = load::load_scene(&a.scene.scene, &a.scene.options()).map_err(report_failure)?;
+    let options = Options { threads: a.threads.map(|t| t as usize), ..a.scene.options() };
+    let loaded = load::load_scene(&a.scene.scene, &options).map_err(report_failure)?;
     print_debug_and_warnings(&loaded.debug, &loaded.warnings, &loaded.sources);
     let (objects, lights) = (loaded.value.object_count(), loaded.value.lights.len());
     let gamma = loaded.value.settings.assumed_gamma;

@@ -162,7 +162,12 @@ impl Evaluator<'_> {
         };
         let file = self.sources.add(display, path, text.to_string().into());
         let start = Instant::now();
-        let parsed = crate::syntax::parse(&text, file, self.names, crate::syntax::ReadPlan::for_len(text.len()));
+        let parsed = crate::syntax::parse(
+            &text,
+            file,
+            self.names,
+            crate::syntax::ReadPlan::for_len(text.len(), self.options.threads),
+        );
         self.out.include_parse_time += start.elapsed();
         match parsed {
             Ok(ast) => {

@@ -75,6 +75,9 @@ pub struct Options {
     pub include_dirs: Vec<PathBuf>,
     pub defines: Vec<(String, Define)>,
     pub limits: Limits,
+    /// At most this many threads read a large scene or include file (default: the
+    /// number of cores).
+    pub threads: Option<usize>,
 }
 
 impl Default for Options {
@@ -85,6 +88,7 @@ impl Default for Options {
             include_dirs: Vec::new(),
             defines: Vec::new(),
             limits: Limits::default(),
+            threads: None,
         }
     }
 }

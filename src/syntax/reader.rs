@@ -40,13 +40,13 @@ impl ReadPlan {
     pub const SEQUENTIAL: ReadPlan = ReadPlan { threads: 0, stretch_bytes: usize::MAX };
 
     /// Several threads for files of more than a few stretches, when there are several
-    /// cores: one reader more than there are cores, since the caller's thread (which
-    /// evaluates the items and frees them) keeps part of a core busy. On 2 cores that
-    /// measured 2.3 to 2.7 s for a 21.7 MB flat scene, against 2.7 to 3.1 s with 2
-    /// readers and 3.9 to 4.2 s with none.
-    pub fn for_len(len: usize) -> ReadPlan {
+    /// cores (or `cores` of them, if given): one reader more than there are cores, since
+    /// the caller's thread (which evaluates the items and frees them) keeps part of a
+    /// core busy. On 2 cores that measured 2.3 to 2.7 s for a 21.7 MB flat scene,
+    /// against 2.7 to 3.1 s with 2 readers and 3.9 to 4.2 s with none.
+    pub fn for_len(len: usize, cores: Option<usize>) -> ReadPlan {
         const STRETCH_BYTES: usize = 256 << 10;
-        let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let cores = cores.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
         if len < 4 * STRETCH_BYTES || cores < 2 {
             return ReadPlan::SEQUENTIAL;
         }
