@@ -220,12 +220,16 @@ fn absolute(path: &Path) -> PathBuf {
     std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
-fn on_big_stack<T: Send + 'static>(f: impl FnOnce() -> T + Send + 'static) -> T {
-    std::thread::Builder::new()
-        .name("rayscene-load".into())
-        .stack_size(STACK_SIZE)
-        .spawn(f)
-        .expect("spawn the scene loading thread")
-        .join()
-        .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+fn on_big_stack<T: Send + 'static>(f: impl FnOnce() -> Result<T, Failure> + Send + 'static) -> Result<T, Failure> {
+    match std::thread::Builder::new().name("rayscene-load".into()).stack_size(STACK_SIZE).spawn(f) {
+        Ok(thread) => thread.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+        Err(e) => {
+            let d = Diagnostic::global("rayscene::resources", format!("cannot start the scene loading thread: {e}"))
+                .with_help(format!(
+                    "it needs {} MiB of address space for its stack; raise the limit (`ulimit -v`)",
+                    STACK_SIZE >> 20
+                ));
+            Err(Failure { sources: SourceMap::default(), diagnostics: vec![d], debug: String::new() })
+        }
+    }
 }

@@ -75,23 +75,28 @@ pub fn read_items<T>(
     let structure = balance::check(text, file)?;
     let cuts = cuts(text, &structure, plan.stretch_bytes);
     if plan.threads < 2 || cuts.len() < 3 {
-        let mut items = Items::Sequential(Stretch::new(text, file, &structure, 0, usize::MAX));
-        let result = body(&mut items);
-        return items.finish().map(|()| result);
+        return read_alone(text, file, &structure, body);
     }
     let workers = plan.threads.min(cuts.len() - 1);
     let shared = Shared::new(READ_AHEAD * workers);
     std::thread::scope(|scope| {
         // Stops the workers once the caller is done, even if it stopped early or
-        // panicked (or a worker could not be started): the scope waits for every worker.
+        // panicked: the scope waits for every worker.
         let _stop = StopOnDrop(&shared);
-        for _ in 0..workers {
-            let (structure, cuts, shared) = (&structure, &cuts, &shared);
-            std::thread::Builder::new()
-                .name("rayscene-read".into())
-                .stack_size(READER_STACK)
-                .spawn_scoped(scope, move || read_ahead(text, file, structure, cuts, shared))
-                .expect("cannot start a reading thread");
+        let started = (0..workers)
+            .filter(|_| {
+                let (structure, cuts, shared) = (&structure, &cuts, &shared);
+                std::thread::Builder::new()
+                    .name("rayscene-read".into())
+                    .stack_size(READER_STACK)
+                    .spawn_scoped(scope, move || read_ahead(text, file, structure, cuts, shared))
+                    .is_ok()
+            })
+            .count();
+        // Any one worker reads every stretch in time; with none (the system refused
+        // the threads), the caller reads alone.
+        if started == 0 {
+            return read_alone(text, file, &structure, body);
         }
         let mut items = Items::Parallel(Box::new(Parallel {
             text,
@@ -109,6 +114,18 @@ pub fn read_items<T>(
         let result = body(&mut items);
         items.finish().map(|()| result)
     })
+}
+
+/// [`read_items`] on the caller's thread only.
+fn read_alone<T>(
+    text: &str,
+    file: FileId,
+    structure: &Structure,
+    body: impl FnOnce(&mut Items<'_>) -> T,
+) -> Result<T, Vec<Diagnostic>> {
+    let mut items = Items::Sequential(Stretch::new(text, file, structure, 0, usize::MAX));
+    let result = body(&mut items);
+    items.finish().map(|()| result)
 }
 
 /// The top-level items of one file, in order.
