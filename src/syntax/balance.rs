@@ -131,24 +131,13 @@ impl Scanner<'_> {
         }
     }
 
-    /// Block comments nest: `/* a /* b */ c */` is one comment.
     fn skip_block_comment(&mut self) {
         let start = self.pos;
-        let mut depth = 0usize;
-        while self.pos < self.src.len() {
-            if self.peek(0) == b'/' && self.peek(1) == b'*' {
-                depth += 1;
-                self.pos += 2;
-            } else if self.peek(0) == b'*' && self.peek(1) == b'/' {
-                depth -= 1;
-                self.pos += 2;
-                if depth == 0 {
-                    return;
-                }
-            } else {
-                self.pos += 1;
-            }
+        if let Some(end) = block_comment_end(self.src, start) {
+            self.pos = end;
+            return;
         }
+        self.pos = self.src.len();
         self.errors.push(
             Diagnostic::error(
                 "rayscene::unterminated_comment",
@@ -294,6 +283,30 @@ impl Scanner<'_> {
             }
         }
     }
+}
+
+/// Just past the block comment that starts at `start`, or `None` if it is never closed.
+/// Block comments nest: `/* a /* b */ c */` is one comment.
+pub(super) fn block_comment_end(src: &[u8], start: usize) -> Option<usize> {
+    let mut depth = 0usize;
+    let mut i = start;
+    while i + 1 < src.len() {
+        match &src[i..i + 2] {
+            b"/*" => {
+                depth += 1;
+                i += 2;
+            }
+            b"*/" => {
+                depth -= 1;
+                i += 2;
+                if depth == 0 {
+                    return Some(i);
+                }
+            }
+            _ => i += 1,
+        }
+    }
+    None
 }
 
 fn unclosed(opener: Opener, span: Span, found: Option<(Opener, Span)>) -> Diagnostic {

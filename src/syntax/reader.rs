@@ -20,7 +20,7 @@ use std::sync::{Condvar, Mutex, MutexGuard};
 use pest::Parser as _;
 
 use super::ast::Item;
-use super::balance::{self, Structure};
+use super::balance::{self, Structure, block_comment_end};
 use super::intern::{Interner, Symbol};
 use super::{MAX_ERRORS, Rule, SceneParser, errors, lower, remap};
 use crate::diag::{Diagnostic, FileId};
@@ -274,29 +274,6 @@ fn skip_trivia(text: &str, mut pos: usize) -> usize {
             _ => return pos,
         }
     }
-}
-
-/// Just past the block comment (comments nest) that starts at `start`.
-fn block_comment_end(bytes: &[u8], start: usize) -> Option<usize> {
-    let mut depth = 0;
-    let mut i = start;
-    while i + 1 < bytes.len() {
-        match &bytes[i..i + 2] {
-            b"/*" => {
-                depth += 1;
-                i += 2;
-            }
-            b"*/" => {
-                depth -= 1;
-                i += 2;
-                if depth == 0 {
-                    return Some(i);
-                }
-            }
-            _ => i += 1,
-        }
-    }
-    None
 }
 
 /// What reading one stretch produced.
