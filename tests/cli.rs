@@ -180,7 +180,7 @@ fn dump_ast_and_stats() {
     let dir = temp_dir("dump");
     let o = rayscene(&["dump", &scene("whitted.scn"), "--ast"], &dir);
     assert!(o.status.success());
-    assert!(String::from_utf8_lossy(&o.stdout).contains("sphere ["));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("sphere  @"));
     let o =
         rayscene(&["render", &scene("whitted.scn"), "-o", "s.ppm", "-W", "16", "-H", "12", "--stats", "--quiet"], &dir);
     assert!(o.status.success());

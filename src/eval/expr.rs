@@ -17,6 +17,16 @@ use crate::syntax::keywords::{Channel, ColourModel, Constant, Member};
 /// condition is true when its magnitude exceeds it.
 pub const EQUALITY_TOLERANCE: f64 = 1e-10;
 
+/// The longest list of numbers in one `< >`: `poly` of order 7 has 120 coefficients.
+const MAX_COEFFICIENTS: usize = 120;
+
+/// POV-Ray's `now`: days since 2000-01-01 00:00 UTC, as a float.
+fn days_since_2000() -> f64 {
+    const EPOCH_2000: u64 = 946_684_800;
+    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64());
+    (secs - EPOCH_2000 as f64) / 86_400.0
+}
+
 pub fn truthy(v: f64) -> bool {
     v.abs() > EQUALITY_TOLERANCE
 }
@@ -76,6 +86,9 @@ impl Evaluator<'_> {
             ExprKind::Colour(base, channels) => self.colour_expr(base.as_deref(), channels),
             ExprKind::ColourModel(model, v) => self.colour_model(*model, v),
             ExprKind::Block(b) => self.block_value(b),
+            ExprKind::Index(..) | ExprKind::Function(_) | ExprKind::Array(_) => {
+                error("arrays and functions are not supported yet", e.span, "not supported")
+            }
         }
     }
 
@@ -99,16 +112,25 @@ impl Evaluator<'_> {
             Constant::ClockOn => Value::Float(0.0),
             Constant::FrameNumber | Constant::InitialFrame | Constant::FinalFrame => Value::Float(0.0),
             Constant::Version => Value::Float(self.version),
+            Constant::Now => Value::Float(days_since_2000()),
+            Constant::InputFileName => Value::Str(self.sources.get(crate::diag::FileId(0)).name.as_str().into()),
         }
     }
 
     fn vector_literal(&mut self, items: &[Expr], span: Span) -> EvalResult<Value> {
         if items.len() > 5 {
-            return error(
-                format!("a vector has at most 5 components, this one has {}", items.len()),
-                span,
-                "too many components",
-            );
+            if items.len() > MAX_COEFFICIENTS {
+                return error(
+                    format!("a list of numbers in `< >` has at most {MAX_COEFFICIENTS} entries"),
+                    span,
+                    "too many components",
+                );
+            }
+            let mut list = Vec::with_capacity(items.len());
+            for item in items {
+                list.push(self.eval_float(item)?);
+            }
+            return Ok(Value::Coefficients(list.into()));
         }
         let mut v = [0.0; 5];
         for (slot, item) in v.iter_mut().zip(items) {

@@ -7,14 +7,15 @@
 
 use std::sync::Arc;
 
+use super::context::ValueSink;
 use super::expr::truthy;
-use super::objects::ValueSink;
 use super::scope::Location;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Note, Span};
 use crate::syntax::ast::{
-    CaseTest, Declare, Expr, ExprKind, For, Ident, If, IfDef, Item, ItemKind, MacroDef, MessageKind, Switch, While,
+    ArrayInit, CaseTest, Declare, Expr, ExprKind, For, Ident, If, IfDef, Item, ItemKind, MacroDef, MessageKind, Switch,
+    While,
 };
 use crate::syntax::intern::Symbol;
 use crate::syntax::keywords::Builtin;
@@ -419,7 +420,8 @@ fn collect_idents(e: &Expr, out: &mut Vec<Symbol>) -> bool {
             base.as_deref().is_none_or(|b| collect_idents(b, out))
                 && channels.iter().all(|(_, v)| collect_idents(v, out))
         }
-        ExprKind::MacroCall(..) | ExprKind::Block(_) => false,
+        ExprKind::Index(a, i) => collect_idents(a, out) && collect_idents(i, out),
+        ExprKind::MacroCall(..) | ExprKind::Block(_) | ExprKind::Function(_) | ExprKind::Array(_) => false,
     }
 }
 
@@ -431,10 +433,10 @@ fn straight_line(item: &Item) -> bool {
         ItemKind::Undef(_) | ItemKind::Version(_) => true,
         ItemKind::Message(kind, e) => *kind != MessageKind::Error && !calls_macro(e),
         ItemKind::Value(e) => !calls_macro(e),
-        ItemKind::Block(b) => !b.params.iter().any(calls_macro) && b.items.iter().all(straight_line),
+        ItemKind::Block(b) => b.items.iter().all(straight_line),
         ItemKind::Setting(s) => !s.args.iter().any(calls_macro),
         ItemKind::Transform(_, e) => !calls_macro(e),
-        ItemKind::Checker(entries) => !entries.iter().any(calls_macro),
+        ItemKind::MapEntry(m) => !calls_macro(&m.key) && m.items.iter().all(straight_line),
         _ => false,
     }
 }
@@ -450,6 +452,19 @@ fn calls_macro(e: &Expr) -> bool {
         ExprKind::Colour(base, channels) => {
             base.as_deref().is_some_and(calls_macro) || channels.iter().any(|(_, v)| calls_macro(v))
         }
-        ExprKind::Block(b) => b.params.iter().any(calls_macro) || !b.items.iter().all(straight_line),
+        ExprKind::Block(b) => !b.items.iter().all(straight_line),
+        ExprKind::Index(a, i) => calls_macro(a) || calls_macro(i),
+        // A function's body runs later, when it is called.
+        ExprKind::Function(_) => false,
+        ExprKind::Array(a) => {
+            a.dims.iter().flatten().any(calls_macro) || a.init.as_ref().is_some_and(array_calls_macro)
+        }
+    }
+}
+
+fn array_calls_macro(init: &ArrayInit) -> bool {
+    match init {
+        ArrayInit::Value(e) => calls_macro(e),
+        ArrayInit::List(items, _) => items.iter().any(array_calls_macro),
     }
 }

@@ -10,14 +10,14 @@ use std::rc::Rc;
 use glam::{DAffine3, DMat3, DVec3};
 
 use super::builtins::rotation_xyz;
+use super::context::{describe, misplaced};
 use super::expr::{finite, float_colour_warning};
-use super::objects::{describe, misplaced};
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
 use crate::scene::graph::{Colour, Finish, Interior, Pattern, Pigment, Reflection, Texture};
 use crate::syntax::ast::{Block, Expr, ExprKind, Item, ItemKind, Setting};
-use crate::syntax::keywords::{BlockKind, SettingKw, TransformOp};
+use crate::syntax::keywords::{Kw, TransformOp};
 
 /// POV-Ray's default checker colours.
 const CHECKER_DEFAULTS: [DVec3; 2] = [DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.0, 0.0)];
@@ -73,17 +73,19 @@ impl Evaluator<'_> {
     pub(crate) fn transform_item(&mut self, item: &Item) -> EvalResult<Option<DAffine3>> {
         match &item.kind {
             ItemKind::Transform(op, e) => self.transform_op(*op, e, item.span).map(Some),
-            ItemKind::Block(b) if b.kind == BlockKind::Transform => self.transform_block(b).map(Some),
+            ItemKind::Block(b) if b.kw == Kw::Transform => self.transform_block(b).map(Some),
+            // `transform Name`
+            ItemKind::Setting(s) if s.kw == Kw::Transform => {
+                let mut sink = TransformBody { m: DAffine3::IDENTITY, inverse: false };
+                sink.compose_value(self, self.one_arg(s)?)?;
+                Ok(Some(sink.m))
+            }
             _ => Ok(None),
         }
     }
 
     pub(crate) fn transform_block(&mut self, b: &Block) -> EvalResult<DAffine3> {
         let mut sink = TransformBody { m: DAffine3::IDENTITY, inverse: false };
-        if let Some(name) = b.params.first() {
-            // `transform Name`
-            sink.compose_value(self, name)?;
-        }
         self.run(&b.items, &mut sink)?;
         Ok(if sink.inverse { sink.m.inverse() } else { sink.m })
     }
@@ -118,7 +120,7 @@ impl Evaluator<'_> {
     /// A pigment from a colour expression or a declared pigment: checker entries.
     fn pigment_entry(&mut self, e: &Expr) -> EvalResult<Pigment> {
         if let ExprKind::Block(b) = &e.kind
-            && b.kind == BlockKind::Pigment
+            && b.kw == Kw::Pigment
         {
             return self.pigment(b, Pigment::default());
         }
@@ -134,13 +136,9 @@ impl Evaluator<'_> {
 
     fn reflection(&mut self, b: &Block) -> EvalResult<Reflection> {
         let mut r = Reflection::default();
-        let mut values = Vec::new();
-        for p in &b.params {
-            let c = self.eval_colour(p)?;
-            values.push(c.rgb);
-        }
-        let mut sink = ReflectionBody { r: &mut r };
+        let mut sink = ReflectionBody { r: &mut r, values: Vec::new() };
         self.run(&b.items, &mut sink)?;
+        let values = sink.values;
         match values.as_slice() {
             [one] if r.fresnel => (r.min, r.max) = (DVec3::ZERO, *one),
             [one] => (r.min, r.max) = (*one, *one),
@@ -176,7 +174,7 @@ impl Sink for TransformBody {
         }
         match &item.kind {
             ItemKind::Value(e) => self.compose_value(ev, e),
-            ItemKind::Setting(s) if s.keyword == SettingKw::Inverse => {
+            ItemKind::Setting(s) if s.kw == Kw::Inverse => {
                 ev.no_args(s)?;
                 self.inverse = true;
                 Ok(())
@@ -219,7 +217,8 @@ impl Sink for PigmentBody {
                 }
                 Ok(())
             }
-            ItemKind::Checker(entries) => {
+            ItemKind::Setting(s) if s.kw == Kw::Checker => {
+                let entries = &s.args;
                 let mut pigments = [
                     Pigment::solid(Colour::rgb(CHECKER_DEFAULTS[0])),
                     Pigment::solid(Colour::rgb(CHECKER_DEFAULTS[1])),
@@ -230,19 +229,16 @@ impl Sink for PigmentBody {
                 self.pigment.pattern = Pattern::Checker(Box::new(pigments));
                 Ok(())
             }
-            ItemKind::Setting(s) if channel(s.keyword).is_some() => {
+            ItemKind::Setting(s) if channel(s.kw).is_some() => {
                 let Pattern::Solid(c) = &mut self.pigment.pattern else {
                     return error(
-                        format!(
-                            "`{}` sets a channel of a plain colour, but this pigment is a pattern",
-                            s.keyword.text()
-                        ),
+                        format!("`{}` sets a channel of a plain colour, but this pigment is a pattern", s.kw.text()),
                         s.keyword_span,
                         "not a plain colour",
                     );
                 };
                 let v = ev.setting_float(s)?;
-                set_channel(c, s.keyword, v);
+                set_channel(c, s.kw, v);
                 Ok(())
             }
             _ => misplaced(item, &describe(item), "a pigment"),
@@ -250,18 +246,18 @@ impl Sink for PigmentBody {
     }
 }
 
-fn channel(kw: SettingKw) -> Option<usize> {
+fn channel(kw: Kw) -> Option<usize> {
     match kw {
-        SettingKw::Red => Some(0),
-        SettingKw::Green => Some(1),
-        SettingKw::Blue => Some(2),
-        SettingKw::Filter => Some(3),
-        SettingKw::Transmit => Some(4),
+        Kw::Red => Some(0),
+        Kw::Green => Some(1),
+        Kw::Blue => Some(2),
+        Kw::Filter => Some(3),
+        Kw::Transmit => Some(4),
         _ => None,
     }
 }
 
-fn set_channel(c: &mut Colour, kw: SettingKw, v: f64) {
+fn set_channel(c: &mut Colour, kw: Kw, v: f64) {
     let mut a = c.to_array();
     if let Some(i) = channel(kw) {
         a[i] = v;
@@ -290,7 +286,7 @@ impl Sink for FinishBody {
                 self.unchanged = None;
                 self.setting(ev, s, item)
             }
-            ItemKind::Block(b) if b.kind == BlockKind::Reflection => {
+            ItemKind::Block(b) if b.kw == Kw::Reflection => {
                 self.unchanged = None;
                 self.finish.reflection = ev.reflection(b)?;
                 Ok(())
@@ -310,21 +306,21 @@ impl FinishBody {
             );
         }
         let f = &mut self.finish;
-        match s.keyword {
-            SettingKw::Ambient => f.ambient = ev.setting_rgb(s)?,
-            SettingKw::Emission => f.emission = ev.setting_rgb(s)?,
-            SettingKw::Diffuse => match s.args.as_slice() {
+        match s.kw {
+            Kw::Ambient => f.ambient = ev.setting_rgb(s)?,
+            Kw::Emission => f.emission = ev.setting_rgb(s)?,
+            Kw::Diffuse => match s.args.as_slice() {
                 [front, back] => {
                     f.diffuse = ev.eval_float_named(front, "diffuse")?;
                     f.diffuse_back = ev.eval_float_named(back, "backside diffuse")?;
                 }
                 _ => f.diffuse = ev.setting_float(s)?,
             },
-            SettingKw::Brilliance => f.brilliance = ev.setting_float(s)?,
-            SettingKw::Phong => f.phong = ev.setting_float(s)?,
-            SettingKw::PhongSize => f.phong_size = ev.setting_float(s)?,
-            SettingKw::Specular => f.specular = ev.setting_float(s)?,
-            SettingKw::Roughness => {
+            Kw::Brilliance => f.brilliance = ev.setting_float(s)?,
+            Kw::Phong => f.phong = ev.setting_float(s)?,
+            Kw::PhongSize => f.phong_size = ev.setting_float(s)?,
+            Kw::Specular => f.specular = ev.setting_float(s)?,
+            Kw::Roughness => {
                 let r = ev.setting_float(s)?;
                 if r <= 0.0 {
                     return error("`roughness` must be greater than 0", s.args[0].span, "not positive")
@@ -333,8 +329,8 @@ impl FinishBody {
                 f.roughness = r;
             }
             // A bare `metallic` means 1.
-            SettingKw::Metallic => f.metallic = if s.args.is_empty() { 1.0 } else { ev.setting_float(s)? },
-            SettingKw::Reflection => {
+            Kw::Metallic => f.metallic = if s.args.is_empty() { 1.0 } else { ev.setting_float(s)? },
+            Kw::Reflection => {
                 let c = ev.setting_rgb(s)?;
                 f.reflection.min = c;
                 f.reflection.max = c;
@@ -349,20 +345,33 @@ impl FinishBody {
 /// sets all three channels.
 struct ReflectionBody<'r> {
     r: &'r mut Reflection,
+    /// The minimum and maximum reflection, as written first.
+    values: Vec<DVec3>,
 }
 
 impl Sink for ReflectionBody<'_> {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if let ItemKind::Value(e) = &item.kind
+            && self.values.len() < 2
+        {
+            let c = match ev.eval(e)? {
+                Value::Float(f) => DVec3::splat(f),
+                v => ev.colour_of(&v, e.span)?.rgb,
+            };
+            finite(&c.to_array(), e.span)?;
+            self.values.push(c);
+            return Ok(());
+        }
         let ItemKind::Setting(s) = &item.kind else {
             return misplaced(item, &describe(item), "a reflection block");
         };
-        match s.keyword {
-            SettingKw::Fresnel => {
+        match s.kw {
+            Kw::Fresnel => {
                 self.r.fresnel = if s.args.is_empty() { true } else { super::expr::truthy(ev.setting_float(s)?) }
             }
-            SettingKw::Falloff => self.r.falloff = ev.setting_float(s)?,
-            SettingKw::Exponent => self.r.exponent = ev.setting_float(s)?,
-            SettingKw::Metallic => self.r.metallic = if s.args.is_empty() { 1.0 } else { ev.setting_float(s)? },
+            Kw::Falloff => self.r.falloff = ev.setting_float(s)?,
+            Kw::Exponent => self.r.exponent = ev.setting_float(s)?,
+            Kw::Metallic => self.r.metallic = if s.args.is_empty() { 1.0 } else { ev.setting_float(s)? },
             _ => return misplaced(item, &describe(item), "a reflection block"),
         }
         Ok(())
@@ -400,13 +409,13 @@ impl Sink for TextureBody {
                         _ => err,
                     }),
             },
-            ItemKind::Block(b) => match b.kind {
-                BlockKind::Pigment => {
+            ItemKind::Block(b) => match b.kw {
+                Kw::Pigment => {
                     let base = self.texture.pigment.clone();
                     self.texture.pigment = ev.pigment(b, base)?;
                     Ok(())
                 }
-                BlockKind::Finish => {
+                Kw::Finish => {
                     self.texture.finish = ev.finish(b, &self.texture.finish.clone())?;
                     Ok(())
                 }
@@ -431,7 +440,7 @@ impl Sink for InteriorBody {
                 }
                 other => error(format!("expected an interior, found {}", other.type_name()), e.span, "not an interior"),
             },
-            ItemKind::Setting(s) if s.keyword == SettingKw::Ior => {
+            ItemKind::Setting(s) if s.kw == Kw::Ior => {
                 let ior = ev.setting_float(s)?;
                 if ior <= 0.0 {
                     return error("`ior` must be greater than 0", s.args[0].span, "not positive")

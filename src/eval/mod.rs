@@ -9,11 +9,13 @@
 //! the place it was called from.
 
 mod builtins;
+mod context;
 mod expr;
 mod flow;
 mod include;
 mod materials;
 mod objects;
+mod params;
 mod scope;
 mod settings;
 mod value;
@@ -212,7 +214,7 @@ impl<'a> Evaluator<'a> {
     /// mistakes are reported at once. Returns `false` once the scene must stop: after
     /// `#error`, or when too many errors have been reported.
     pub fn run_top_item(&mut self, item: &Item) -> bool {
-        match self.run_item(item, &mut objects::SceneItems) {
+        match self.run_item(item, &mut context::SceneItems) {
             Ok(()) | Err(Stop::Poisoned) => {}
             Err(Stop::Error(d)) => {
                 // `#error` halts the scene; anything else is reported and skipped.
@@ -319,9 +321,6 @@ impl Evaluator<'_> {
     /// or keyword as a suggestion.
     pub(crate) fn undefined(&self, sym: Symbol, span: Span) -> Stop {
         let name = self.name(sym);
-        if let Some(d) = crate::syntax::unsupported(name, span) {
-            return d.into();
-        }
         let visible: Vec<&str> = self.scopes.visible().into_iter().map(|s| self.names.name(s)).collect();
         let mut d = Diagnostic::error("rayscene::undefined", format!("unknown identifier `{name}`"), span)
             .with_label("not declared");

@@ -1,153 +1,24 @@
-//! Objects and the contexts items are run in: the top level, object bodies, unions,
-//! and values produced by macros.
+//! Object blocks: their positional parameters, their modifiers, unions, and
+//! `object { Name ... }`.
+//!
+//! An object's body is read in order. The values that open it are its parameters
+//! (`sphere { <0, 1, 0>, 1 ... }`); the first item that is not a value builds the
+//! object, and everything after it modifies it.
 
 use std::rc::Rc;
 
 use glam::{DAffine3, DVec3};
 
+use super::context::{capitalised, describe, misplaced};
 use super::expr::expect_vec3;
+use super::params::Args;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Span};
 use crate::scene::graph::{AttachedTexture, ObjectKind, ObjectNode, Pigment, Texture, Transform};
 use crate::scene::shapes::{self, ShapeError};
 use crate::syntax::ast::{Block, Expr, Item, ItemKind, Setting};
-use crate::syntax::keywords::{BlockKind, SettingKw};
-
-/// The top level of a scene (or of an included file run there).
-pub(crate) struct SceneItems;
-
-impl Sink for SceneItems {
-    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
-        match &item.kind {
-            ItemKind::Block(b) => match b.kind {
-                BlockKind::Camera => {
-                    ev.out.camera = Some(ev.camera(b)?);
-                    Ok(())
-                }
-                BlockKind::Background => ev.background(b),
-                BlockKind::GlobalSettings => ev.global_settings(b),
-                _ if is_object(b.kind) => {
-                    let node = ev.object(b)?;
-                    ev.sink.object(node).map_err(Stop::from)
-                }
-                other => misplaced(item, &format!("`{}`", other.text()), "a scene's top level"),
-            },
-            ItemKind::Value(e) => {
-                let v = ev.eval(e)?;
-                let hint = match v {
-                    Value::Object(_) => format!("place it with `object {{ {} }}`", ev.source_text(e.span)),
-                    _ => "a value on its own does nothing here; did you mean to `#declare` it?".into(),
-                };
-                Err(Diagnostic::error(
-                    "rayscene::misplaced",
-                    format!("{} on its own is not a scene item", capitalised(&v.type_name())),
-                    e.span,
-                )
-                .with_label("not a scene item")
-                .with_help(hint)
-                .into())
-            }
-            _ => misplaced(item, &describe(item), "a scene's top level"),
-        }
-    }
-}
-
-/// Collects the single value a macro produces when called in an expression.
-#[derive(Default)]
-pub(crate) struct ValueSink {
-    pub value: Option<Value>,
-}
-
-impl Sink for ValueSink {
-    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
-        let v = match &item.kind {
-            ItemKind::Value(e) => ev.eval(e)?,
-            ItemKind::Block(b) => ev.block_value(b)?,
-            _ => return misplaced(item, &describe(item), "a macro used as a value"),
-        };
-        if self.value.is_some() {
-            return error("a macro used as a value produced a second value", item.span, "one value too many");
-        }
-        self.value = Some(v);
-        Ok(())
-    }
-}
-
-pub(crate) fn is_object(kind: BlockKind) -> bool {
-    matches!(
-        kind,
-        BlockKind::Sphere
-            | BlockKind::Box
-            | BlockKind::Cylinder
-            | BlockKind::Cone
-            | BlockKind::Plane
-            | BlockKind::Union
-            | BlockKind::Object
-            | BlockKind::LightSource
-    )
-}
-
-/// "`phong` cannot appear in a union body", with a hint where it belongs.
-pub(crate) fn misplaced<T>(item: &Item, what: &str, context: &str) -> EvalResult<T> {
-    let mut d = Diagnostic::error("rayscene::misplaced", format!("{what} cannot appear in {context}"), item.span)
-        .with_label("not allowed here");
-    if let Some(home) = home_of(item) {
-        d = d.with_help(format!("{what} belongs inside {home}"));
-    }
-    Err(d.into())
-}
-
-pub(crate) fn describe(item: &Item) -> String {
-    match &item.kind {
-        ItemKind::Setting(s) => format!("`{}`", s.keyword.text()),
-        ItemKind::Block(b) => format!("`{}`", b.kind.text()),
-        ItemKind::Transform(op, _) => format!("`{}`", op.text()),
-        ItemKind::Checker(_) => "`checker`".into(),
-        ItemKind::Value(_) => "a value".into(),
-        _ => "this".into(),
-    }
-}
-
-/// Where a misplaced item belongs, for the help line.
-fn home_of(item: &Item) -> Option<&'static str> {
-    use SettingKw as S;
-    Some(match &item.kind {
-        ItemKind::Setting(s) => match s.keyword {
-            S::Ambient
-            | S::Diffuse
-            | S::Brilliance
-            | S::Phong
-            | S::PhongSize
-            | S::Specular
-            | S::Roughness
-            | S::Metallic
-            | S::Reflection
-            | S::Emission => "`finish { }`",
-            S::Ior => "`interior { }`",
-            S::Location | S::LookAt | S::Angle | S::Right | S::Up | S::Direction | S::Sky | S::Perspective => {
-                "`camera { }`"
-            }
-            S::Shadowless | S::FadeDistance | S::FadePower => "`light_source { }`",
-            S::AmbientLight | S::MaxTraceLevel | S::AdcBailout | S::AssumedGamma => "`global_settings { }`",
-            S::NoShadow | S::Hollow => "an object",
-            S::Open => "a `cylinder` or `cone`",
-            S::Fresnel | S::Falloff | S::Exponent => "`reflection { }`",
-            S::Red | S::Green | S::Blue | S::Filter | S::Transmit => "a colour, as in `color Red filter 0.5`",
-            S::Inverse => "`transform { }`",
-        },
-        ItemKind::Checker(_) => "`pigment { }`",
-        ItemKind::Transform(..) => "an object, a pigment or a texture",
-        ItemKind::Block(b) => match b.kind {
-            BlockKind::Pigment | BlockKind::Finish | BlockKind::Interior => "an object or a texture",
-            BlockKind::Texture => "an object",
-            BlockKind::Reflection => "`finish { }`",
-            BlockKind::Camera | BlockKind::Background | BlockKind::GlobalSettings => "the top level",
-            _ => return None,
-        },
-        _ => return None,
-    })
-}
+use crate::syntax::keywords::Kw;
 
 impl Evaluator<'_> {
     pub(crate) fn source_text(&self, span: Span) -> String {
@@ -156,18 +27,21 @@ impl Evaluator<'_> {
 
     /// A block used as a value: `#declare X = sphere { ... };`, a macro argument, ...
     pub(crate) fn block_value(&mut self, b: &Block) -> EvalResult<Value> {
-        Ok(match b.kind {
-            k if is_object(k) => Value::Object(Rc::new(self.object(b)?)),
-            BlockKind::Pigment => Value::Pigment(Rc::new(self.pigment(b, Default::default())?)),
-            BlockKind::Finish => {
+        Ok(match b.kw {
+            k if k.is_object() => Value::Object(Rc::new(self.object(b)?)),
+            Kw::Pigment => Value::Pigment(Rc::new(self.pigment(b, Default::default())?)),
+            Kw::Finish => {
                 let base = self.default_finish.clone();
                 Value::Finish(self.finish(b, &base)?)
             }
-            BlockKind::Texture => Value::Texture(Rc::new(self.texture(b)?)),
-            BlockKind::Interior => Value::Interior(Rc::new(self.interior(b, Default::default())?)),
-            BlockKind::Transform => Value::Transform(Rc::new(self.transform_block(b)?)),
-            BlockKind::Camera => Value::Camera(Rc::new(self.camera(b)?)),
+            Kw::Texture => Value::Texture(Rc::new(self.texture(b)?)),
+            Kw::Interior => Value::Interior(Rc::new(self.interior(b, Default::default())?)),
+            Kw::Transform => Value::Transform(Rc::new(self.transform_block(b)?)),
+            Kw::Camera => Value::Camera(Rc::new(self.camera(b)?)),
             other => {
+                if other.info().unsupported {
+                    return Err(crate::syntax::unsupported(other.text(), b.keyword).into());
+                }
                 return error(
                     format!("`{}` cannot be used as a value", other.text()),
                     b.keyword,
@@ -179,64 +53,41 @@ impl Evaluator<'_> {
 
     /// Any object block: a primitive, a union, `object { Name ... }` or a light.
     pub(crate) fn object(&mut self, b: &Block) -> EvalResult<ObjectNode> {
-        let node = match b.kind {
-            BlockKind::Union => ObjectNode::new(ObjectKind::Union(Rc::from([])), b.span),
-            BlockKind::Object => return self.object_reference(b),
-            BlockKind::LightSource => self.light_node(b)?,
-            _ => self.primitive(b)?,
-        };
-        let mut body = ObjectBody { node, union: (b.kind == BlockKind::Union).then(Vec::new), open: None };
+        if b.kw.info().unsupported {
+            return Err(crate::syntax::unsupported(b.kw.text(), b.keyword).into());
+        }
+        if b.kw == Kw::Object {
+            return self.object_reference(b);
+        }
+        let mut body = ObjectBody::new(b);
+        if b.kw == Kw::Union {
+            body.node = Some(ObjectNode::new(ObjectKind::Union(Rc::from([])), b.span));
+        }
         self.run(&b.items, &mut body)?;
-        body.finish(self, b)
+        body.finish(self)
     }
 
-    fn primitive(&mut self, b: &Block) -> EvalResult<ObjectNode> {
-        let p = &b.params;
-        let result = match b.kind {
-            BlockKind::Sphere => {
-                let centre = self.eval_vec3(&p[0], "centre")?;
-                let radius = self.eval_float_named(&p[1], "radius")?;
-                shapes::sphere(centre, radius).map_err(|e| (e, p[1].span))
-            }
-            BlockKind::Box => {
-                let a = self.eval_vec3(&p[0], "corner")?;
-                let c = self.eval_vec3(&p[1], "corner")?;
-                shapes::cuboid(a, c).map_err(|e| (e, p[0].span.to(p[1].span)))
-            }
-            BlockKind::Cylinder => {
-                let base = self.eval_vec3(&p[0], "base point")?;
-                let cap = self.eval_vec3(&p[1], "cap point")?;
-                let radius = self.eval_float_named(&p[2], "radius")?;
-                let span = if radius == 0.0 { p[2].span } else { p[0].span.to(p[1].span) };
-                // `open` is applied by the body; the shape is rebuilt then.
-                shapes::cylinder(base, cap, radius, false).map_err(|e| (e, span))
-            }
-            BlockKind::Cone => {
-                let base = self.eval_vec3(&p[0], "base point")?;
-                let r0 = self.eval_float_named(&p[1], "base radius")?;
-                let cap = self.eval_vec3(&p[2], "cap point")?;
-                let r1 = self.eval_float_named(&p[3], "cap radius")?;
-                shapes::cone(base, r0, cap, r1, false).map_err(|e| (e, p[0].span.to(p[3].span)))
-            }
-            BlockKind::Plane => {
-                let n = self.eval_vec3(&p[0], "normal")?;
-                let d = self.eval_float_named(&p[1], "offset")?;
-                shapes::plane(n, d).map_err(|e| (e, p[0].span))
-            }
-            other => unreachable!("not a primitive: {other:?}"),
-        };
-        match result {
+    /// Builds the object of `b` from its positional parameters.
+    fn build_object(&mut self, b: &BlockHead, values: &[(Value, Span)]) -> EvalResult<ObjectNode> {
+        if b.kw.info().params.is_none() {
+            return Err(crate::syntax::unsupported(b.kw.text(), b.keyword).into());
+        }
+        let args = self.positional(b.kw, values, b.keyword.after())?;
+        if b.kw == Kw::LightSource {
+            return Ok(self.light_node(&args, b.span));
+        }
+        match primitive(b.kw, &args) {
             Ok(prim) => Ok(ObjectNode::new(ObjectKind::Primitive(prim), b.span)),
-            Err((e, span)) => Err(shape_error(b.kind, e, span)),
+            Err((e, span)) => Err(shape_error(b.kw, e, span)),
         }
     }
 
     /// `object { Name modifiers }` or `object { sphere { ... } modifiers }`.
     fn object_reference(&mut self, b: &Block) -> EvalResult<ObjectNode> {
-        let mut body = ObjectRef { body: None, span: b.span };
+        let mut body = ObjectRef { body: None, block: b };
         self.run(&b.items, &mut body)?;
         match body.body {
-            Some(body) => body.finish(self, b),
+            Some(body) => body.finish(self),
             None => error("`object { }` needs an object to place", b.span, "empty")
                 .map_err(|e| e.with_help("write `object { Name }` with a declared object")),
         }
@@ -282,6 +133,25 @@ impl Evaluator<'_> {
     }
 }
 
+/// The canonical shape and matrix for a primitive's parameters, or what is wrong with
+/// them and which parameter to point at.
+fn primitive(kw: Kw, a: &Args) -> Result<crate::scene::graph::Primitive, (ShapeError, Span)> {
+    match kw {
+        Kw::Sphere => shapes::sphere(a.vec3(0), a.float(1)).map_err(|e| (e, a.span(1))),
+        Kw::Box => shapes::cuboid(a.vec3(0), a.vec3(1)).map_err(|e| (e, a.span(0).to(a.span(1)))),
+        Kw::Cylinder => {
+            let span = if a.float(2) == 0.0 { a.span(2) } else { a.span(0).to(a.span(1)) };
+            // `open` is applied by the body; the shape is rebuilt then.
+            shapes::cylinder(a.vec3(0), a.vec3(1), a.float(2), false).map_err(|e| (e, span))
+        }
+        Kw::Cone => {
+            shapes::cone(a.vec3(0), a.float(1), a.vec3(2), a.float(3), false).map_err(|e| (e, a.span(0).to(a.span(3))))
+        }
+        Kw::Plane => shapes::plane(a.vec3(0), a.float(1)).map_err(|e| (e, a.span(0))),
+        other => unreachable!("not a primitive with parameters: {other:?}"),
+    }
+}
+
 /// Where a texture attached now sits relative to the object: the inverse of the
 /// transforms so far, so that only later ones move it. A plain colour does not care.
 fn attachment(world_from_local: DAffine3, texture: &Texture) -> Transform {
@@ -304,28 +174,67 @@ fn rebase(p: &mut Pigment, world_from_local: DAffine3, local_from_texture: &Tran
     }
 }
 
-/// The body of an object: modifiers, and the children of a union.
+/// What an object body needs to know about its block.
+#[derive(Clone, Copy)]
+struct BlockHead {
+    kw: Kw,
+    keyword: Span,
+    span: Span,
+}
+
+/// The body of an object: parameters first, then modifiers, and the children of a
+/// union.
 pub(crate) struct ObjectBody {
-    pub node: ObjectNode,
-    /// `Some` for a union: the children so far.
-    pub union: Option<Vec<ObjectNode>>,
+    head: BlockHead,
+    /// Built once the parameters are complete.
+    pub node: Option<ObjectNode>,
+    /// The parameters read so far, while `node` is `None`.
+    params: Vec<(Value, Span)>,
+    /// The children of a union, so far.
+    children: Vec<ObjectNode>,
     /// `open`, with where it was written.
-    pub open: Option<Span>,
+    open: Option<Span>,
 }
 
 impl ObjectBody {
-    fn finish(mut self, ev: &mut Evaluator<'_>, b: &Block) -> EvalResult<ObjectNode> {
-        if let Some(children) = self.union.take() {
+    fn new(b: &Block) -> ObjectBody {
+        let head = BlockHead { kw: b.kw, keyword: b.keyword, span: b.span };
+        ObjectBody { head, node: None, params: Vec::new(), children: Vec::new(), open: None }
+    }
+
+    /// An object that already exists (the object of `object { Name ... }`).
+    fn built(node: ObjectNode, b: &Block) -> ObjectBody {
+        let mut body = ObjectBody::new(b);
+        body.node = Some(node);
+        body
+    }
+
+    /// The object, building it from the parameters read so far if that has not
+    /// happened yet.
+    fn node(&mut self, ev: &mut Evaluator<'_>) -> EvalResult<&mut ObjectNode> {
+        if self.node.is_none() {
+            let params = std::mem::take(&mut self.params);
+            self.node = Some(ev.build_object(&self.head, &params)?);
+        }
+        Ok(self.node.as_mut().expect("built above"))
+    }
+
+    fn finish(mut self, ev: &mut Evaluator<'_>) -> EvalResult<ObjectNode> {
+        let kw = self.head.kw;
+        let open = self.open;
+        let children = std::mem::take(&mut self.children);
+        let node = self.node(ev)?;
+        if kw == Kw::Union {
             if children.is_empty() {
                 ev.warn(
-                    Diagnostic::warning("rayscene::empty_union", "this union has no objects", b.keyword)
+                    Diagnostic::warning("rayscene::empty_union", "this union has no objects", node.span)
                         .with_label("empty"),
                 );
             }
-            self.node.kind = ObjectKind::Union(children.into());
+            node.kind = ObjectKind::Union(children.into());
         }
-        if let Some(span) = self.open {
-            let opened = match &mut self.node.kind {
+        if let Some(span) = open {
+            let opened = match &mut node.kind {
                 ObjectKind::Primitive(p) => shapes::open(p),
                 _ => false,
             };
@@ -333,46 +242,52 @@ impl ObjectBody {
                 return error("`open` only applies to a cylinder or a cone", span, "not a cylinder or cone");
             }
         }
-        Ok(self.node)
+        Ok(self.node.take().expect("built above"))
     }
 }
 
 impl Sink for ObjectBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
-        match &item.kind {
-            ItemKind::Block(b) if is_object(b.kind) => match &mut self.union {
-                Some(children) => {
-                    children.push(ev.object(b)?);
-                    Ok(())
-                }
-                None => misplaced(item, &format!("`{}`", b.kind.text()), "this object")
-                    .map_err(|e| e.with_help("group objects with `union { ... }`")),
-            },
-            ItemKind::Setting(s) => self.setting(ev, s, item),
-            _ => ev.object_modifier(&mut self.node, item),
+        let max_params = self.head.kw.info().params.map_or(0, |p| p.list.len());
+        if self.node.is_none()
+            && self.params.len() < max_params
+            && let ItemKind::Value(e) = &item.kind
+        {
+            let v = ev.eval(e)?;
+            self.params.push((v, e.span));
+            return Ok(());
         }
-    }
-}
-
-impl ObjectBody {
-    fn setting(&mut self, ev: &mut Evaluator<'_>, s: &Setting, item: &Item) -> EvalResult<()> {
-        match s.keyword {
-            SettingKw::Open => {
+        match &item.kind {
+            ItemKind::Block(b) if b.kw.is_object() => {
+                if self.head.kw != Kw::Union {
+                    return misplaced(item, &format!("`{}`", b.kw.text()), "this object")
+                        .map_err(|e| e.with_help("group objects with `union { ... }`"));
+                }
+                let child = ev.object(b)?;
+                self.children.push(child);
+                Ok(())
+            }
+            ItemKind::Setting(s) if s.kw == Kw::Open => {
+                ev.no_args(s)?;
+                self.node(ev)?;
                 self.open = Some(s.keyword_span);
                 Ok(())
             }
-            _ => ev.object_setting(&mut self.node, s, item),
+            _ => {
+                let node = self.node(ev)?;
+                ev.object_modifier(node, item)
+            }
         }
     }
 }
 
 /// `object { ... }`: the first item names (or writes) the object; the rest modify it.
-struct ObjectRef {
+struct ObjectRef<'b> {
     body: Option<ObjectBody>,
-    span: Span,
+    block: &'b Block,
 }
 
-impl Sink for ObjectRef {
+impl Sink for ObjectRef<'_> {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
         if let Some(body) = &mut self.body {
             return body.accept(ev, item);
@@ -388,7 +303,7 @@ impl Sink for ObjectRef {
                     );
                 }
             },
-            ItemKind::Block(b) if is_object(b.kind) => ev.object(b)?,
+            ItemKind::Block(b) if b.kw.is_object() => ev.object(b)?,
             _ => {
                 return error(
                     "`object { }` must start with the object it places",
@@ -399,8 +314,12 @@ impl Sink for ObjectRef {
             }
         };
         let mut node = node;
-        node.span = self.span;
-        self.body = Some(ObjectBody { node, union: None, open: None });
+        node.span = self.block.span;
+        let mut body = ObjectBody::built(node, self.block);
+        // The placed object is not a union any more as far as this body goes: objects
+        // written after it are not children.
+        body.head.kw = Kw::Object;
+        self.body = Some(body);
         Ok(())
     }
 }
@@ -414,107 +333,121 @@ impl Evaluator<'_> {
         }
         match &item.kind {
             ItemKind::Block(b) if matches!(node.kind, ObjectKind::Light(_)) => {
-                misplaced(item, &format!("`{}`", b.kind.text()), "a light source")
+                misplaced(item, &format!("`{}`", b.kw.text()), "a light source")
             }
-            ItemKind::Block(b) => match b.kind {
-                BlockKind::Pigment => {
-                    let pigment = self.pigment(b, self.current_pigment(node))?;
-                    self.edit_texture(node, |t| t.pigment = pigment);
-                    Ok(())
-                }
-                BlockKind::Finish => {
-                    let base =
-                        node.texture.as_ref().map_or_else(|| self.default_finish.clone(), |t| t.texture.finish.clone());
-                    let finish = self.finish(b, &base)?;
-                    self.edit_texture(node, |t| t.finish = finish);
-                    Ok(())
-                }
-                BlockKind::Texture => {
-                    let t = self.texture(b)?;
-                    self.attach_texture(node, t);
-                    Ok(())
-                }
-                BlockKind::Interior => {
-                    let base = node.interior.as_deref().copied().unwrap_or_default();
-                    node.interior = Some(Rc::new(self.interior(b, base)?));
-                    Ok(())
-                }
-                other => misplaced(item, &format!("`{}`", other.text()), "an object"),
-            },
+            ItemKind::Block(b) => self.object_block(node, b, item),
             ItemKind::Setting(s) => self.object_setting(node, s, item),
-            ItemKind::Value(e) => {
-                let v = self.eval(e)?;
-                let block = match v {
-                    Value::Texture(_) => Some("texture"),
-                    Value::Pigment(_) | Value::Colour(_) => Some("pigment"),
-                    Value::Finish(_) => Some("finish"),
-                    Value::Transform(_) => Some("transform"),
-                    Value::Interior(_) => Some("interior"),
-                    _ => None,
-                };
-                let hint = match block {
-                    Some(b) => format!("write `{b} {{ {} }}`", self.source_text(e.span)),
-                    None => "an object body takes modifiers such as `translate`, `pigment { }` or `finish { }`".into(),
-                };
-                Err(Diagnostic::error(
-                    "rayscene::misplaced",
-                    format!("{} on its own is not an object modifier", capitalised(&v.type_name())),
-                    e.span,
-                )
-                .with_label("not a modifier")
-                .with_help(hint)
-                .into())
-            }
+            ItemKind::Value(e) => Err(self.not_a_modifier(e)?),
             _ => misplaced(item, &describe(item), "an object"),
         }
+    }
+
+    fn object_block(&mut self, node: &mut ObjectNode, b: &Block, item: &Item) -> EvalResult<()> {
+        match b.kw {
+            Kw::Pigment => {
+                let pigment = self.pigment(b, self.current_pigment(node))?;
+                self.edit_texture(node, |t| t.pigment = pigment);
+                Ok(())
+            }
+            Kw::Finish => {
+                let base =
+                    node.texture.as_ref().map_or_else(|| self.default_finish.clone(), |t| t.texture.finish.clone());
+                let finish = self.finish(b, &base)?;
+                self.edit_texture(node, |t| t.finish = finish);
+                Ok(())
+            }
+            Kw::Texture => {
+                let t = self.texture(b)?;
+                self.attach_texture(node, t);
+                Ok(())
+            }
+            Kw::Interior => {
+                let base = node.interior.as_deref().copied().unwrap_or_default();
+                node.interior = Some(Rc::new(self.interior(b, base)?));
+                Ok(())
+            }
+            other => misplaced(item, &format!("`{}`", other.text()), "an object"),
+        }
+    }
+
+    /// The error for a value written among an object's modifiers, with the block it
+    /// probably belongs in.
+    fn not_a_modifier(&mut self, e: &Expr) -> EvalResult<Stop> {
+        let v = self.eval(e)?;
+        let block = match v {
+            Value::Texture(_) => Some("texture"),
+            Value::Pigment(_) | Value::Colour(_) => Some("pigment"),
+            Value::Finish(_) => Some("finish"),
+            Value::Transform(_) => Some("transform"),
+            Value::Interior(_) => Some("interior"),
+            _ => None,
+        };
+        let hint = match block {
+            Some(b) => format!("write `{b} {{ {} }}`", self.source_text(e.span)),
+            None => "an object body takes modifiers such as `translate`, `pigment { }` or `finish { }`".into(),
+        };
+        Ok(Diagnostic::error(
+            "rayscene::misplaced",
+            format!("{} on its own is not an object modifier", capitalised(&v.type_name())),
+            e.span,
+        )
+        .with_label("not a modifier")
+        .with_help(hint)
+        .into())
     }
 
     pub(crate) fn object_setting(&mut self, node: &mut ObjectNode, s: &Setting, item: &Item) -> EvalResult<()> {
         if super::settings::light_setting(self, node, item)? {
             return Ok(());
         }
-        match s.keyword {
-            SettingKw::NoShadow if matches!(node.kind, ObjectKind::Light(_)) => {
+        match s.kw {
+            Kw::NoShadow if matches!(node.kind, ObjectKind::Light(_)) => {
                 error("`no_shadow` has no effect on a light source", s.keyword_span, "lights never cast shadows")
                     .map_err(|e| e.with_help("to stop a light casting shadows, write `shadowless`"))
             }
-            SettingKw::NoShadow => {
-                self.no_args(s)?;
-                node.no_shadow = true;
+            Kw::NoShadow => {
+                node.no_shadow = self.flag(s)?;
                 Ok(())
             }
-            // `hollow` only matters for media and fog, which rayscene does not render.
-            SettingKw::Hollow => Ok(()),
-            SettingKw::Inverse => error(
+            // `hollow` only matters for media and fog inside objects.
+            Kw::Hollow => self.flag(s).map(|_| ()),
+            Kw::Inverse => error(
                 "`inverse` on an object only matters for CSG, which rayscene does not support",
                 s.keyword_span,
                 "not supported",
             ),
-            SettingKw::Open => misplaced(item, "`open`", "this object"),
             _ => misplaced(item, &describe(item), "an object"),
         }
     }
 
     pub(crate) fn no_args(&self, s: &Setting) -> EvalResult<()> {
         if let Some(extra) = s.args.first() {
-            return error(format!("`{}` takes no value", s.keyword.text()), extra.span, "unexpected value");
+            return error(format!("`{}` takes no value", s.kw.text()), extra.span, "unexpected value");
         }
         Ok(())
+    }
+
+    /// A flag such as `no_shadow` or `hollow on`: bare, or with a boolean value.
+    pub(crate) fn flag(&mut self, s: &Setting) -> EvalResult<bool> {
+        if s.args.is_empty() {
+            return Ok(true);
+        }
+        Ok(super::expr::truthy(self.setting_float(s)?))
     }
 
     /// The single argument of a setting, e.g. the `0.5` of `phong 0.5`.
     pub(crate) fn one_arg<'e>(&self, s: &'e Setting) -> EvalResult<&'e Expr> {
         match s.args.as_slice() {
             [one] => Ok(one),
-            [] => error(format!("`{}` needs a value", s.keyword.text()), s.keyword_span.after(), "value missing here"),
-            [_, extra, ..] => error(format!("`{}` takes one value", s.keyword.text()), extra.span, "unexpected value"),
+            [] => error(format!("`{}` needs a value", s.kw.text()), s.keyword_span.after(), "value missing here"),
+            [_, extra, ..] => error(format!("`{}` takes one value", s.kw.text()), extra.span, "unexpected value"),
         }
     }
 
     pub(crate) fn setting_float(&mut self, s: &Setting) -> EvalResult<f64> {
         let e = self.one_arg(s)?;
         let v = self.eval(e)?;
-        let f = super::expr::expect_float(&v, e.span, format_args!("a float for `{}`", s.keyword.text()))?;
+        let f = super::expr::expect_float(&v, e.span, format_args!("a float for `{}`", s.kw.text()))?;
         super::expr::finite(&[f], e.span)?;
         Ok(f)
     }
@@ -522,7 +455,7 @@ impl Evaluator<'_> {
     pub(crate) fn setting_vec3(&mut self, s: &Setting) -> EvalResult<DVec3> {
         let e = self.one_arg(s)?;
         let v = self.eval(e)?;
-        let p = expect_vec3(&v, e.span, format_args!("for `{}`", s.keyword.text()))?;
+        let p = expect_vec3(&v, e.span, format_args!("for `{}`", s.kw.text()))?;
         super::expr::finite(&p.to_array(), e.span)?;
         Ok(p)
     }
@@ -540,8 +473,8 @@ impl Evaluator<'_> {
     }
 }
 
-fn shape_error(kind: BlockKind, e: ShapeError, span: Span) -> Stop {
-    let name = kind.text();
+fn shape_error(kw: Kw, e: ShapeError, span: Span) -> Stop {
+    let name = kw.text();
     let d = match e {
         ShapeError::ZeroRadius => {
             Diagnostic::error("rayscene::degenerate", format!("this {name} has a radius of 0"), span)
@@ -566,10 +499,4 @@ fn shape_error(kind: BlockKind, e: ShapeError, span: Span) -> Stop {
         }
     };
     d.into()
-}
-
-/// "a float" to "A float", for the start of a message.
-fn capitalised(s: &str) -> String {
-    let mut c = s.chars();
-    c.next().map(|f| f.to_uppercase().chain(c).collect()).unwrap_or_default()
 }

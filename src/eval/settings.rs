@@ -2,13 +2,14 @@
 
 use glam::DAffine3;
 
-use super::objects::{describe, misplaced};
+use super::context::{describe, misplaced};
+use super::params::Args;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
-use crate::diag::Diagnostic;
+use crate::diag::{Diagnostic, Span};
 use crate::scene::graph::{CameraSpec, LightSpec, ObjectKind, ObjectNode};
 use crate::syntax::ast::{Block, Item, ItemKind};
-use crate::syntax::keywords::SettingKw;
+use crate::syntax::keywords::Kw;
 
 impl Evaluator<'_> {
     pub(crate) fn camera(&mut self, b: &Block) -> EvalResult<CameraSpec> {
@@ -19,16 +20,16 @@ impl Evaluator<'_> {
 
     /// `light_source { <location>, colour [modifiers] }`, as an object so that it can
     /// sit in a union and move with it.
-    pub(crate) fn light_node(&mut self, b: &Block) -> EvalResult<ObjectNode> {
-        let location = self.eval_vec3(&b.params[0], "location")?;
-        let colour = match b.params.get(1) {
-            Some(e) => self.eval_colour(e)?.rgb,
+    pub(crate) fn light_node(&mut self, args: &Args, span: Span) -> ObjectNode {
+        let location = args.vec3(0);
+        let colour = match args.colour(1) {
+            Some(c) => c.rgb,
             None => {
                 self.warn(
                     Diagnostic::warning(
                         "rayscene::light_colour",
                         "this light source has no colour, so it gives no light",
-                        b.params[0].span.after(),
+                        args.span(0).after(),
                     )
                     .with_label("the colour goes here")
                     .with_help("add a colour after the location: `light_source { <x, y, z>, rgb 1 }`"),
@@ -37,7 +38,7 @@ impl Evaluator<'_> {
             }
         };
         let spec = LightSpec { location, colour, shadowless: false, fade_distance: 0.0, fade_power: 0.0 };
-        Ok(ObjectNode::new(ObjectKind::Light(spec), b.span))
+        ObjectNode::new(ObjectKind::Light(spec), span)
     }
 
     pub(crate) fn background(&mut self, b: &Block) -> EvalResult<()> {
@@ -62,13 +63,13 @@ impl Evaluator<'_> {
 pub(crate) fn light_setting(ev: &mut Evaluator<'_>, node: &mut ObjectNode, item: &Item) -> EvalResult<bool> {
     let ItemKind::Setting(s) = &item.kind else { return Ok(false) };
     let ObjectKind::Light(light) = &mut node.kind else { return Ok(false) };
-    match s.keyword {
-        SettingKw::Shadowless => {
+    match s.kw {
+        Kw::Shadowless => {
             ev.no_args(s)?;
             light.shadowless = true;
         }
-        SettingKw::FadeDistance => light.fade_distance = ev.setting_float(s)?,
-        SettingKw::FadePower => light.fade_power = ev.setting_float(s)?,
+        Kw::FadeDistance => light.fade_distance = ev.setting_float(s)?,
+        Kw::FadePower => light.fade_power = ev.setting_float(s)?,
         _ => return Ok(false),
     }
     Ok(true)
@@ -96,16 +97,16 @@ impl Sink for CameraBody {
                 other => error(format!("expected a camera, found {}", other.type_name()), e.span, "not a camera"),
             },
             ItemKind::Setting(s) => {
-                match s.keyword {
-                    SettingKw::Location => spec.location = Some(ev.setting_vec3(s)?),
-                    SettingKw::LookAt => spec.look_at = Some((ev.setting_vec3(s)?, s.args[0].span)),
-                    SettingKw::Right => spec.right = Some(ev.setting_vec3(s)?),
-                    SettingKw::Up => spec.up = Some(ev.setting_vec3(s)?),
-                    SettingKw::Direction => spec.direction = Some(ev.setting_vec3(s)?),
-                    SettingKw::Sky => spec.sky = Some(ev.setting_vec3(s)?),
+                match s.kw {
+                    Kw::Location => spec.location = Some(ev.setting_vec3(s)?),
+                    Kw::LookAt => spec.look_at = Some((ev.setting_vec3(s)?, s.args[0].span)),
+                    Kw::Right => spec.right = Some(ev.setting_vec3(s)?),
+                    Kw::Up => spec.up = Some(ev.setting_vec3(s)?),
+                    Kw::Direction => spec.direction = Some(ev.setting_vec3(s)?),
+                    Kw::Sky => spec.sky = Some(ev.setting_vec3(s)?),
                     // The range is checked with the rest of the camera in `scene::camera`.
-                    SettingKw::Angle => spec.angle = Some((ev.setting_float(s)?, s.args[0].span)),
-                    SettingKw::Perspective => ev.no_args(s)?,
+                    Kw::Angle => spec.angle = Some((ev.setting_float(s)?, s.args[0].span)),
+                    Kw::Perspective => ev.no_args(s)?,
                     _ => return misplaced(item, &describe(item), "a camera"),
                 }
                 Ok(())
@@ -138,9 +139,9 @@ impl Sink for GlobalBody {
         let ItemKind::Setting(s) = &item.kind else {
             return misplaced(item, &describe(item), "global_settings");
         };
-        match s.keyword {
-            SettingKw::AmbientLight => ev.out.settings.ambient_light = ev.setting_rgb(s)?,
-            SettingKw::MaxTraceLevel => {
+        match s.kw {
+            Kw::AmbientLight => ev.out.settings.ambient_light = ev.setting_rgb(s)?,
+            Kw::MaxTraceLevel => {
                 let v = ev.setting_float(s)?;
                 let clamped = v.clamp(1.0, 256.0);
                 if clamped != v {
@@ -155,7 +156,7 @@ impl Sink for GlobalBody {
                 }
                 ev.out.settings.max_trace_level = clamped as u32;
             }
-            SettingKw::AdcBailout => {
+            Kw::AdcBailout => {
                 let b = ev.setting_float(s)?;
                 if b < 0.0 {
                     return error("`adc_bailout` cannot be negative", s.args[0].span, "below 0")
@@ -163,7 +164,7 @@ impl Sink for GlobalBody {
                 }
                 ev.out.settings.adc_bailout = b;
             }
-            SettingKw::AssumedGamma => {
+            Kw::AssumedGamma => {
                 let g = ev.setting_float(s)?;
                 if g <= 0.0 {
                     return error("`assumed_gamma` must be greater than 0", s.args[0].span, "not positive");

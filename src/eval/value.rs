@@ -27,6 +27,9 @@ pub enum Value {
     Transform(Rc<DAffine3>),
     Camera(Rc<CameraSpec>),
     Macro(Arc<MacroDef>),
+    /// More than five numbers in one `< >`: the coefficients of `matrix`, `cubic`,
+    /// `quartic` or `poly`, which no arithmetic applies to.
+    Coefficients(Rc<[f64]>),
     /// Stands in for a value whose computation failed and was already reported, so that
     /// later uses stay silent instead of cascading into more errors.
     Poison,
@@ -78,6 +81,7 @@ impl Value {
             Value::Transform(_) => "a transform".into(),
             Value::Camera(_) => "a camera".into(),
             Value::Macro(_) => "a macro".into(),
+            Value::Coefficients(c) => format!("a list of {} numbers", c.len()),
             Value::Poison => "an invalid value".into(),
         }
     }

@@ -5,7 +5,7 @@
 use std::sync::Arc;
 
 use super::intern::Symbol;
-use super::keywords::{BlockKind, Builtin, Channel, ColourModel, Constant, Member, SettingKw, TransformOp};
+use super::keywords::{Builtin, Channel, ColourModel, Constant, Kw, Member, TransformOp};
 use crate::diag::Span;
 
 /// One parsed file.
@@ -26,9 +26,9 @@ pub struct Item {
     pub span: Span,
 }
 
-#[derive(Debug)]
 /// The directives are boxed: an item list is mostly blocks and settings, and an
 /// unboxed `#for` would make every item in every list three times larger.
+#[derive(Debug)]
 pub enum ItemKind {
     Declare(Box<Declare>),
     Undef(Ident),
@@ -43,19 +43,64 @@ pub enum ItemKind {
     /// `#break`, ending a `#switch` case or a loop.
     Break,
     Macro(Arc<MacroDef>),
+    /// `#default { ... }`
+    Default(Vec<Item>),
+    /// `#fopen Name "file" read|write|append`
+    Fopen(Box<Fopen>),
+    /// `#fclose Name`
+    Fclose(Ident),
+    /// `#read (Name, A, B[i], ...)`
+    Read(Box<Read>),
+    /// `#write (Name, value, ...)`
+    Write(Box<Write>),
     Block(Block),
     Transform(TransformOp, Expr),
-    /// `checker [A [,] B]`: the entries are colour expressions or pigment blocks.
-    Checker(Vec<Expr>),
     Setting(Setting),
+    /// `[key items]` in a map.
+    MapEntry(Box<MapEntry>),
     /// A bare value or a macro call.
     Value(Expr),
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileMode {
+    Read,
+    Write,
+    Append,
+}
+
+#[derive(Debug)]
+pub struct Fopen {
+    pub name: Ident,
+    pub path: Expr,
+    pub mode: FileMode,
+}
+
+#[derive(Debug)]
+pub struct Read {
+    pub file: Ident,
+    /// Each variable, with the array indices after it.
+    pub targets: Vec<(Ident, Vec<Expr>)>,
+}
+
+#[derive(Debug)]
+pub struct Write {
+    pub file: Ident,
+    pub values: Vec<Expr>,
+}
+
+#[derive(Debug)]
+pub struct MapEntry {
+    pub key: Expr,
+    pub items: Vec<Item>,
 }
 
 #[derive(Debug)]
 pub struct Declare {
     pub local: bool,
     pub name: Ident,
+    /// `#declare A[i][j] = ...`: the element's indices.
+    pub indices: Vec<Expr>,
     pub value: Expr,
     /// Where the `;` is, or would have to be.
     pub semicolon: Option<Span>,
@@ -80,6 +125,8 @@ pub struct IfDef {
     /// `#ifndef` rather than `#ifdef`.
     pub negated: bool,
     pub name: Ident,
+    /// `#ifdef (A[i])`: whether that element is set.
+    pub indices: Vec<Expr>,
     pub then: Vec<Item>,
     pub otherwise: Option<Vec<Item>>,
 }
@@ -127,20 +174,22 @@ pub struct MacroDef {
     pub span: Span,
 }
 
-/// `keyword { params items }`. Object parameters are positional (`sphere { C, r }`);
-/// `transform Name` is a transform block whose single parameter is the name.
+/// `keyword { items }`. An object's parameters are its leading value items
+/// (`sphere { C, r }` holds the values C and r, then its modifiers).
 #[derive(Debug)]
 pub struct Block {
-    pub kind: BlockKind,
+    pub kw: Kw,
     pub keyword: Span,
-    pub params: Vec<Expr>,
     pub items: Vec<Item>,
     pub span: Span,
 }
 
+/// `keyword [value, ...]`, with as many values as the keyword table allows; values
+/// written after it without commas are included where the keyword takes them
+/// (`checker Red Blue`).
 #[derive(Debug)]
 pub struct Setting {
-    pub keyword: SettingKw,
+    pub kw: Kw,
     pub keyword_span: Span,
     /// `diffuse albedo 0.6`: the value is an albedo rather than a raw coefficient.
     pub albedo: bool,
@@ -173,6 +222,37 @@ pub enum ExprKind {
     ColourModel(ColourModel, Box<Expr>),
     /// A block used as a value: `#declare F = finish { ... };`
     Block(Box<Block>),
+    /// `A[i]`
+    Index(Box<Expr>, Box<Expr>),
+    /// `function { ... }`
+    Function(Box<FunctionDef>),
+    /// `array[n] { ... }`
+    Array(Box<ArrayLit>),
+}
+
+/// `function [W, H] [(params)] { body }`.
+#[derive(Debug)]
+pub struct FunctionDef {
+    /// `function 64, 64 { }`: a height field's resolution.
+    pub size: Option<(Expr, Expr)>,
+    /// `None`: the default parameters `x, y, z`.
+    pub params: Option<Vec<Ident>>,
+    /// An expression of the function language, or a `pigment`/`pattern` block.
+    pub body: Expr,
+}
+
+/// `array[d1][d2]... [{ init }]`; a dimension left empty takes its size from the
+/// initialiser.
+#[derive(Debug)]
+pub struct ArrayLit {
+    pub dims: Vec<Option<Expr>>,
+    pub init: Option<ArrayInit>,
+}
+
+#[derive(Debug)]
+pub enum ArrayInit {
+    Value(Expr),
+    List(Vec<ArrayInit>, Span),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -8,7 +8,7 @@
 use pest::error::{ErrorVariant, InputLocation};
 
 use super::Rule;
-use super::keywords::{self, BlockKind, SettingKw, TransformOp};
+use super::keywords;
 use crate::diag::{Diagnostic, FileId, Span, did_you_mean};
 
 /// Builds the diagnostic for a pest failure in `text` (the suffix of the file starting
@@ -25,9 +25,6 @@ pub(super) fn parse_error(err: &pest::error::Error<Rule>, full_text: &str, offse
         ErrorVariant::ParsingError { positives, .. } => phrases(positives),
         ErrorVariant::CustomError { message } => vec![message.clone()],
     };
-    if let Some(d) = (found.text == "}").then(|| missing_parameter(full_text, pos, span)).flatten() {
-        return d;
-    }
     let expected_text = join_alternatives(&expected);
     let mut d =
         Diagnostic::error("rayscene::syntax", format!("expected {expected_text}, found {}", found.describe), span)
@@ -107,65 +104,13 @@ fn hint(err: &pest::error::Error<Rule>, found: &Found<'_>) -> Option<String> {
     is_word.then(|| did_you_mean(found.text, all.iter().copied())).flatten().map(|s| format!("did you mean `{s}`?"))
 }
 
-/// The parameters each block with positional parameters takes.
-const SIGNATURES: &[(&str, &str)] = &[
-    ("sphere", "a centre and a radius: `sphere { <x, y, z>, r }`"),
-    ("box", "two corners: `box { <x1, y1, z1>, <x2, y2, z2> }`"),
-    ("cylinder", "two end points and a radius: `cylinder { <base>, <cap>, r }`"),
-    ("cone", "an end point and radius, then the other: `cone { <base>, r1, <cap>, r2 }`"),
-    ("plane", "a normal and an offset: `plane { <nx, ny, nz>, d }`"),
-    ("light_source", "a location and a colour: `light_source { <x, y, z>, rgb 1 }`"),
-];
-
-/// A `}` that ends a block before all its parameters were given: name the block and
-/// what it takes, instead of listing what could have continued the last value.
-fn missing_parameter(text: &str, pos: usize, span: Span) -> Option<Diagnostic> {
-    let (keyword, open) = enclosing_block(text, pos)?;
-    let (_, signature) = SIGNATURES.iter().find(|(k, _)| *k == keyword)?;
-    // After a modifier keyword the parameters are over: `sphere { 0, 1 translate }`
-    // lacks the translation, not a parameter.
-    let modifier = text[open..pos].split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).any(|w| {
-        BlockKind::from_text(w).is_some() || TransformOp::from_text(w).is_some() || SettingKw::from_text(w).is_some()
-    });
-    if modifier {
-        return None;
-    }
-    Some(
-        Diagnostic::error("rayscene::syntax", format!("`{keyword}` is missing a parameter"), span)
-            .with_label("the block ends here")
-            .with_help(format!("`{keyword}` takes {signature}")),
-    )
-}
-
-/// The keyword before the innermost `{` still open at `pos`, and where its body starts. The structural scan has
-/// already checked the braces, so counting them backwards is enough here.
-fn enclosing_block(text: &str, pos: usize) -> Option<(&str, usize)> {
-    let bytes = text.as_bytes();
-    let mut depth = 0usize;
-    let mut i = pos.min(bytes.len());
-    while i > 0 {
-        i -= 1;
-        match bytes[i] {
-            b'}' => depth += 1,
-            b'{' if depth > 0 => depth -= 1,
-            b'{' => {
-                let before = text[..i].trim_end();
-                let start = before.rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).map_or(0, |p| p + 1);
-                return Some((&before[start..], i + 1));
-            }
-            _ => {}
-        }
-    }
-    None
-}
-
 /// The human phrase for a rule, as in "expected a vector `<x, y, z>`".
 pub(super) fn rule_phrase(rule: Rule) -> &'static str {
     match rule {
         Rule::EOI => "the end of the file",
         Rule::WHITESPACE | Rule::COMMENT | Rule::block_rest | Rule::block_comment => "a comment",
         Rule::ident_start | Rule::ident_char | Rule::ident => "a name",
-        Rule::word | Rule::keyword | Rule::keyword_text => "a keyword",
+        Rule::word | Rule::keyword | Rule::keyword_text | Rule::block_kw => "a keyword",
         Rule::number | Rule::number_core | Rule::exponent | Rule::bad_number => "a number",
         Rule::string | Rule::string_inner | Rule::unterminated_string => "a string",
         Rule::full_expr | Rule::sum_expr | Rule::operand | Rule::primary | Rule::paren_expr => "a value",
@@ -173,50 +118,27 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::infix_op | Rule::arith_op => "an operator",
         Rule::prefix_op => "`-`",
         Rule::member | Rule::member_name => "a component such as `.x` or `.red`",
+        Rule::index => "an index `[i]`",
         Rule::vector_lit => "a vector `<x, y, z>`",
         Rule::colour_expr | Rule::colour_kw => "a colour",
         Rule::colour_component | Rule::channel_kw => "a colour channel (`red`, `green`, `blue`, `filter`, `transmit`)",
         Rule::colour_ctor | Rule::colour_model => "`rgb`",
         Rule::func_call | Rule::func_name => "a function call",
+        Rule::function_expr | Rule::kw_function => "`function`",
+        Rule::function_size => "a height field resolution",
+        Rule::function_params => "parameter names",
+        Rule::function_body => "a function body",
+        Rule::array_lit | Rule::kw_array => "`array`",
+        Rule::array_dim => "an array size `[n]`",
+        Rule::array_init | Rule::array_elem => "array elements",
         Rule::macro_call | Rule::call_args | Rule::macro_arg => "a macro call",
         Rule::constant => "a constant",
         Rule::scene | Rule::item | Rule::value_item | Rule::value_start => "an object, modifier or directive",
         Rule::block => "a block",
-        Rule::sphere | Rule::kw_sphere => "`sphere`",
-        Rule::box_block | Rule::kw_box => "`box`",
-        Rule::cylinder | Rule::kw_cylinder => "`cylinder`",
-        Rule::cone | Rule::kw_cone => "`cone`",
-        Rule::plane | Rule::kw_plane => "`plane`",
-        Rule::union | Rule::kw_union => "`union`",
-        Rule::object | Rule::kw_object => "`object`",
-        Rule::light_source | Rule::kw_light_source => "`light_source`",
-        Rule::camera | Rule::kw_camera => "`camera`",
-        Rule::background | Rule::kw_background => "`background`",
-        Rule::global_settings | Rule::kw_global_settings => "`global_settings`",
-        Rule::pigment | Rule::kw_pigment => "`pigment`",
-        Rule::finish | Rule::kw_finish => "`finish`",
-        Rule::texture | Rule::kw_texture => "`texture`",
-        Rule::interior | Rule::kw_interior => "`interior`",
-        Rule::transform_block | Rule::kw_transform => "`transform`",
-        Rule::reflection_block | Rule::kw_reflection => "`reflection`",
-        Rule::centre => "the centre (a vector)",
-        Rule::radius => "the radius (a float)",
-        Rule::corner => "a corner (a vector)",
-        Rule::base_point => "the base point (a vector)",
-        Rule::cap_point => "the cap point (a vector)",
-        Rule::base_radius => "the base radius (a float)",
-        Rule::cap_radius => "the cap radius (a float)",
-        Rule::plane_normal => "the plane's normal (a vector)",
-        Rule::plane_offset => "the plane's offset (a float)",
-        Rule::light_location => "the light's location (a vector)",
-        Rule::light_colour => "the light's colour",
-        Rule::reflection_value => "a reflection amount",
-        Rule::transform_op | Rule::transform_kw => "a transform (`translate`, `rotate`, `scale`, `matrix`)",
-        Rule::checker | Rule::kw_checker => "`checker`",
-        Rule::checker_entry => "a checker colour",
-        Rule::setting | Rule::setting_kw => "a keyword",
+        Rule::setting | Rule::setting_arg => "a keyword",
+        Rule::map_entry => "a map entry `[value ...]`",
         Rule::albedo => "`albedo`",
-        Rule::unknown_block | Rule::block_soup | Rule::block_keyword => "a block",
+        Rule::unknown_block | Rule::block_soup => "a block",
         Rule::ident_arg => "a keyword",
         Rule::directive | Rule::unknown_directive | Rule::hash | Rule::directive_word => "a directive",
         Rule::declare | Rule::kw_declare => "`#declare`",
@@ -226,7 +148,14 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::undef | Rule::kw_undef => "`#undef`",
         Rule::version | Rule::kw_version => "`#version`",
         Rule::include | Rule::kw_include => "`#include`",
-        Rule::message | Rule::kw_debug | Rule::kw_warning | Rule::kw_error => "a message directive",
+        Rule::message | Rule::kw_debug | Rule::kw_warning | Rule::kw_error | Rule::kw_render | Rule::kw_statistics => {
+            "a message directive"
+        }
+        Rule::default_dir | Rule::kw_default => "`#default`",
+        Rule::fopen_dir | Rule::kw_fopen => "`#fopen`",
+        Rule::fclose_dir | Rule::kw_fclose => "`#fclose`",
+        Rule::read_dir | Rule::kw_read | Rule::read_target => "`#read`",
+        Rule::write_dir | Rule::kw_write => "`#write`",
         Rule::if_dir | Rule::kw_if => "`#if`",
         Rule::condition => "a condition",
         Rule::elseif_clause | Rule::kw_elseif => "`#elseif`",

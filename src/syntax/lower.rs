@@ -1,8 +1,16 @@
-//! Lowering: pest pairs to the spanned AST, one function per grammar rule.
+//! Lowering: pest pairs to the spanned AST, one function per grammar rule. Items and
+//! directives are here; expressions are in `lower_expr`.
 //!
 //! The grammar guarantees the shape of every pair, so the `expect` calls here document
 //! grammar invariants rather than handle user input. Mistakes the grammar deliberately
-//! matches (`1.2.3`, `sphear { }`, `phnog 1`, `#fopen`) become diagnostics here.
+//! matches (`1.2.3`, `sphear { }`, `phnog 1`, `#fopen`) become diagnostics here, and so
+//! do keywords used as what the keyword table says they are not (`phong { }`).
+//!
+//! Settings get the number of values the keyword table allows: the grammar reads the
+//! values after a keyword greedily, so the extra ones are handed on as items of their
+//! own (`cubic_spline 0, <1, 2>` is a setting without values, then two values), and a
+//! keyword that takes values written without commas takes the ones that follow it
+//! (`checker Red Blue`).
 
 use std::sync::Arc;
 
@@ -11,10 +19,7 @@ use pest::iterators::{Pair, Pairs};
 use super::Rule;
 use super::ast::*;
 use super::intern::Interner;
-use super::keywords::{
-    self, BlockKind, Builtin, Channel, ColourModel, Constant, DIRECTIVES, Member, SettingKw, TransformOp,
-    UNSUPPORTED_POV_DIRECTIVES, UNSUPPORTED_POV_WORDS,
-};
+use super::keywords::{self, Kw, TransformOp};
 use crate::diag::{Diagnostic, FileId, Span, did_you_mean};
 
 pub(super) struct Lowerer<'a> {
@@ -28,31 +33,70 @@ pub(super) struct Lowerer<'a> {
     pub depth: usize,
 }
 
-/// Nested expression lowering calls allowed; each level of source nesting (a
-/// parenthesis, a vector, a colour keyword) costs about four.
-const MAX_EXPR_DEPTH: usize = 4 * crate::syntax::MAX_NESTING;
-/// Operands in one chain such as `a + b + c ...`; the tree is as deep as the chain.
-const MAX_CHAIN: usize = 10_000;
-/// Prefix operators, or `.x` accesses, applied to one operand.
-const MAX_REPEAT: usize = crate::syntax::MAX_NESTING;
-
 impl Lowerer<'_> {
     /// The pair's span without the trailing blanks pest keeps after optional parts.
-    fn span(&self, pair: &Pair<'_, Rule>) -> Span {
+    pub(super) fn span(&self, pair: &Pair<'_, Rule>) -> Span {
         let s = pair.as_span();
         let trimmed = s.as_str().trim_end().len();
         Span::new(self.file, s.start() + self.offset, s.start() + trimmed + self.offset)
     }
 
-    fn ident(&mut self, pair: Pair<'_, Rule>) -> Ident {
+    pub(super) fn ident(&mut self, pair: Pair<'_, Rule>) -> Ident {
         Ident { sym: self.interner.intern(pair.as_str()), span: self.span(&pair) }
     }
 
-    /// Lowers the item pairs among `pairs`, skipping keyword and punctuation pairs.
-    fn items(&mut self, pairs: Pairs<'_, Rule>) -> Vec<Item> {
-        let mut items: Vec<Item> = pairs.filter_map(|p| self.item(p)).collect();
+    /// Lowers the item pairs among `pairs`, skipping keyword and punctuation pairs, and
+    /// gives each setting its values.
+    pub(super) fn items<'i>(&mut self, pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Vec<Item> {
+        let mut items: Vec<Item> = Vec::new();
+        for p in pairs {
+            let Some(item) = self.item(p) else { continue };
+            let item = match absorb(items.last_mut(), item) {
+                None => continue,
+                Some(item) => item,
+            };
+            self.push_item(&mut items, item);
+        }
         items.shrink_to_fit();
         items
+    }
+
+    /// Appends `item`, splitting off the values a setting does not take.
+    fn push_item(&mut self, items: &mut Vec<Item>, mut item: Item) {
+        let ItemKind::Setting(s) = &mut item.kind else {
+            items.push(item);
+            return;
+        };
+        let arity = s.kw.info().setting;
+        let max = arity.map_or(0, |a| a.max) as usize;
+        // A block is a value only of a setting that takes blocks (`checker pigment { }`);
+        // after any other (`open pigment { }`) it is an item of its own.
+        let takes_blocks = arity.is_some_and(|a| a.blocks);
+        let first_block = s.args.iter().position(|a| matches!(a.kind, ExprKind::Block(_)) && !takes_blocks);
+        let keep = first_block.map_or(max, |b| b.min(max));
+        let extra: Vec<Expr> = if s.args.len() > keep { s.args.split_off(keep) } else { Vec::new() };
+        item.span = s.args.last().map_or(s.keyword_span, |last| s.keyword_span.to(last.span));
+        items.push(self.transform_or_setting(item));
+        items.extend(extra.into_iter().map(value_as_item));
+    }
+
+    /// `translate v` and friends become transform items.
+    fn transform_or_setting(&mut self, item: Item) -> Item {
+        let ItemKind::Setting(s) = &item.kind else { return item };
+        let Some(op) = TransformOp::from_text(s.kw.text()) else { return item };
+        let ItemKind::Setting(s) = item.kind else { unreachable!("checked above") };
+        let Some(arg) = s.args.into_iter().next() else {
+            self.errors.push(
+                Diagnostic::error("rayscene::syntax", format!("`{}` needs a value", op.text()), s.keyword_span)
+                    .with_label("value missing after this")
+                    .with_help(format!("write e.g. `{} <1, 0, 0>`", op.text())),
+            );
+            return Item {
+                kind: ItemKind::Value(Expr { kind: ExprKind::Number(0.0), span: item.span }),
+                span: item.span,
+            };
+        };
+        Item { kind: ItemKind::Transform(op, arg), span: item.span }
     }
 
     /// Lowers one item; `None` for pairs that are not items, or items that were errors.
@@ -71,14 +115,18 @@ impl Lowerer<'_> {
             Rule::switch_dir => ItemKind::Switch(Box::new(self.switch_dir(pair))),
             Rule::break_dir => ItemKind::Break,
             Rule::macro_dir => ItemKind::Macro(Arc::new(self.macro_dir(pair, span))),
-            Rule::transform_op => self.transform_op(pair),
-            Rule::checker => ItemKind::Checker(self.checker(pair)),
-            Rule::setting => ItemKind::Setting(self.setting(pair)),
+            Rule::default_dir => ItemKind::Default(self.items(pair.into_inner())),
+            Rule::fopen_dir => self.fopen(pair)?,
+            Rule::fclose_dir => ItemKind::Fclose(self.ident(first(pair.into_inner().skip(1)))),
+            Rule::read_dir => ItemKind::Read(Box::new(self.read_dir(pair))),
+            Rule::write_dir => ItemKind::Write(Box::new(self.write_dir(pair))),
+            Rule::map_entry => ItemKind::MapEntry(Box::new(self.map_entry(pair))),
+            Rule::block => ItemKind::Block(self.block(pair)?),
+            Rule::setting => ItemKind::Setting(self.setting(pair)?),
             Rule::value_item => ItemKind::Value(self.expr(first(pair.into_inner()))),
             Rule::unknown_block => return self.unknown_block(pair),
             Rule::ident_arg => return self.unknown_word(pair),
             Rule::unknown_directive => return self.unknown_directive(pair),
-            rule if block_kind(rule).is_some() => ItemKind::Block(self.block(pair)),
             _ => return None,
         };
         Some(Item { kind, span })
@@ -92,20 +140,70 @@ impl Lowerer<'_> {
         let mut inner = pair.into_inner();
         let local = first_rule(&mut inner) == Rule::kw_local;
         let name = self.ident(inner.next().expect("declare: ident"));
-        let rvalue = inner.next().expect("declare: rvalue");
-        let value = self.expr(first(rvalue.into_inner()));
-        let semicolon = inner.next().map(|p| self.span(&p));
-        Declare { local, name, value, semicolon }
+        let mut indices = Vec::new();
+        let mut value = None;
+        let mut semicolon = None;
+        for p in inner {
+            match p.as_rule() {
+                Rule::index => indices.push(self.expr(first(p.into_inner()))),
+                Rule::rvalue => value = Some(self.expr(first(p.into_inner()))),
+                _ => semicolon = Some(self.span(&p)),
+            }
+        }
+        let value = value.expect("declare: rvalue");
+        Declare { local, name, indices, value, semicolon }
     }
 
     fn message(&mut self, pair: Pair<'_, Rule>) -> ItemKind {
         let mut inner = pair.into_inner();
         let kind = match first_rule(&mut inner) {
-            Rule::kw_debug => MessageKind::Debug,
             Rule::kw_warning => MessageKind::Warning,
-            _ => MessageKind::Error,
+            Rule::kw_error => MessageKind::Error,
+            // `#render` and `#statistics` write to POV-Ray's other text streams.
+            _ => MessageKind::Debug,
         };
         ItemKind::Message(kind, self.expr(inner.next().expect("message: text")))
+    }
+
+    fn fopen(&mut self, pair: Pair<'_, Rule>) -> Option<ItemKind> {
+        let mut inner = pair.into_inner().skip(1);
+        let name = self.ident(inner.next().expect("fopen: name"));
+        let path = self.expr(inner.next().expect("fopen: path"));
+        let mode_pair = inner.next().expect("fopen: mode");
+        let mode = match mode_pair.as_str() {
+            "read" => FileMode::Read,
+            "write" => FileMode::Write,
+            "append" => FileMode::Append,
+            other => {
+                let span = self.span(&mode_pair);
+                self.errors.push(
+                    Diagnostic::error("rayscene::syntax", format!("`{other}` is not a file mode"), span)
+                        .with_label("expected `read`, `write` or `append`"),
+                );
+                return None;
+            }
+        };
+        Some(ItemKind::Fopen(Box::new(Fopen { name, path, mode })))
+    }
+
+    fn read_dir(&mut self, pair: Pair<'_, Rule>) -> Read {
+        let mut inner = pair.into_inner().skip(1);
+        let file = self.ident(inner.next().expect("read: file"));
+        let mut targets = Vec::new();
+        for t in inner {
+            let mut parts = t.into_inner();
+            let name = self.ident(parts.next().expect("read_target: name"));
+            let indices = parts.map(|p| self.expr(first(p.into_inner()))).collect();
+            targets.push((name, indices));
+        }
+        Read { file, targets }
+    }
+
+    fn write_dir(&mut self, pair: Pair<'_, Rule>) -> Write {
+        let mut inner = pair.into_inner().skip(1);
+        let file = self.ident(inner.next().expect("write: file"));
+        let values = inner.map(|p| self.expr(p)).collect();
+        Write { file, values }
     }
 
     fn if_dir(&mut self, pair: Pair<'_, Rule>) -> If {
@@ -114,6 +212,7 @@ impl Lowerer<'_> {
         let cond = self.expr(first(inner.next().expect("if: condition").into_inner()));
         let mut branches = vec![(cond, Vec::new())];
         let mut otherwise = None;
+        let mut body = Vec::new();
         for p in inner {
             match p.as_rule() {
                 Rule::elseif_clause => {
@@ -123,30 +222,45 @@ impl Lowerer<'_> {
                     branches.push((c, self.items(clause)));
                 }
                 Rule::else_clause => otherwise = Some(self.items(p.into_inner())),
+                Rule::kw_end => {}
                 // Items before the first `#elseif` belong to the `#if` branch.
-                _ => {
-                    if let Some(item) = self.item(p) {
-                        branches[0].1.push(item);
-                    }
-                }
+                _ => body.push(p),
             }
         }
+        branches[0].1 = self.items_of(body);
         If { branches, otherwise }
+    }
+
+    /// Lowers a list of item pairs collected from a pair with other children too.
+    fn items_of(&mut self, pairs: Vec<Pair<'_, Rule>>) -> Vec<Item> {
+        let mut items: Vec<Item> = Vec::new();
+        for p in pairs {
+            let Some(item) = self.item(p) else { continue };
+            if let Some(item) = absorb(items.last_mut(), item) {
+                self.push_item(&mut items, item);
+            }
+        }
+        items.shrink_to_fit();
+        items
     }
 
     fn ifdef_dir(&mut self, pair: Pair<'_, Rule>) -> IfDef {
         let mut inner = pair.into_inner();
         let negated = first_rule(&mut inner) == Rule::kw_ifndef;
         let name = self.ident(inner.next().expect("ifdef: ident"));
-        let mut then = Vec::new();
+        let mut indices = Vec::new();
+        let mut body = Vec::new();
         let mut otherwise = None;
         for p in inner {
             match p.as_rule() {
+                Rule::index => indices.push(self.expr(first(p.into_inner()))),
                 Rule::else_clause => otherwise = Some(self.items(p.into_inner())),
-                _ => then.extend(self.item(p)),
+                Rule::kw_end => {}
+                _ => body.push(p),
             }
         }
-        IfDef { negated, name, then, otherwise }
+        let then = self.items_of(body);
+        IfDef { negated, name, indices, then, otherwise }
     }
 
     fn while_dir(&mut self, pair: Pair<'_, Rule>) -> ItemKind {
@@ -167,9 +281,10 @@ impl Lowerer<'_> {
         for p in inner {
             match p.as_rule() {
                 Rule::for_step => step = Some(self.expr(first(p.into_inner()))),
-                _ => body.extend(self.item(p)),
+                _ => body.push(p),
             }
         }
+        let body = self.items_of(body);
         For { var, start, end, step, body }
     }
 
@@ -212,83 +327,58 @@ impl Lowerer<'_> {
             match p.as_rule() {
                 Rule::macro_params => {
                     for id in p.into_inner().map(|i| self.ident(i)).collect::<Vec<_>>() {
-                        if let Some(first) = params.iter().find(|q: &&Ident| q.sym == id.sym) {
-                            let name = self.interner.name(id.sym).to_string();
-                            self.errors.push(
-                                Diagnostic::error(
-                                    "rayscene::syntax",
-                                    format!("the parameter `{name}` is named twice"),
-                                    id.span,
-                                )
-                                .with_label("named again here")
-                                .with_note(first.span, "first named here"),
-                            );
-                        }
+                        self.check_new_param(&params, &id);
                         params.push(id);
                     }
                 }
-                _ => body.extend(self.item(p)),
+                Rule::kw_end => {}
+                _ => body.push(p),
             }
         }
+        let body = self.items_of(body);
         MacroDef { name, params, body, span }
     }
 
-    // ---------------------------------------------------------------------------------
-    // Blocks and modifiers
-    // ---------------------------------------------------------------------------------
-
-    fn block(&mut self, pair: Pair<'_, Rule>) -> Block {
-        let span = self.span(&pair);
-        let kind = block_kind(pair.as_rule()).expect("block: a block rule");
-        let mut inner = pair.into_inner();
-        let keyword = self.span(&inner.next().expect("block: keyword"));
-        let mut params = Vec::new();
-        let mut items = Vec::new();
-        for p in inner {
-            match p.as_rule() {
-                Rule::centre
-                | Rule::radius
-                | Rule::corner
-                | Rule::base_point
-                | Rule::cap_point
-                | Rule::base_radius
-                | Rule::cap_radius
-                | Rule::plane_normal
-                | Rule::plane_offset
-                | Rule::light_location
-                | Rule::light_colour
-                | Rule::reflection_value => params.push(self.expr(first(p.into_inner()))),
-                // `transform Name`
-                Rule::ident => params.push(self.ident_expr(p)),
-                _ => items.extend(self.item(p)),
-            }
+    pub(super) fn check_new_param(&mut self, params: &[Ident], id: &Ident) {
+        if let Some(first) = params.iter().find(|q| q.sym == id.sym) {
+            let name = self.interner.name(id.sym).to_string();
+            self.errors.push(
+                Diagnostic::error("rayscene::syntax", format!("the parameter `{name}` is named twice"), id.span)
+                    .with_label("named again here")
+                    .with_note(first.span, "first named here"),
+            );
         }
-        // The tree lives until the scene is evaluated: spare capacity in every block of
-        // a large flat file would add up to several times the tree itself.
-        params.shrink_to_fit();
-        items.shrink_to_fit();
-        Block { kind, keyword, params, items, span }
     }
 
-    fn transform_op(&mut self, pair: Pair<'_, Rule>) -> ItemKind {
+    // ---------------------------------------------------------------------------------
+    // Blocks, settings and map entries
+    // ---------------------------------------------------------------------------------
+
+    /// `keyword { items }`; `None` (and an error) when the keyword opens no block.
+    pub(super) fn block(&mut self, pair: Pair<'_, Rule>) -> Option<Block> {
+        let span = self.span(&pair);
         let mut inner = pair.into_inner();
-        let kw = inner.next().expect("transform_op: keyword");
-        let op = TransformOp::from_text(kw.as_str()).expect("transform_kw text is a TransformOp");
-        ItemKind::Transform(op, self.expr(inner.next().expect("transform_op: value")))
+        let kw_pair = inner.next().expect("block: keyword");
+        let keyword = self.span(&kw_pair);
+        let kw = Kw::from_text(kw_pair.as_str()).expect("block_kw text is a keyword");
+        if !kw.opens_block() {
+            self.errors.push(not_a_block(kw, keyword));
+            return None;
+        }
+        let items = self.items(inner);
+        Some(Block { kw, keyword, items, span })
     }
 
-    fn checker(&mut self, pair: Pair<'_, Rule>) -> Vec<Expr> {
-        pair.into_inner()
-            .filter(|p| p.as_rule() == Rule::checker_entry)
-            .map(|p| self.expr(first(p.into_inner())))
-            .collect()
-    }
-
-    fn setting(&mut self, pair: Pair<'_, Rule>) -> Setting {
+    fn setting(&mut self, pair: Pair<'_, Rule>) -> Option<Setting> {
         let mut inner = pair.into_inner();
-        let kw = inner.next().expect("setting: keyword");
-        let keyword = SettingKw::from_text(kw.as_str()).expect("setting_kw text is a SettingKw");
-        let keyword_span = self.span(&kw);
+        let kw_pair = inner.next().expect("setting: keyword");
+        let keyword_span = self.span(&kw_pair);
+        let kw = Kw::from_text(kw_pair.as_str()).expect("keyword text is a keyword");
+        let info = kw.info();
+        if info.setting.is_none() {
+            self.errors.push(not_a_setting(kw, keyword_span));
+            return None;
+        }
         let mut albedo = false;
         let mut args = Vec::new();
         for p in inner {
@@ -297,207 +387,13 @@ impl Lowerer<'_> {
                 _ => args.push(self.expr(p)),
             }
         }
-        Setting { keyword, keyword_span, albedo, args }
+        Some(Setting { kw, keyword_span, albedo, args })
     }
 
-    // ---------------------------------------------------------------------------------
-    // Expressions
-    // ---------------------------------------------------------------------------------
-
-    /// Lowers any expression-level pair: full_expr, sum_expr or a primary.
-    pub fn expr(&mut self, pair: Pair<'_, Rule>) -> Expr {
-        let span = self.span(&pair);
-        if self.depth >= MAX_EXPR_DEPTH {
-            if self.depth == MAX_EXPR_DEPTH {
-                self.errors.push(too_deep(span, "this expression is nested too deeply"));
-            }
-            return Expr { kind: ExprKind::Number(0.0), span };
-        }
-        self.depth += 1;
-        let e = self.expr_inner(pair, span);
-        self.depth -= 1;
-        e
-    }
-
-    fn expr_inner(&mut self, pair: Pair<'_, Rule>, span: Span) -> Expr {
-        match pair.as_rule() {
-            Rule::full_expr | Rule::sum_expr => self.operator_chain(pair),
-            Rule::number => {
-                let n = parse_number(pair.as_str());
-                if n.is_infinite() {
-                    self.errors.push(
-                        Diagnostic::error(
-                            "rayscene::number",
-                            format!("the number `{}` is too large", pair.as_str()),
-                            span,
-                        )
-                        .with_label("beyond the largest float, about 1.8e308"),
-                    );
-                }
-                Expr { kind: ExprKind::Number(n), span }
-            }
-            Rule::bad_number => {
-                self.errors.push(
-                    Diagnostic::error("rayscene::number", format!("malformed number `{}`", pair.as_str()), span)
-                        .with_label("a number has at most one decimal point")
-                        .with_help("separate the values with a comma, or remove the extra `.`"),
-                );
-                Expr { kind: ExprKind::Number(0.0), span }
-            }
-            Rule::string => Expr { kind: ExprKind::Str(unescape(first(pair.into_inner()).as_str()).into()), span },
-            Rule::unterminated_string => {
-                self.errors.push(
-                    Diagnostic::error("rayscene::unterminated_string", "unterminated string", span)
-                        .with_label("this string has no closing quote")
-                        .with_help("add a `\"` before the end of the line"),
-                );
-                Expr { kind: ExprKind::Str("".into()), span }
-            }
-            Rule::vector_lit => {
-                Expr { kind: ExprKind::Vector(pair.into_inner().map(|p| self.expr(p)).collect()), span }
-            }
-            Rule::paren_expr => {
-                let inner = self.expr(first(pair.into_inner()));
-                Expr { span, ..inner }
-            }
-            Rule::colour_expr => self.colour_expr(pair),
-            Rule::colour_ctor => {
-                let mut inner = pair.into_inner();
-                let model = ColourModel::from_text(inner.next().expect("colour_ctor: model").as_str())
-                    .expect("colour_model text is a ColourModel");
-                let value = self.expr(inner.next().expect("colour_ctor: value"));
-                Expr { kind: ExprKind::ColourModel(model, Box::new(value)), span }
-            }
-            Rule::func_call => {
-                let mut inner = pair.into_inner();
-                let f = Builtin::from_text(inner.next().expect("func_call: name").as_str())
-                    .expect("func_name text is a Builtin");
-                Expr { kind: ExprKind::Call(f, inner.map(|p| self.expr(p)).collect()), span }
-            }
-            Rule::macro_call => {
-                let mut inner = pair.into_inner();
-                let name = self.ident(inner.next().expect("macro_call: name"));
-                match inner.next() {
-                    Some(args) => {
-                        let args = args.into_inner().map(|p| self.expr(p)).collect();
-                        Expr { kind: ExprKind::MacroCall(name, args), span }
-                    }
-                    None => Expr { kind: ExprKind::Ident(name.sym), span: name.span },
-                }
-            }
-            Rule::constant => {
-                let c = Constant::from_text(pair.as_str()).expect("constant text is a Constant");
-                Expr { kind: ExprKind::Const(c), span }
-            }
-            Rule::ident => self.ident_expr(pair),
-            rule if block_kind(rule).is_some() => Expr { kind: ExprKind::Block(Box::new(self.block(pair))), span },
-            rule => unreachable!("not an expression rule: {rule:?}"),
-        }
-    }
-
-    fn ident_expr(&mut self, pair: Pair<'_, Rule>) -> Expr {
-        let id = self.ident(pair);
-        Expr { kind: ExprKind::Ident(id.sym), span: id.span }
-    }
-
-    /// `a op b op c ...` to a tree, by precedence climbing (shunting-yard); all binary
-    /// operators are left-associative. A trailing `? :` takes the whole chain as its
-    /// condition.
-    fn operator_chain(&mut self, pair: Pair<'_, Rule>) -> Expr {
-        let mut operands: Vec<Expr> = Vec::new();
-        let mut pending: Vec<BinaryOp> = Vec::new();
-        let mut ternary = None;
-        let mut operand = Operand::default();
-        for p in pair.into_inner() {
-            match p.as_rule() {
-                Rule::prefix_op => {
-                    let op = match p.as_str() {
-                        "-" => UnaryOp::Neg,
-                        "+" => UnaryOp::Plus,
-                        _ => UnaryOp::Not,
-                    };
-                    operand.prefixes.push((op, self.span(&p)));
-                }
-                Rule::member => operand.members.push((p.as_str()[1..].to_string(), self.span(&p))),
-                Rule::infix_op | Rule::arith_op => {
-                    operands.push(self.finish_operand(std::mem::take(&mut operand)));
-                    let op = BinaryOp::from_text(p.as_str()).expect("operator text is a BinaryOp");
-                    while pending.last().is_some_and(|top| top.precedence() >= op.precedence()) {
-                        reduce(&mut operands, &mut pending);
-                    }
-                    pending.push(op);
-                }
-                Rule::ternary_tail => {
-                    let mut inner = p.into_inner();
-                    let a = self.expr(inner.next().expect("ternary: then"));
-                    let b = self.expr(inner.next().expect("ternary: else"));
-                    ternary = Some((a, b));
-                }
-                _ => operand.primary = Some(self.expr(p)),
-            }
-        }
-        operands.push(self.finish_operand(operand));
-        if operands.len() > MAX_CHAIN {
-            let span = operands[0].span.to(operands[operands.len() - 1].span);
-            self.errors.push(too_deep(span, &format!("an expression of more than {MAX_CHAIN} terms")));
-            return Expr { kind: ExprKind::Number(0.0), span };
-        }
-        while !pending.is_empty() {
-            reduce(&mut operands, &mut pending);
-        }
-        let cond = operands.pop().expect("operator chain: at least one operand");
-        match ternary {
-            None => cond,
-            Some((a, b)) => {
-                let span = cond.span.to(b.span);
-                Expr { kind: ExprKind::Ternary(Box::new(cond), Box::new(a), Box::new(b)), span }
-            }
-        }
-    }
-
-    /// Builds one operand: member accesses bind tighter than prefix operators, which
-    /// apply right to left. Done iteratively, so that a long run of `- - - -` cannot
-    /// deepen the Rust stack.
-    fn finish_operand(&mut self, o: Operand) -> Expr {
-        let mut e = o.primary.expect("grammar: an operand has a primary");
-        if o.members.len() > MAX_REPEAT || o.prefixes.len() > MAX_REPEAT {
-            let first = o.prefixes.first().map_or(e.span, |(_, s)| *s);
-            let last = o.members.last().map_or(e.span, |(_, s)| *s);
-            self.errors.push(too_deep(
-                first.to(last),
-                &format!("more than {MAX_REPEAT} signs or component accesses in a row"),
-            ));
-            return e;
-        }
-        for (name, span) in o.members {
-            let member = Member::from_text(&name).expect("member_name text is a Member");
-            let span = e.span.to(span);
-            e = Expr { kind: ExprKind::Member(Box::new(e), member), span };
-        }
-        for (op, span) in o.prefixes.into_iter().rev() {
-            let span = span.to(e.span);
-            e = Expr { kind: ExprKind::Unary(op, Box::new(e)), span };
-        }
-        e
-    }
-
-    fn colour_expr(&mut self, pair: Pair<'_, Rule>) -> Expr {
-        let span = self.span(&pair);
-        let mut base = None;
-        let mut channels = Vec::new();
-        for p in pair.into_inner() {
-            match p.as_rule() {
-                Rule::colour_kw => {}
-                Rule::colour_component => {
-                    let mut inner = p.into_inner();
-                    let ch = Channel::from_text(inner.next().expect("component: channel").as_str())
-                        .expect("channel_kw text is a Channel");
-                    channels.push((ch, self.expr(inner.next().expect("component: value"))));
-                }
-                _ => base = Some(Box::new(self.expr(p))),
-            }
-        }
-        Expr { kind: ExprKind::Colour(base, channels), span }
+    fn map_entry(&mut self, pair: Pair<'_, Rule>) -> MapEntry {
+        let mut inner = pair.into_inner();
+        let key = self.expr(inner.next().expect("map_entry: key"));
+        MapEntry { key, items: self.items(inner) }
     }
 
     // ---------------------------------------------------------------------------------
@@ -508,22 +404,15 @@ impl Lowerer<'_> {
         let word = first(pair.into_inner());
         let span = self.span(&word);
         let text = word.as_str();
-        let d = if let Some(d) = unsupported(text, span) {
-            d
-        } else if keywords::all_keywords().contains(&text) {
-            Diagnostic::error("rayscene::syntax", format!("`{text}` does not open a block"), span)
-                .with_label("not followed by `{ ... }`")
-                .with_help(format!("write `{text}` followed by its value, without braces"))
-        } else {
-            let d = Diagnostic::error("rayscene::unknown_keyword", format!("unknown block `{text}`"), span)
-                .with_label("not a keyword");
-            match did_you_mean(text, BlockKind::ALL.iter().map(|k| k.text())) {
-                Some(s) => d.with_help(format!("did you mean `{s}`?")),
-                None => d.with_help(
-                    "objects are sphere, plane, box, cylinder, cone, union and object; \
-                     a declared object is placed with `object { Name }`",
-                ),
-            }
+        let d = Diagnostic::error("rayscene::unknown_keyword", format!("unknown block `{text}`"), span)
+            .with_label("not a keyword");
+        let blocks = Kw::ALL.iter().filter(|k| k.opens_block()).map(|k| k.text());
+        let d = match did_you_mean(text, blocks) {
+            Some(s) => d.with_help(format!("did you mean `{s}`?")),
+            None => d.with_help(
+                "objects are sphere, plane, box, cylinder, cone, torus, union, difference, and so on; \
+                 a declared object is placed with `object { Name }`",
+            ),
         };
         self.errors.push(d);
         None
@@ -533,9 +422,8 @@ impl Lowerer<'_> {
         let word = first(pair.into_inner());
         let span = self.span(&word);
         let text = word.as_str();
-        let d = if let Some(d) = unsupported(text, span) {
-            d
-        } else if let Some(s) = did_you_mean(text, keywords::all_keywords()) {
+        let settings = Kw::ALL.iter().filter(|k| k.info().setting.is_some()).map(|k| k.text());
+        let d = if let Some(s) = did_you_mean(text, settings) {
             Diagnostic::error("rayscene::unknown_keyword", format!("unknown keyword `{text}`"), span)
                 .with_label("not a keyword")
                 .with_help(format!("did you mean `{s}`?"))
@@ -555,111 +443,102 @@ impl Lowerer<'_> {
         // The span covers `#word`, not the rest of the line the rule swallowed.
         let prefix = pair.as_str().len() - text.len();
         let span = Span { end: span.start + (prefix + word.len()) as u32, ..span };
-        let d = if UNSUPPORTED_POV_DIRECTIVES.contains(&word) {
-            Diagnostic::error("rayscene::unsupported", format!("`#{word}` is not supported by rayscene"), span)
-                .with_label("a POV-Ray directive rayscene does not implement")
-        } else {
-            let d = Diagnostic::error("rayscene::unknown_directive", format!("unknown directive `#{word}`"), span)
-                .with_label("not a directive");
-            match did_you_mean(word, DIRECTIVES.iter().copied()) {
-                Some(s) => d.with_help(format!("did you mean `#{s}`?")),
-                None => d,
-            }
+        let d = Diagnostic::error("rayscene::unknown_directive", format!("unknown directive `#{word}`"), span)
+            .with_label("not a directive");
+        let d = match did_you_mean(word, keywords::directives()) {
+            Some(s) => d.with_help(format!("did you mean `#{s}`?")),
+            None => d,
         };
         self.errors.push(d);
         None
     }
 }
 
+/// Gives `item` to the setting before it when that setting takes values written after
+/// it (`checker Red Blue`); returns the item if it stays an item of its own.
+fn absorb(prev: Option<&mut Item>, item: Item) -> Option<Item> {
+    let Some(Item { kind: ItemKind::Setting(s), span }) = prev else { return Some(item) };
+    let Some(arity) = s.kw.info().setting.filter(|a| a.absorbs) else { return Some(item) };
+    if s.args.len() >= arity.max as usize {
+        return Some(item);
+    }
+    let arg = match item.kind {
+        ItemKind::Value(e) => e,
+        ItemKind::Block(b) if arity.blocks && matches!(b.kw, Kw::Pigment | Kw::Normal | Kw::Texture) => {
+            let span = b.span;
+            Expr { kind: ExprKind::Block(Box::new(b)), span }
+        }
+        kind => return Some(Item { kind, ..item }),
+    };
+    *span = span.to(arg.span);
+    s.args.push(arg);
+    None
+}
+
+/// A value split off a setting, as an item of its own.
+fn value_as_item(e: Expr) -> Item {
+    let span = e.span;
+    match e.kind {
+        ExprKind::Block(b) => Item { kind: ItemKind::Block(*b), span },
+        kind => Item { kind: ItemKind::Value(Expr { kind, span }), span },
+    }
+}
+
+/// "`phong` does not open a block", saying what the word is instead.
+fn not_a_block(kw: Kw, span: Span) -> Diagnostic {
+    let text = kw.text();
+    let info = kw.info();
+    if info.unsupported {
+        return unsupported(text, span);
+    }
+    let d = Diagnostic::error("rayscene::syntax", format!("`{text}` does not open a block"), span)
+        .with_label("not followed by `{ ... }`");
+    if info.directive {
+        d.with_help(format!("`{text}` is a directive: write `#{text}`"))
+    } else {
+        d.with_help(format!("write `{text}` followed by its value, without braces"))
+    }
+}
+
+/// The error for a keyword written without `{` that only opens blocks, or for an
+/// expression word that is not followed by what it needs.
+fn not_a_setting(kw: Kw, span: Span) -> Diagnostic {
+    let text = kw.text();
+    let info = kw.info();
+    if info.unsupported {
+        return unsupported(text, span);
+    }
+    if info.directive {
+        return Diagnostic::error("rayscene::syntax", format!("`{text}` is a directive"), span)
+            .with_label("`#` missing")
+            .with_help(format!("write `#{text}`"));
+    }
+    if info.block.is_some() {
+        return Diagnostic::error("rayscene::syntax", format!("`{text}` needs a body in braces"), span)
+            .with_label("`{` expected after this")
+            .with_help(format!("write `{text} {{ ... }}`"));
+    }
+    Diagnostic::error("rayscene::syntax", format!("`{text}` is not complete here"), span)
+        .with_label("a value must follow")
+        .with_help(format!("`{text}` starts a value; see docs/language.md for how it is written"))
+}
+
 /// The diagnostic for a POV-Ray word that rayscene deliberately does not implement.
-pub fn unsupported(word: &str, span: Span) -> Option<Diagnostic> {
-    UNSUPPORTED_POV_WORDS.contains(&word).then(|| {
-        Diagnostic::error("rayscene::unsupported", format!("`{word}` is not supported by rayscene"), span)
-            .with_label("a POV-Ray feature outside rayscene's language")
-            .with_help("the supported language is described in docs/language.md")
-    })
+pub fn unsupported(word: &str, span: Span) -> Diagnostic {
+    Diagnostic::error("rayscene::unsupported", format!("`{word}` is not supported by rayscene"), span)
+        .with_label("a POV-Ray feature outside rayscene's language")
+        .with_help("the supported language is described in docs/language.md")
 }
 
-/// The parts of one operand, as the grammar lists them.
-#[derive(Default)]
-struct Operand {
-    prefixes: Vec<(UnaryOp, Span)>,
-    primary: Option<Expr>,
-    members: Vec<(String, Span)>,
+/// Whether `word` is a POV-Ray word that rayscene does not implement.
+pub fn is_unsupported(word: &str) -> bool {
+    Kw::from_text(word).is_some_and(|k| k.info().unsupported)
 }
 
-fn too_deep(span: Span, what: &str) -> Diagnostic {
-    Diagnostic::error("rayscene::nesting", what.to_string(), span)
-        .with_label("too deep")
-        .with_help("split it up with `#declare`d parts")
-}
-
-fn block_kind(rule: Rule) -> Option<BlockKind> {
-    Some(match rule {
-        Rule::sphere => BlockKind::Sphere,
-        Rule::box_block => BlockKind::Box,
-        Rule::cylinder => BlockKind::Cylinder,
-        Rule::cone => BlockKind::Cone,
-        Rule::plane => BlockKind::Plane,
-        Rule::union => BlockKind::Union,
-        Rule::object => BlockKind::Object,
-        Rule::light_source => BlockKind::LightSource,
-        Rule::camera => BlockKind::Camera,
-        Rule::background => BlockKind::Background,
-        Rule::global_settings => BlockKind::GlobalSettings,
-        Rule::pigment => BlockKind::Pigment,
-        Rule::finish => BlockKind::Finish,
-        Rule::texture => BlockKind::Texture,
-        Rule::interior => BlockKind::Interior,
-        Rule::transform_block => BlockKind::Transform,
-        Rule::reflection_block => BlockKind::Reflection,
-        _ => return None,
-    })
-}
-
-fn reduce(operands: &mut Vec<Expr>, pending: &mut Vec<BinaryOp>) {
-    let op = pending.pop().expect("reduce: an operator");
-    let rhs = operands.pop().expect("reduce: right operand");
-    let lhs = operands.pop().expect("reduce: left operand");
-    let span = lhs.span.to(rhs.span);
-    operands.push(Expr { kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)), span });
-}
-
-fn first<'i>(mut pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Pair<'i, Rule> {
+pub(super) fn first<'i>(mut pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Pair<'i, Rule> {
     pairs.next().expect("grammar guarantees an inner pair")
 }
 
 fn first_rule(pairs: &mut Pairs<'_, Rule>) -> Rule {
     pairs.next().expect("grammar guarantees a leading keyword").as_rule()
-}
-
-/// The grammar only admits digit strings that Rust's float parser accepts; `1.` and `.5`
-/// included.
-fn parse_number(text: &str) -> f64 {
-    text.parse().expect("number rule admits only valid floats")
-}
-
-/// POV-Ray's escapes: `\"` `\\` `\n` `\t` `\r` `\a` `\b` `\f` `\v` `\'`. An unknown escape
-/// keeps the character after the backslash.
-pub fn unescape(raw: &str) -> String {
-    let mut out = String::with_capacity(raw.len());
-    let mut chars = raw.chars();
-    while let Some(c) = chars.next() {
-        if c != '\\' {
-            out.push(c);
-            continue;
-        }
-        match chars.next() {
-            Some('n') => out.push('\n'),
-            Some('t') => out.push('\t'),
-            Some('r') => out.push('\r'),
-            Some('a') => out.push('\u{7}'),
-            Some('b') => out.push('\u{8}'),
-            Some('f') => out.push('\u{c}'),
-            Some('v') => out.push('\u{b}'),
-            Some(other) => out.push(other),
-            None => out.push('\\'),
-        }
-    }
-    out
 }

@@ -12,12 +12,14 @@ mod errors;
 pub mod intern;
 pub mod keywords;
 mod lower;
+mod lower_expr;
 pub mod printer;
 mod reader;
 mod remap;
 
 pub use balance::MAX_NESTING;
-pub use lower::{unescape, unsupported};
+pub use lower::{is_unsupported, unsupported};
+pub use lower_expr::unescape;
 pub use reader::{Items, ReadPlan, read_items};
 
 use crate::diag::{Diagnostic, FileId};
@@ -59,13 +61,32 @@ mod tests {
         SceneParser::parse(rule, text).is_ok_and(|mut p| p.next().is_some_and(|p| p.as_str() == text))
     }
 
+    /// The `keyword_text` rule for grammar/lexical.pest, generated from the table:
+    /// alternatives grouped by first letter, longest first within a group.
+    fn keyword_rule_text() -> String {
+        let mut groups: std::collections::BTreeMap<char, Vec<&str>> = Default::default();
+        for k in keywords::all_keywords() {
+            groups.entry(k.chars().next().unwrap_or('_')).or_default().push(&k[1..]);
+        }
+        let lines: Vec<String> = groups
+            .into_iter()
+            .map(|(c, mut rest)| {
+                rest.sort_by(|a, b| b.len().cmp(&a.len()).then(a.cmp(b)));
+                let alts: Vec<String> = rest.iter().map(|r| format!("\"{r}\"")).collect();
+                format!("\"{c}\" ~ ({})", alts.join(" | "))
+            })
+            .collect();
+        format!("keyword_text = _{{\n      {}\n}}", lines.join("\n    | "))
+    }
+
     /// The grammar's keyword table and `keywords::all_keywords` must agree, or a name
     /// could spell a keyword, or a keyword be taken for a name.
     #[test]
     fn grammar_keywords_match_the_enums() {
         let all = keywords::all_keywords();
+        let fix = || format!("replace the rule in grammar/lexical.pest with:\n{}", keyword_rule_text());
         for k in &all {
-            assert!(matches(Rule::keyword, k), "the grammar does not know `{k}`");
+            assert!(matches(Rule::keyword, k), "the grammar does not know `{k}`; {}", fix());
             assert!(!matches(Rule::ident, k), "`{k}` is accepted as a name");
             assert!(matches(Rule::ident, &format!("{k}x")), "`{k}x` is refused as a name");
         }
@@ -73,12 +94,42 @@ mod tests {
         for k in &all {
             for end in 1..k.len() {
                 let prefix = &k[..end];
-                assert!(all.contains(&prefix) || !matches(Rule::keyword, prefix), "`{prefix}` is a keyword");
+                assert!(all.contains(&prefix) || !matches(Rule::keyword, prefix), "`{prefix}` is a keyword; {}", fix());
             }
             for tail in ["s", "_", "2", "a"] {
                 let longer = format!("{k}{tail}");
                 assert!(all.contains(&longer.as_str()) || !matches(Rule::keyword, &longer), "`{longer}` is a keyword");
             }
+        }
+    }
+
+    /// Each expression word list of grammar/expr.pest names exactly its enum's words.
+    #[test]
+    fn expression_word_rules_match_the_enums() {
+        use keywords::{Builtin, Channel, ColourModel, Constant, Kw, Member};
+        let check = |rule: Rule, words: Vec<&str>, what: &str| {
+            for w in &words {
+                assert!(matches(rule, w), "{what}: the grammar does not know `{w}`");
+            }
+            for k in keywords::all_keywords() {
+                assert!(words.contains(&k) || !matches(rule, k), "{what}: `{k}` is in the grammar, not in the enum");
+            }
+        };
+        check(Rule::func_name, Builtin::ALL.iter().map(|b| b.text()).collect(), "func_name");
+        check(Rule::constant, Constant::ALL.iter().map(|c| c.text()).collect(), "constant");
+        check(Rule::colour_model, ColourModel::ALL.iter().map(|c| c.text()).collect(), "colour_model");
+        check(Rule::channel_kw, Channel::ALL.iter().map(|c| c.text()).collect(), "channel_kw");
+        for m in Member::ALL {
+            assert!(matches(Rule::member, &format!(".{}", m.text())), "member `{}`", m.text());
+        }
+        // Every directive word of the table has its `#word` rule, and no other `#word`
+        // is taken for a known directive.
+        for w in keywords::directives() {
+            assert!(!matches(Rule::unknown_directive, &format!("#{w}")), "`#{w}` is not a known directive");
+        }
+        for k in Kw::ALL.iter().filter(|k| !k.info().directive) {
+            let text = format!("#{}", k.text());
+            assert!(matches(Rule::unknown_directive, &text), "`{text}` is taken for a directive");
         }
     }
 }

@@ -48,7 +48,8 @@ impl Printer<'_> {
                 let kw = if d.local { "#local" } else { "#declare" };
                 let semi = if d.semicolon.is_some() { ";" } else { " (no `;`)" };
                 let value = self.expr(&d.value);
-                self.line(item, format!("{kw} {} = {value}{semi}", self.names.name(d.name.sym)));
+                let indices: String = d.indices.iter().map(|i| format!("[{}]", self.expr(i))).collect();
+                self.line(item, format!("{kw} {}{indices} = {value}{semi}", self.names.name(d.name.sym)));
                 self.block_body(&d.value);
             }
             ItemKind::Undef(id) => self.line(item, format!("#undef {}", self.names.name(id.sym))),
@@ -67,7 +68,8 @@ impl Printer<'_> {
             ItemKind::If(i) => self.if_item(item, i),
             ItemKind::IfDef(i) => {
                 let kw = if i.negated { "#ifndef" } else { "#ifdef" };
-                self.line(item, format!("{kw} ({})", self.names.name(i.name.sym)));
+                let indices: String = i.indices.iter().map(|e| format!("[{}]", self.expr(e))).collect();
+                self.line(item, format!("{kw} ({}{indices})", self.names.name(i.name.sym)));
                 self.nested(&i.then);
                 if let Some(o) = &i.otherwise {
                     self.label("#else");
@@ -97,29 +99,53 @@ impl Printer<'_> {
                 self.line(item, format!("#macro {}({})", self.names.name(m.name.sym), params.join(", ")));
                 self.nested(&m.body);
             }
+            ItemKind::Default(items) => {
+                self.line(item, "#default".into());
+                self.nested(items);
+            }
+            ItemKind::Fopen(f) => {
+                let t = format!("#fopen {} {} {:?}", self.names.name(f.name.sym), self.expr(&f.path), f.mode);
+                self.line(item, t)
+            }
+            ItemKind::Fclose(id) => self.line(item, format!("#fclose {}", self.names.name(id.sym))),
+            ItemKind::Read(r) => {
+                let targets: Vec<String> = r
+                    .targets
+                    .iter()
+                    .map(|(id, ix)| {
+                        let ix: String = ix.iter().map(|e| format!("[{}]", self.expr(e))).collect();
+                        format!("{}{ix}", self.names.name(id.sym))
+                    })
+                    .collect();
+                self.line(item, format!("#read ({}, {})", self.names.name(r.file.sym), targets.join(", ")));
+            }
+            ItemKind::Write(w) => {
+                let t = format!("#write ({}, {})", self.names.name(w.file.sym), self.list(&w.values));
+                self.line(item, t)
+            }
             ItemKind::Block(b) => {
-                let head = self.block_head(b);
-                self.line(item, head);
+                self.line(item, b.kw.text().to_string());
                 self.nested(&b.items);
             }
             ItemKind::Transform(op, e) => {
                 let t = format!("{} {}", op.text(), self.expr(e));
                 self.line(item, t)
             }
-            ItemKind::Checker(entries) => {
-                let e: Vec<String> = entries.iter().map(|e| self.expr(e)).collect();
-                self.line(item, format!("checker [{}]", e.join(", ")));
-                for e in entries {
-                    self.depth += 1;
-                    self.block_body(e);
-                    self.depth -= 1;
-                }
-            }
             ItemKind::Setting(s) => {
                 let args: Vec<String> = s.args.iter().map(|a| self.expr(a)).collect();
                 let albedo = if s.albedo { " albedo" } else { "" };
                 let sep = if args.is_empty() { "" } else { " " };
-                self.line(item, format!("{}{albedo}{sep}{}", s.keyword.text(), args.join(", ")));
+                self.line(item, format!("{}{albedo}{sep}{}", s.kw.text(), args.join(", ")));
+                for a in &s.args {
+                    self.depth += 1;
+                    self.block_body(a);
+                    self.depth -= 1;
+                }
+            }
+            ItemKind::MapEntry(m) => {
+                let t = format!("[{}]", self.expr(&m.key));
+                self.line(item, t);
+                self.nested(&m.items);
             }
             ItemKind::Value(e) => {
                 let t = format!("value {}", self.expr(e));
@@ -163,15 +189,12 @@ impl Printer<'_> {
         }
     }
 
-    fn block_head(&self, b: &Block) -> String {
-        let params: Vec<String> = b.params.iter().map(|p| self.expr(p)).collect();
-        if params.is_empty() { b.kind.text().to_string() } else { format!("{} [{}]", b.kind.text(), params.join(", ")) }
-    }
-
     /// The items of a block used as a value, printed under the line that names it.
     fn block_body(&mut self, e: &Expr) {
-        if let ExprKind::Block(b) = &e.kind {
-            self.nested(&b.items);
+        match &e.kind {
+            ExprKind::Block(b) => self.nested(&b.items),
+            ExprKind::Function(f) => self.block_body(&f.body),
+            _ => {}
         }
     }
 
@@ -194,7 +217,36 @@ impl Printer<'_> {
                 format!("color({})", parts.join(" "))
             }
             ExprKind::ColourModel(m, v) => format!("{}({})", m.text(), self.expr(v)),
-            ExprKind::Block(b) => format!("{{{}}}", self.block_head(b)),
+            ExprKind::Block(b) => format!("{{{}}}", b.kw.text()),
+            ExprKind::Index(a, i) => format!("{}[{}]", self.expr(a), self.expr(i)),
+            ExprKind::Function(f) => {
+                let size =
+                    f.size.as_ref().map(|(w, h)| format!(" {}, {}", self.expr(w), self.expr(h))).unwrap_or_default();
+                let params = f
+                    .params
+                    .as_ref()
+                    .map(|p| format!("({})", p.iter().map(|i| self.names.name(i.sym)).collect::<Vec<_>>().join(", ")))
+                    .unwrap_or_default();
+                format!("function{size}{params} {{ {} }}", self.expr(&f.body))
+            }
+            ExprKind::Array(a) => {
+                let dims: String = a
+                    .dims
+                    .iter()
+                    .map(|d| format!("[{}]", d.as_ref().map(|e| self.expr(e)).unwrap_or_default()))
+                    .collect();
+                let init = a.init.as_ref().map(|i| format!(" {}", self.array_init(i))).unwrap_or_default();
+                format!("array{dims}{init}")
+            }
+        }
+    }
+
+    fn array_init(&self, init: &ArrayInit) -> String {
+        match init {
+            ArrayInit::Value(e) => self.expr(e),
+            ArrayInit::List(items, _) => {
+                format!("{{{}}}", items.iter().map(|i| self.array_init(i)).collect::<Vec<_>>().join(", "))
+            }
         }
     }
 

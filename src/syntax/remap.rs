@@ -43,8 +43,9 @@ impl Remap<'_> {
         let Item { kind, span: _ } = item;
         match kind {
             ItemKind::Declare(d) => {
-                let Declare { local: _, name, value, semicolon: _ } = &mut **d;
+                let Declare { local: _, name, indices, value, semicolon: _ } = &mut **d;
                 self.ident(name);
+                self.exprs(indices);
                 self.expr(value);
             }
             ItemKind::Undef(id) => self.ident(id),
@@ -59,8 +60,9 @@ impl Remap<'_> {
                 self.optional_items(otherwise);
             }
             ItemKind::IfDef(i) => {
-                let IfDef { negated: _, name, then, otherwise } = &mut **i;
+                let IfDef { negated: _, name, indices, then, otherwise } = &mut **i;
                 self.ident(name);
+                self.exprs(indices);
                 self.items(then);
                 self.optional_items(otherwise);
             }
@@ -104,11 +106,35 @@ impl Remap<'_> {
                 }
                 self.items(body);
             }
+            ItemKind::Default(items) => self.items(items),
+            ItemKind::Fopen(f) => {
+                let Fopen { name, path, mode: _ } = &mut **f;
+                self.ident(name);
+                self.expr(path);
+            }
+            ItemKind::Fclose(name) => self.ident(name),
+            ItemKind::Read(r) => {
+                let Read { file, targets } = &mut **r;
+                self.ident(file);
+                for (name, indices) in targets {
+                    self.ident(name);
+                    self.exprs(indices);
+                }
+            }
+            ItemKind::Write(w) => {
+                let Write { file, values } = &mut **w;
+                self.ident(file);
+                self.exprs(values);
+            }
             ItemKind::Block(b) => self.block(b),
-            ItemKind::Checker(entries) => self.exprs(entries),
             ItemKind::Setting(s) => {
-                let Setting { keyword: _, keyword_span: _, albedo: _, args } = s;
+                let Setting { kw: _, keyword_span: _, albedo: _, args } = s;
                 self.exprs(args);
+            }
+            ItemKind::MapEntry(m) => {
+                let MapEntry { key, items } = &mut **m;
+                self.expr(key);
+                self.items(items);
             }
         }
     }
@@ -120,8 +146,7 @@ impl Remap<'_> {
     }
 
     fn block(&self, b: &mut Block) {
-        let Block { kind: _, keyword: _, params, items, span: _ } = b;
-        self.exprs(params);
+        let Block { kw: _, keyword: _, items, span: _ } = b;
         self.items(items);
     }
 
@@ -160,6 +185,41 @@ impl Remap<'_> {
                 }
             }
             ExprKind::Block(b) => self.block(b),
+            ExprKind::Index(a, i) => {
+                self.expr(a);
+                self.expr(i);
+            }
+            ExprKind::Function(f) => {
+                let FunctionDef { size, params, body } = &mut **f;
+                if let Some((w, h)) = size {
+                    self.expr(w);
+                    self.expr(h);
+                }
+                for p in params.iter_mut().flatten() {
+                    self.ident(p);
+                }
+                self.expr(body);
+            }
+            ExprKind::Array(a) => {
+                let ArrayLit { dims, init } = &mut **a;
+                for d in dims.iter_mut().flatten() {
+                    self.expr(d);
+                }
+                if let Some(init) = init {
+                    self.array_init(init);
+                }
+            }
+        }
+    }
+
+    fn array_init(&self, init: &mut ArrayInit) {
+        match init {
+            ArrayInit::Value(e) => self.expr(e),
+            ArrayInit::List(items, _) => {
+                for i in items {
+                    self.array_init(i);
+                }
+            }
         }
     }
 }
