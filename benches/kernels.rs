@@ -8,7 +8,7 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::{DAffine3, DQuat, DVec3};
 use rayscene::eval::{Define, Options};
 use rayscene::geometry::bvh::{Box32, Bvh};
-use rayscene::geometry::{self, Aabb, Interval, Ray, Shape};
+use rayscene::geometry::{Aabb, Interval, Ray, Shape};
 
 fn grid_boxes(n: usize) -> Vec<Box32> {
     let mut out = Vec::with_capacity(n * n * n);
@@ -45,11 +45,11 @@ fn primitives(c: &mut Criterion) {
         Shape::Cylinder { open: false },
         Shape::Cone { open: false, cut: 0.3 },
     ] {
-        g.bench_with_input(BenchmarkId::from_parameter(shape.name()), &shape, |b, &shape| {
+        g.bench_with_input(BenchmarkId::from_parameter(shape.name()), &shape, |b, shape| {
             b.iter(|| {
                 let mut hits = 0;
                 for r in &rays {
-                    hits += usize::from(geometry::intersect(shape, black_box(r), Interval::RAY).is_some());
+                    hits += usize::from(shape.intersect(black_box(r), Interval::RAY).is_some());
                 }
                 hits
             })

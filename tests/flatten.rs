@@ -3,8 +3,9 @@
 
 mod common;
 
-use glam::DVec3;
+use glam::{DAffine3, DVec3};
 use rayscene::eval::Options;
+use rayscene::geometry::{Geom, Instance};
 use rayscene::scene::Scene;
 
 fn load(text: &str) -> Scene {
@@ -13,9 +14,29 @@ fn load(text: &str) -> Scene {
         .value
 }
 
+/// Where an instance's canonical shape sits in the world.
+fn world_from_object(scene: &Scene, o: &Instance) -> DAffine3 {
+    match &o.geom {
+        Geom::Sphere { centre, radius } => DAffine3::from_scale(DVec3::splat(*radius)).with_translation(*centre),
+        Geom::Shape { xform, .. } => scene.store.xforms[*xform as usize].to_affine().inverse(),
+        Geom::Csg(_) => panic!("a CSG object has no single matrix"),
+    }
+}
+
+trait WithTranslation {
+    fn with_translation(self, t: DVec3) -> Self;
+}
+
+impl WithTranslation for DAffine3 {
+    fn with_translation(mut self, t: DVec3) -> DAffine3 {
+        self.translation = t;
+        self
+    }
+}
+
 /// The world-space centre of each bounded object (the canonical origin, mapped).
 fn centres(scene: &Scene) -> Vec<DVec3> {
-    scene.objects.iter().map(|o| o.object_from_world.to_affine().inverse().transform_point3(DVec3::ZERO)).collect()
+    scene.objects.iter().map(|o| world_from_object(scene, o).transform_point3(DVec3::ZERO)).collect()
 }
 
 #[track_caller]
@@ -59,7 +80,7 @@ fn parameter_forms_become_canonical_shapes_with_matrices() {
     assert_near(c[0], DVec3::new(1.0, 2.0, 3.0));
     assert_near(c[1], DVec3::new(0.0, 2.0, 1.5));
     // plane { <0,2,0>, 1 } is y = 1: the canonical origin maps onto it.
-    let plane = s.unbounded[0].object_from_world.to_affine().inverse();
+    let plane = world_from_object(&s, &s.unbounded[0]);
     assert_near(plane.transform_point3(DVec3::ZERO), DVec3::new(0.0, 1.0, 0.0));
     assert_near(plane.transform_vector3(DVec3::Y).normalize(), DVec3::Y);
 }

@@ -43,8 +43,9 @@ fn a_large_scene_loads_the_same_on_one_thread_and_on_several() {
     let several = load_with(&text, 3).unwrap();
     assert_eq!(one.object_count(), 16_000 + 32 + 32 * 3);
     assert_eq!(several.object_count(), one.object_count());
-    let matrices = |s: &Scene| s.objects.iter().map(|o| o.object_from_world.to_affine()).collect::<Vec<_>>();
-    assert_eq!(matrices(&several), matrices(&one));
+    let objects = |s: &Scene| s.objects.clone();
+    assert_eq!(objects(&several), objects(&one));
+    assert_eq!(several.store.xforms, one.store.xforms);
 }
 
 #[test]

@@ -9,8 +9,7 @@
 //!   compact single-precision instance matrices the tracer uses.
 
 use glam::{DAffine3, DQuat, DVec3};
-use rayscene::geometry::{self, Interval, Ray, Shape};
-use rayscene::scene::flat::ObjectFromWorld;
+use rayscene::geometry::{Interval, Ray, Shape, Xform};
 
 struct Rng(u64);
 
@@ -55,19 +54,18 @@ const SHAPES: &[Shape] = &[
 ];
 
 /// How far an object-space point is from the canonical surface.
-fn residual(shape: Shape, q: DVec3) -> f64 {
+fn residual(shape: &Shape, q: DVec3) -> f64 {
     let radial = (q.x * q.x + q.z * q.z).sqrt();
     match shape {
         Shape::Sphere => (q.length() - 1.0).abs(),
         Shape::Plane => q.y.abs(),
         Shape::Cube => (q.abs().max_element() - 1.0).abs(),
-        Shape::Cylinder { open } => {
+        &Shape::Cylinder { open } => {
             let side = (radial - 1.0).abs() + outside(q.y, 0.0, 1.0);
             let caps = (q.y.abs().min((q.y - 1.0).abs())) + (radial - 1.0).max(0.0);
             if open { side } else { side.min(caps) }
         }
-        Shape::Cone { open, cut } => {
-            let cut = f64::from(cut);
+        &Shape::Cone { open, cut } => {
             let side = (radial - q.y).abs() + outside(q.y, cut, 1.0);
             let top = (q.y - 1.0).abs() + (radial - 1.0).max(0.0);
             let bottom = if cut > 0.0 { (q.y - cut).abs() + (radial - cut).max(0.0) } else { f64::INFINITY };
@@ -81,7 +79,7 @@ fn outside(v: f64, lo: f64, hi: f64) -> f64 {
 }
 
 /// A point inside the shape's bounds (or on the plane) to aim rays at.
-fn target(shape: Shape, rng: &mut Rng) -> DVec3 {
+fn target(shape: &Shape, rng: &mut Rng) -> DVec3 {
     match shape.local_bounds() {
         Some(b) => {
             DVec3::new(rng.range(b.min.x, b.max.x), rng.range(b.min.y, b.max.y), rng.range(b.min.z, b.max.z)) * 0.9
@@ -100,7 +98,7 @@ fn tangents(n: DVec3) -> (DVec3, DVec3) {
 #[test]
 fn hits_are_on_the_surface_and_reproducible() {
     let mut rng = Rng(0x5eed_1234_abcd_0001);
-    for &shape in SHAPES {
+    for shape in SHAPES {
         let mut hits = 0;
         for _ in 0..400 {
             let world_from_object = rng.transform();
@@ -109,7 +107,7 @@ fn hits_are_on_the_surface_and_reproducible() {
             let origin = aim + rng.unit() * 20.0;
             let ray = Ray::new(origin, (aim - origin).normalize());
             let local = ray.transformed(&object_from_world);
-            let Some(hit) = geometry::intersect(shape, &local, Interval::RAY) else { continue };
+            let Some(hit) = shape.intersect(&local, Interval::RAY) else { continue };
             hits += 1;
             let q = local.at(hit.t);
             assert!(residual(shape, q) < 1e-9, "{shape:?}: {q} is off the surface");
@@ -117,12 +115,12 @@ fn hits_are_on_the_surface_and_reproducible() {
             // Back up along the ray and intersect again: the same point.
             let back = 0.75;
             let again = Ray::new(ray.at(hit.t - back), ray.dir).transformed(&object_from_world);
-            let h2 = geometry::intersect(shape, &again, Interval::new(1e-9, f64::INFINITY)).expect("re-intersection");
+            let h2 = shape.intersect(&again, Interval::new(1e-9, f64::INFINITY)).expect("re-intersection");
             assert!((h2.t - back).abs() < 1e-7, "{shape:?}: re-hit at {} instead of {back}", h2.t);
 
             // Leaving the hit point: anything found is further on, never the same point.
             let onward = Ray::new(ray.at(hit.t), ray.dir).transformed(&object_from_world);
-            if let Some(h3) = geometry::intersect(shape, &onward, Interval::RAY) {
+            if let Some(h3) = shape.intersect(&onward, Interval::RAY) {
                 assert!(h3.t > Interval::EPSILON);
                 assert!(residual(shape, onward.at(h3.t)) < 1e-9);
             }
@@ -134,32 +132,32 @@ fn hits_are_on_the_surface_and_reproducible() {
 #[test]
 fn normals_are_perpendicular_to_the_surface_under_any_transform() {
     let mut rng = Rng(0x0dd_ba11_5eed_0002);
-    for &shape in SHAPES {
+    for shape in SHAPES {
         for _ in 0..400 {
             let world_from_object = rng.transform();
             let object_from_world = world_from_object.inverse();
-            let packed = ObjectFromWorld::new(&object_from_world);
+            let packed = Xform::new(&object_from_world);
             let aim = world_from_object.transform_point3(target(shape, &mut rng));
             let origin = aim + rng.unit() * 20.0;
             let ray = Ray::new(origin, (aim - origin).normalize());
             let local = ray.transformed(&object_from_world);
-            let Some(hit) = geometry::intersect(shape, &local, Interval::RAY) else { continue };
+            let Some(hit) = shape.intersect(&local, Interval::RAY) else { continue };
             let (t1, t2) = tangents(hit.normal.normalize());
             // Inverse transpose, in double precision...
             let n = (object_from_world.matrix3.transpose() * hit.normal).normalize();
-            // ...and through the tracer's single-precision instance matrix.
-            let n32 = packed.normal_to_world(hit.normal).normalize();
-            assert!(n.dot(n32) > 1.0 - 1e-6, "{shape:?}: packed normal differs");
+            // ...and through the tracer's instance matrix.
+            let packed_n = packed.normal_to_world(hit.normal).normalize();
+            assert!(n.dot(packed_n) > 1.0 - 1e-12, "{shape:?}: packed normal differs");
             for t in [t1, t2] {
                 let tw = (world_from_object.matrix3 * t).normalize();
                 assert!(n.dot(tw).abs() < 1e-9, "{shape:?}: normal not perpendicular ({})", n.dot(tw));
-                assert!(n32.dot(tw).abs() < 1e-5, "{shape:?}: packed normal not perpendicular");
+                assert!(packed_n.dot(tw).abs() < 1e-9, "{shape:?}: packed normal not perpendicular");
             }
-            // The packed ray gives the same hit distance.
-            let local32 = packed.ray_to_object(&ray);
-            let h32 = geometry::intersect(shape, &local32, Interval::RAY).map(|h| h.t);
-            if let Some(t32) = h32 {
-                assert!((t32 - hit.t).abs() < 1e-3 * hit.t.max(1.0), "{shape:?}: {t32} vs {}", hit.t);
+            // The packed ray gives the same hit distance, to double precision.
+            let packed_ray = packed.ray_to_object(&ray);
+            let packed_t = shape.intersect(&packed_ray, Interval::RAY).map(|h| h.t);
+            if let Some(pt) = packed_t {
+                assert!((pt - hit.t).abs() < 1e-9 * hit.t.max(1.0), "{shape:?}: {pt} vs {}", hit.t);
             }
         }
     }
@@ -168,20 +166,20 @@ fn normals_are_perpendicular_to_the_surface_under_any_transform() {
 #[test]
 fn crossings_agree_with_the_nearest_hit() {
     let mut rng = Rng(0xc0ff_ee00_5eed_0003);
-    for &shape in SHAPES {
+    for shape in SHAPES {
         for _ in 0..200 {
             let world_from_object = rng.transform();
             let object_from_world = world_from_object.inverse();
             let aim = world_from_object.transform_point3(target(shape, &mut rng));
             let origin = aim + rng.unit() * 20.0;
             let local = Ray::new(origin, (aim - origin).normalize()).transformed(&object_from_world);
-            let mut xs = geometry::Crossings::default();
-            geometry::crossings(shape, &local, Interval::RAY, &mut xs);
-            let nearest = geometry::intersect(shape, &local, Interval::RAY).map(|h| h.t);
-            assert_eq!(xs.as_slice().first().copied(), nearest, "{shape:?}");
-            assert!(xs.as_slice().windows(2).all(|w| w[0] <= w[1]));
-            for &t in xs.as_slice() {
-                assert!(residual(shape, local.at(t)) < 1e-9);
+            let mut xs = Vec::new();
+            shape.crossings(&local, Interval::RAY, &mut xs);
+            let nearest = shape.intersect(&local, Interval::RAY).map(|h| h.t);
+            assert_eq!(xs.first().map(|c| c.t), nearest, "{shape:?}");
+            assert!(xs.windows(2).all(|w| w[0].t <= w[1].t));
+            for c in &xs {
+                assert!(residual(shape, local.at(c.t)) < 1e-9);
             }
         }
     }
@@ -191,18 +189,46 @@ fn crossings_agree_with_the_nearest_hit() {
 #[test]
 fn known_distances() {
     let ray = Ray::new(DVec3::new(0.0, 0.5, -5.0), DVec3::Z);
-    let t = |s: Shape| geometry::intersect(s, &ray, Interval::RAY).map(|h| h.t);
+    let t = |s: Shape| s.intersect(&ray, Interval::RAY).map(|h| h.t);
     assert_eq!(t(Shape::Sphere), Some(5.0 - 0.75f64.sqrt()));
     assert_eq!(t(Shape::Cube), Some(4.0));
     assert_eq!(t(Shape::Cylinder { open: false }), Some(4.0));
     // The cone's radius at y = 0.5 is 0.5.
     assert_eq!(t(Shape::Cone { open: false, cut: 0.0 }), Some(4.5));
     let down = Ray::new(DVec3::new(0.3, 4.0, 0.2), -DVec3::Y);
-    assert_eq!(geometry::intersect(Shape::Plane, &down, Interval::RAY).map(|h| h.t), Some(4.0));
+    assert_eq!(Shape::Plane.intersect(&down, Interval::RAY).map(|h| h.t), Some(4.0));
     // Looking down into an open tube sees its inside wall, never a cap.
     let into = Ray::new(DVec3::new(0.0, 1.2, 0.0), DVec3::new(1.0, -1.0, 0.0).normalize());
-    let h = geometry::intersect(Shape::Cylinder { open: true }, &into, Interval::RAY).unwrap();
+    let h = Shape::Cylinder { open: true }.intersect(&into, Interval::RAY).unwrap();
     assert!((h.t - 2f64.sqrt()).abs() < 1e-12 && h.normal.y == 0.0);
-    let capped = geometry::intersect(Shape::Cylinder { open: false }, &into, Interval::RAY).unwrap();
+    let capped = Shape::Cylinder { open: false }.intersect(&into, Interval::RAY).unwrap();
     assert!((capped.t - 0.2 * 2f64.sqrt()).abs() < 1e-12 && capped.normal == DVec3::Y);
+}
+
+/// The inside test agrees with the crossings: between two crossings a ray is either in
+/// or out, it changes at each crossing, and each normal points to the outside.
+#[test]
+fn inside_agrees_with_crossings_and_normals_point_out() {
+    let mut rng = Rng(0x1bad_b002_5eed_0004);
+    for shape in SHAPES {
+        for _ in 0..300 {
+            let aim = target(shape, &mut rng);
+            let origin = aim + rng.unit() * 20.0;
+            let ray = Ray::new(origin, (aim - origin).normalize());
+            let mut xs = Vec::new();
+            shape.crossings(&ray, Interval::new(0.0, f64::INFINITY), &mut xs);
+            for c in &xs {
+                let p = ray.at(c.t);
+                let n = c.normal.normalize();
+                let step = 1e-6;
+                assert!(!shape.inside(p + step * n), "{shape:?}: outside along the normal at {p}");
+                assert!(shape.inside(p - step * n), "{shape:?}: inside against the normal at {p}");
+            }
+            for w in xs.windows(2) {
+                let mid = ray.at(0.5 * (w[0].t + w[1].t));
+                let entering = w[0].normal.dot(ray.dir) < 0.0;
+                assert_eq!(shape.inside(mid), entering, "{shape:?}: between crossings at {mid}");
+            }
+        }
+    }
 }

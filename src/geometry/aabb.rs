@@ -32,3 +32,25 @@ impl Aabb {
         Aabb { min: centre - extent, max: centre + extent }
     }
 }
+
+impl Aabb {
+    /// Whether `ray` passes through the box anywhere inside `range` (slab test).
+    pub fn hit(&self, ray: &super::Ray, range: super::Interval) -> bool {
+        let inv = DVec3::ONE / ray.dir;
+        let t0 = (self.min - ray.origin) * inv;
+        let t1 = (self.max - ray.origin) * inv;
+        let near = t0.min(t1).max_element().max(range.min);
+        let far = t0.max(t1).min_element().min(range.max);
+        // NaN (a zero direction component with the origin on a slab plane) counts as a hit.
+        near.partial_cmp(&far) != Some(std::cmp::Ordering::Greater)
+    }
+
+    /// The overlap of two boxes (possibly empty).
+    pub fn intersect(self, other: Aabb) -> Aabb {
+        Aabb { min: self.min.max(other.min), max: self.max.min(other.max) }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.min.cmpgt(self.max).any()
+    }
+}

@@ -1,23 +1,30 @@
 //! `cone { P1, r1, P2, r2 [open] }` is a slice of the unit cone x^2 + z^2 = y^2: the
 //! apex at the origin, radius 1 at y = 1, cut at y = `cut` (the ratio of the small
 //! radius to the large one; 0 for a pointed cone). The matrix puts the large end at
-//! the end with the larger radius.
+//! the end with the larger radius. Its inside is the solid frustum, caps or not.
 
 use glam::DVec3;
 
-use super::{Crossings, Interval, LocalHit, Ray, solve_quadratic};
+use super::{Crossing, Interval, LocalHit, Ray, solve_quadratic};
 
 pub(super) fn intersect(ray: &Ray, range: Interval, open: bool, cut: f64) -> Option<LocalHit> {
     candidates(ray, open, cut).into_iter().flatten().filter(|h| range.surrounds(h.t)).min_by(|a, b| a.t.total_cmp(&b.t))
 }
 
-pub(super) fn crossings(ray: &Ray, range: Interval, open: bool, cut: f64, out: &mut Crossings) {
+pub(super) fn crossings(ray: &Ray, range: Interval, open: bool, cut: f64, out: &mut Vec<Crossing>) {
+    let start = out.len();
     for h in candidates(ray, open, cut).into_iter().flatten() {
         if range.surrounds(h.t) {
-            out.push(h.t);
+            out.push(Crossing { t: h.t, normal: h.normal });
         }
     }
-    out.sort();
+    out[start..].sort_unstable_by(|a, b| a.t.total_cmp(&b.t));
+}
+
+/// The solid frustum, even when `open` (POV-Ray's 1e-10 slack).
+pub(super) fn inside(p: DVec3, cut: f64) -> bool {
+    const SLACK: f64 = 1e-10;
+    p.x * p.x + p.z * p.z <= p.y * p.y + SLACK && (cut - SLACK..=1.0 + SLACK).contains(&p.y)
 }
 
 /// Side hits with cut <= y <= 1 (which also rules out the mirrored lower nappe) and,

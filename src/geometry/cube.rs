@@ -1,9 +1,9 @@
 //! `box { A, B }` is the cube [-1, 1]^3, scaled to half the extent and moved to the
-//! centre. Intersected with the slab method.
+//! centre. Intersected with the slab method. Inside is closed: the surface is inside.
 
 use glam::DVec3;
 
-use super::{Crossings, Interval, LocalHit, Ray};
+use super::{Crossing, Interval, LocalHit, Ray};
 
 pub(super) fn intersect(ray: &Ray, range: Interval) -> Option<LocalHit> {
     let s = slabs(ray)?;
@@ -16,14 +16,18 @@ pub(super) fn intersect(ray: &Ray, range: Interval) -> Option<LocalHit> {
     }
 }
 
-pub(super) fn crossings(ray: &Ray, range: Interval, out: &mut Crossings) {
+pub(super) fn crossings(ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
     if let Some(s) = slabs(ray) {
-        for t in [s.near, s.far] {
+        for (t, normal) in [(s.near, s.near_normal), (s.far, s.far_normal)] {
             if range.surrounds(t) {
-                out.push(t);
+                out.push(Crossing { t, normal });
             }
         }
     }
+}
+
+pub(super) fn inside(p: DVec3) -> bool {
+    p.abs().max_element() <= 1.0
 }
 
 struct Slabs {

@@ -1,21 +1,29 @@
 //! `cylinder { P1, P2, r [open] }` is the unit cylinder around the y axis, radius 1,
-//! y in [0, 1], stretched from P1 to P2 and scaled by r across.
+//! y in [0, 1], stretched from P1 to P2 and scaled by r across. Its inside is the solid
+//! cylinder, caps or not.
 
 use glam::DVec3;
 
-use super::{Crossings, Interval, LocalHit, Ray, solve_quadratic};
+use super::{Crossing, Interval, LocalHit, Ray, solve_quadratic};
 
 pub(super) fn intersect(ray: &Ray, range: Interval, open: bool) -> Option<LocalHit> {
     candidates(ray, open).into_iter().flatten().filter(|h| range.surrounds(h.t)).min_by(|a, b| a.t.total_cmp(&b.t))
 }
 
-pub(super) fn crossings(ray: &Ray, range: Interval, open: bool, out: &mut Crossings) {
+pub(super) fn crossings(ray: &Ray, range: Interval, open: bool, out: &mut Vec<Crossing>) {
+    let start = out.len();
     for h in candidates(ray, open).into_iter().flatten() {
         if range.surrounds(h.t) {
-            out.push(h.t);
+            out.push(Crossing { t: h.t, normal: h.normal });
         }
     }
-    out.sort();
+    out[start..].sort_unstable_by(|a, b| a.t.total_cmp(&b.t));
+}
+
+/// The solid cylinder, even when `open` (POV-Ray's 1e-10 slack).
+pub(super) fn inside(p: DVec3) -> bool {
+    const SLACK: f64 = 1e-10;
+    p.x * p.x + p.z * p.z <= 1.0 + SLACK && (-SLACK..=1.0 + SLACK).contains(&p.y)
 }
 
 /// The side hits within 0 <= y <= 1 and, unless open, the cap hits within the unit disc.

@@ -1,18 +1,23 @@
 //! `plane { N, d }` is the plane y = 0 (normal +y) rotated onto N and moved d along it.
+//! Its inside is the half-space opposite the normal, y < 0 (with POV-Ray's 1e-10 slack).
 
 use glam::DVec3;
 
-use super::{Crossings, Interval, LocalHit, Ray};
+use super::{Crossing, Interval, LocalHit, Ray};
 
 pub(super) fn intersect(ray: &Ray, range: Interval) -> Option<LocalHit> {
     let t = root(ray)?;
     range.surrounds(t).then_some(LocalHit { t, normal: DVec3::Y })
 }
 
-pub(super) fn crossings(ray: &Ray, range: Interval, out: &mut Crossings) {
+pub(super) fn crossings(ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
     if let Some(t) = root(ray).filter(|&t| range.surrounds(t)) {
-        out.push(t);
+        out.push(Crossing { t, normal: DVec3::Y });
     }
+}
+
+pub(super) fn inside(p: DVec3) -> bool {
+    p.y < 1e-10
 }
 
 fn root(ray: &Ray) -> Option<f64> {

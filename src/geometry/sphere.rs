@@ -1,6 +1,9 @@
 //! `sphere { C, r }` is the unit sphere at the origin, scaled by r and moved to C.
+//! Inside is strict, as in POV-Ray: the surface itself is outside.
 
-use super::{Crossings, Interval, LocalHit, Ray, solve_quadratic};
+use glam::DVec3;
+
+use super::{Crossing, Interval, LocalHit, Ray, solve_quadratic};
 
 pub(super) fn intersect(ray: &Ray, range: Interval) -> Option<LocalHit> {
     let (t0, t1) = roots(ray)?;
@@ -8,14 +11,18 @@ pub(super) fn intersect(ray: &Ray, range: Interval) -> Option<LocalHit> {
     Some(LocalHit { t, normal: ray.at(t) })
 }
 
-pub(super) fn crossings(ray: &Ray, range: Interval, out: &mut Crossings) {
+pub(super) fn crossings(ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
     if let Some((t0, t1)) = roots(ray) {
         for t in [t0, t1] {
             if range.surrounds(t) {
-                out.push(t);
+                out.push(Crossing { t, normal: ray.at(t) });
             }
         }
     }
+}
+
+pub(super) fn inside(p: DVec3) -> bool {
+    p.length_squared() < 1.0
 }
 
 fn roots(ray: &Ray) -> Option<(f64, f64)> {

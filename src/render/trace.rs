@@ -11,13 +11,18 @@ use super::RayCounts;
 use super::pigment;
 use super::shading::{self, Surface};
 use crate::geometry::bvh::Bvh;
-use crate::geometry::{self, Crossings, Interval, Ray};
+use crate::geometry::{Hit, Instance, Interval, Ray, ShapeStore};
 use crate::scene::Scene;
-use crate::scene::flat::{Camera, Finish, GlobalSettings, Instance, Light, Material, PatternNode};
+use crate::scene::flat::{Camera, Finish, GlobalSettings, Light, Material, PatternNode};
 
 /// Straight passes through ior-1 surfaces allowed for one ray, a guard against rays
 /// that make no progress.
 const MAX_STRAIGHT_PASSES: u32 = 1024;
+
+/// Hits nearer than the best so far by less than this fraction of its distance are
+/// ties, which the surface tested first wins: coincident surfaces then show one of
+/// them consistently instead of speckles of both.
+const TIE: f64 = 1e-9;
 
 /// Rays (shadow rays included) traced for one sample at most: far more than any sensible
 /// ray tree needs (a glass scene at trace level 10 uses a few thousand). Each straight
@@ -33,11 +38,12 @@ struct Onward {
     state: RayState,
 }
 
-/// The scene prepared for tracing: objects in BVH order, planes apart.
+/// The scene prepared for tracing: objects in BVH order, unbounded ones apart.
 pub struct Tracer {
     objects: Vec<Instance>,
     bvh: Bvh,
     planes: Vec<Instance>,
+    store: ShapeStore,
     materials: Vec<Material>,
     /// `opaque[m]`: material m never lets light through, so a shadow ray can stop at it.
     opaque: Vec<bool>,
@@ -47,15 +53,6 @@ pub struct Tracer {
     pub background: DVec3,
     pub settings: GlobalSettings,
     pub camera: Camera,
-}
-
-/// The nearest hit: which instance (planes are numbered after the bounded objects),
-/// where, and the object-space normal.
-#[derive(Clone, Copy, Debug)]
-pub struct SurfaceHit {
-    pub t: f64,
-    pub instance: u32,
-    pub local_normal: DVec3,
 }
 
 /// Per-ray recursion state.
@@ -124,6 +121,7 @@ impl Tracer {
             objects,
             bvh,
             planes: scene.unbounded,
+            store: scene.store,
             materials: scene.materials,
             opaque,
             finishes: scene.finishes,
@@ -135,30 +133,28 @@ impl Tracer {
         }
     }
 
-    fn instance(&self, id: u32) -> &Instance {
-        let id = id as usize;
-        if id < self.objects.len() { &self.objects[id] } else { &self.planes[id - self.objects.len()] }
-    }
-
-    /// The nearest surface the ray meets within `range`.
-    pub fn nearest(&self, ray: &Ray, range: Interval) -> Option<SurfaceHit> {
-        let mut best = None;
+    /// The nearest surface the ray meets within `range`. Among surfaces met at the
+    /// same distance (a box standing on a plane), the one tested first wins, as in
+    /// POV-Ray: unbounded objects come first, and a later hit must be nearer by more
+    /// than the rounding of double precision.
+    pub fn nearest(&self, ray: &Ray, range: Interval) -> Option<Hit> {
+        let mut best: Option<Hit> = None;
         let mut t_max = range.max;
-        let base = self.objects.len() as u32;
-        for (j, inst) in self.planes.iter().enumerate() {
-            let local = inst.object_from_world.ray_to_object(ray);
-            if let Some(h) = geometry::intersect(inst.shape, &local, Interval::new(range.min, t_max)) {
-                t_max = h.t;
-                best = Some(SurfaceHit { t: h.t, instance: base + j as u32, local_normal: h.normal });
+        let mut consider = |h: Hit, t_max: &mut f64| {
+            if best.is_none_or(|b| h.t < b.t - TIE * b.t.max(1.0)) {
+                *t_max = h.t;
+                best = Some(h);
+            }
+        };
+        for inst in &self.planes {
+            if let Some(h) = self.store.nearest(inst, ray, Interval::new(range.min, t_max)) {
+                consider(h, &mut t_max);
             }
         }
         self.bvh.traverse(ray, range.min, &mut t_max, |leaf, t_max| {
             for i in leaf {
-                let inst = &self.objects[i];
-                let local = inst.object_from_world.ray_to_object(ray);
-                if let Some(h) = geometry::intersect(inst.shape, &local, Interval::new(range.min, *t_max)) {
-                    *t_max = h.t;
-                    best = Some(SurfaceHit { t: h.t, instance: i as u32, local_normal: h.normal });
+                if let Some(h) = self.store.nearest(&self.objects[i], ray, Interval::new(range.min, *t_max)) {
+                    consider(h, t_max);
                 }
             }
             false
@@ -174,21 +170,24 @@ impl Tracer {
         let ray = Ray::new(origin, dir);
         let range = Interval::new(Interval::EPSILON, dist - Interval::EPSILON);
         let mut filter = DVec3::ONE;
-        let mut crossings = Crossings::default();
+        let mut crossings = Vec::new();
         let mut blocks = |inst: &Instance| -> bool {
             if inst.no_shadow {
                 return false;
             }
-            let local = inst.object_from_world.ray_to_object(&ray);
-            if self.opaque[inst.material as usize] {
-                return geometry::intersect(inst.shape, &local, range).is_some();
+            if matches!(inst.geom, crate::geometry::Geom::Csg(_)) || !self.opaque[inst.material as usize] {
+                crossings.clear();
+                self.store.crossings(inst, &ray, range, &mut crossings);
+                for h in crossings.iter().filter(|h| !h.no_shadow) {
+                    if self.opaque[h.material as usize] {
+                        return true;
+                    }
+                    let m = &self.materials[h.material as usize];
+                    filter *= pigment::sample(m.pigment, ray.at(h.t), &self.patterns).transmitted();
+                }
+                return filter == DVec3::ZERO;
             }
-            geometry::crossings(inst.shape, &local, range, &mut crossings);
-            let m = &self.materials[inst.material as usize];
-            for &t in crossings.as_slice() {
-                filter *= pigment::sample(m.pigment, ray.at(t), &self.patterns).transmitted();
-            }
-            filter == DVec3::ZERO
+            self.store.nearest(inst, &ray, range).is_some()
         };
         if self.planes.iter().any(&mut blocks) {
             return DVec3::ZERO;
@@ -239,13 +238,12 @@ impl Tracer {
     }
 
     /// The colour at a hit, and the straight continuation through it if there is one.
-    fn shade(&self, ray: &Ray, hit: &SurfaceHit, state: RayState, counts: &mut RayCounts) -> (DVec3, Option<Onward>) {
-        let inst = self.instance(hit.instance);
-        let material = &self.materials[inst.material as usize];
+    fn shade(&self, ray: &Ray, hit: &Hit, state: RayState, counts: &mut RayCounts) -> (DVec3, Option<Onward>) {
+        let material = &self.materials[hit.material as usize];
         let finish = &self.finishes[material.finish as usize];
         let p = ray.at(hit.t);
         let d = ray.dir;
-        let n = inst.object_from_world.normal_to_world(hit.local_normal).normalize();
+        let n = hit.normal.normalize();
         // Every surface is two-sided: the normal is turned to face the ray.
         let entering = n.dot(d) < 0.0;
         let n = if entering { n } else { -n };
@@ -258,9 +256,9 @@ impl Tracer {
         });
 
         let (ior_from, ior_to, media_after) = if entering {
-            (state.media.current(), f64::from(material.ior), state.media.entered(hit.instance, material.ior.into()))
+            (state.media.current(), f64::from(material.ior), state.media.entered(hit.medium, material.ior.into()))
         } else {
-            let after = state.media.left(hit.instance);
+            let after = state.media.left(hit.medium);
             (f64::from(material.ior), after.current(), after)
         };
         let crossing = Crossing { surface, cos_i: -d.dot(n), ior_from, ior_to, media_after };

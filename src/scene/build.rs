@@ -11,12 +11,13 @@ use std::time::{Duration, Instant};
 use glam::{DAffine3, DVec3};
 
 use super::camera;
-use super::flat::{Camera, FlatPigment, Instance, Light, Material, ObjectFromWorld, PatternKind, PatternNode, Scene};
-use super::flatten::{FlatObject, FlatSink, flatten};
+use super::flat::{Camera, FlatPigment, Light, Material, PatternKind, PatternNode, Scene};
+use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
 use super::graph::{CameraSpec, Colour, Finish, GlobalSettings, Interior, ObjectNode, Pattern, Pigment, Texture};
 use crate::diag::Diagnostic;
 use crate::geometry::bvh::Box32;
-use crate::geometry::{Aabb, Shape};
+use crate::geometry::csg::{CsgNode, CsgTree, Leaf, NodeKind};
+use crate::geometry::{Aabb, Geom, Instance, Shape, ShapeStore, Xform};
 
 /// Where the evaluator delivers top-level objects (and lights, which are objects too).
 pub trait GraphSink {
@@ -31,6 +32,12 @@ pub struct SceneBuilder {
     objects: Vec<Instance>,
     bounds: Vec<Box32>,
     unbounded: Vec<Instance>,
+    store: ShapeStore,
+    /// Primitives received so far, CSG leaves included.
+    primitives: usize,
+    /// The next medium id: one per top-level object, and one per other interior inside
+    /// a CSG tree.
+    next_medium: u32,
     lights: Vec<Light>,
     materials: Materials,
     pending: Vec<ObjectNode>,
@@ -82,6 +89,7 @@ impl SceneBuilder {
             objects: self.objects,
             bounds: self.bounds,
             unbounded: self.unbounded,
+            store: self.store,
             materials: list,
             finishes,
             patterns,
@@ -91,14 +99,26 @@ impl SceneBuilder {
 
 impl FlatSink for SceneBuilder {
     fn object(&mut self, o: &FlatObject<'_>) -> Result<(), Diagnostic> {
-        let material = self.materials.intern(o);
-        let instance = Instance {
-            object_from_world: ObjectFromWorld::new(&o.object_from_world),
-            shape: o.shape,
-            material,
-            no_shadow: o.no_shadow,
+        let medium = self.next_medium;
+        self.next_medium += 1;
+        let (instance, bounds) = match o {
+            FlatObject::Leaf(leaf) => {
+                self.primitives += 1;
+                let material = self.materials.intern(leaf);
+                let geom = self.geom(leaf);
+                let bounds = world_bounds(leaf.shape, &leaf.world_from_object);
+                (Instance { geom, material, medium, no_shadow: leaf.no_shadow }, bounds)
+            }
+            FlatObject::Csg { nodes, interior, .. } => {
+                let tree = self.csg(nodes, *interior, medium);
+                let bounds = tree.bounds();
+                self.store.csgs.push(tree);
+                let geom = Geom::Csg((self.store.csgs.len() - 1) as u32);
+                // The tree's leaves carry their own materials and shadow flags.
+                (Instance { geom, material: 0, medium, no_shadow: false }, bounds)
+            }
         };
-        match world_bounds(o.shape, &o.world_from_object) {
+        match bounds {
             Some(b) => {
                 self.objects.push(instance);
                 self.bounds.push(Box32::from_aabb(&b));
@@ -113,15 +133,100 @@ impl FlatSink for SceneBuilder {
     }
 
     fn count(&self) -> usize {
-        self.objects.len() + self.unbounded.len()
+        self.primitives
     }
+}
+
+impl SceneBuilder {
+    /// A sphere that is only moved and uniformly scaled (or rotated) needs no matrix.
+    fn geom(&mut self, leaf: &FlatLeaf<'_>) -> Geom {
+        if *leaf.shape == Shape::Sphere
+            && let Some(radius) = uniform_scale(&leaf.world_from_object)
+        {
+            return Geom::Sphere { centre: leaf.world_from_object.translation, radius };
+        }
+        self.store.xforms.push(Xform::new(&leaf.object_from_world));
+        Geom::Shape { xform: (self.store.xforms.len() - 1) as u32, shape: leaf.shape.clone() }
+    }
+
+    /// The tree for a flattened CSG object. Leaves with the root's interior share the
+    /// root's medium; any other interior gets one of its own.
+    fn csg(&mut self, nodes: &[FlatNode<'_>], root: Option<&Rc<Interior>>, medium: u32) -> CsgTree {
+        let mut mediums: HashMap<*const Interior, u32> = HashMap::new();
+        if let Some(i) = root {
+            mediums.insert(Rc::as_ptr(i), medium);
+        }
+        let mut out: Vec<CsgNode> = Vec::with_capacity(nodes.len());
+        for n in nodes {
+            let node = match n {
+                FlatNode::Leaf(l) => {
+                    self.primitives += 1;
+                    let leaf_medium = match l.interior {
+                        Some(i) => *mediums.entry(Rc::as_ptr(i)).or_insert_with(|| {
+                            self.next_medium += 1;
+                            self.next_medium - 1
+                        }),
+                        None => medium,
+                    };
+                    let bounds = if l.inverted { None } else { world_bounds(l.shape, &l.world_from_object) };
+                    let leaf = Leaf {
+                        shape: l.shape.clone(),
+                        xform: Xform::new(&l.object_from_world),
+                        inverted: l.inverted,
+                        material: self.materials.intern(l),
+                        medium: leaf_medium,
+                        no_shadow: l.no_shadow,
+                    };
+                    CsgNode { kind: NodeKind::Leaf(leaf), bounds, clip: Vec::new() }
+                }
+                FlatNode::Op { op, children, clip } => op_node(*op, children, clip, &out),
+            };
+            out.push(node);
+        }
+        CsgTree { nodes: out }
+    }
+}
+
+/// An operation node, with bounds from its children's.
+fn op_node(op: SetOp, children: &[u32], clip: &[u32], done: &[CsgNode]) -> CsgNode {
+    let mut child_bounds = children.iter().map(|&c| done[c as usize].bounds);
+    let mut bounds = match op {
+        SetOp::Union | SetOp::Merge => child_bounds.try_fold(Aabb::EMPTY, |acc, b| Some(acc.union(b?))),
+        // An intersection lies within each of its bounded children.
+        SetOp::Intersection => child_bounds.flatten().reduce(Aabb::intersect),
+    };
+    for b in clip.iter().filter_map(|&c| done[c as usize].bounds) {
+        bounds = Some(bounds.map_or(b, |a| a.intersect(b)));
+    }
+    let kind = match op {
+        SetOp::Union => NodeKind::Union(children.to_vec()),
+        SetOp::Merge => NodeKind::Merge(children.to_vec()),
+        SetOp::Intersection => NodeKind::Intersection(children.to_vec()),
+    };
+    CsgNode { kind, bounds, clip: clip.to_vec() }
+}
+
+/// The radius, when `m` maps the unit sphere to a sphere: its linear part is a rotation
+/// (or reflection) times a uniform scale.
+fn uniform_scale(m: &DAffine3) -> Option<f64> {
+    let (x, y, z) = (m.matrix3.x_axis, m.matrix3.y_axis, m.matrix3.z_axis);
+    let r2 = x.length_squared();
+    let tol = 1e-12 * r2;
+    let same = |a: f64| (a - r2).abs() <= tol;
+    let orthogonal = |a: f64| a.abs() <= tol;
+    (same(y.length_squared())
+        && same(z.length_squared())
+        && orthogonal(x.dot(y))
+        && orthogonal(y.dot(z))
+        && orthogonal(x.dot(z)))
+    .then(|| r2.sqrt())
 }
 
 /// The world-space box of a shape; exact for spheres (an ellipsoid's extent along axis
 /// i is the length of row i of the linear part).
-pub fn world_bounds(shape: Shape, world_from_object: &DAffine3) -> Option<Aabb> {
+pub fn world_bounds(shape: &Shape, world_from_object: &DAffine3) -> Option<Aabb> {
     let local = shape.local_bounds()?;
-    if shape == Shape::Sphere {
+    if *shape == Shape::Sphere {
         let m = world_from_object.matrix3.transpose();
         let half = DVec3::new(m.x_axis.length(), m.y_axis.length(), m.z_axis.length());
         let c = world_from_object.translation;
@@ -152,7 +257,7 @@ struct Materials {
 }
 
 impl Materials {
-    fn intern(&mut self, o: &FlatObject<'_>) -> u32 {
+    fn intern(&mut self, o: &FlatLeaf<'_>) -> u32 {
         let uniform = o.texture.is_none_or(|t| t.pigment.is_uniform());
         // A texture used by one object only needs no lookup; this keeps a scene of a
         // million individually coloured spheres free of a million-entry map.
@@ -172,7 +277,7 @@ impl Materials {
         id
     }
 
-    fn push(&mut self, o: &FlatObject<'_>) -> u32 {
+    fn push(&mut self, o: &FlatLeaf<'_>) -> u32 {
         let (pigment, finish) = match o.texture {
             Some(t) => (self.pigment(&t.pigment, o.texture_frame), self.finish(&t.finish)),
             None => (FlatPigment::Solid([0.0; 5]), self.default_finish()),

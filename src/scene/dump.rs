@@ -9,7 +9,7 @@ use glam::{DAffine3, DVec3};
 use super::build::GraphSink;
 use super::camera;
 use super::flat::Light;
-use super::flatten::{FlatObject, FlatSink, flatten};
+use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, flatten};
 use super::graph::{CameraSpec, Colour, Finish, GlobalSettings, ObjectNode, Pattern, Pigment};
 use crate::diag::Diagnostic;
 use crate::geometry::Shape;
@@ -30,31 +30,29 @@ impl GraphSink for SceneDump {
 
 impl FlatSink for SceneDump {
     fn object(&mut self, o: &FlatObject<'_>) -> Result<(), Diagnostic> {
-        let out = &mut self.objects;
-        let detail = match o.shape {
-            Shape::Cylinder { open: true } => " open".to_string(),
-            Shape::Cone { open, cut } => format!(" cut {}{}", num(cut.into()), if open { " open" } else { "" }),
-            _ => String::new(),
-        };
-        let _ = writeln!(out, "object {} {}{detail}", self.object_count, o.shape.name());
+        match o {
+            FlatObject::Leaf(leaf) => {
+                let _ = writeln!(self.objects, "object {} {}", self.object_count, shape_text(leaf.shape));
+                write_leaf(&mut self.objects, leaf, "  ");
+            }
+            FlatObject::Csg { nodes, .. } => {
+                let _ = writeln!(self.objects, "object {} csg ({} nodes, root last)", self.object_count, nodes.len());
+                for (i, n) in nodes.iter().enumerate() {
+                    match n {
+                        FlatNode::Leaf(leaf) => {
+                            let inv = if leaf.inverted { " inverted" } else { "" };
+                            let _ = writeln!(self.objects, "  node {i} {}{inv}", shape_text(leaf.shape));
+                            write_leaf(&mut self.objects, leaf, "    ");
+                        }
+                        FlatNode::Op { op, children, clip } => {
+                            let clip = if clip.is_empty() { String::new() } else { format!(" clipped by {clip:?}") };
+                            let _ = writeln!(self.objects, "  node {i} {op:?} of {children:?}{clip}");
+                        }
+                    }
+                }
+            }
+        }
         self.object_count += 1;
-        write_matrix(out, "world_from_object", &o.world_from_object);
-        match o.texture {
-            Some(t) => {
-                let _ = writeln!(out, "  pigment {}", pigment_text(&t.pigment, &o.texture_frame));
-                let _ = writeln!(out, "  finish {}", finish_text(&t.finish));
-            }
-            None => {
-                let _ = writeln!(out, "  pigment (default) {}", pigment_text(&Pigment::default(), &DAffine3::IDENTITY));
-                let _ = writeln!(out, "  finish (default)");
-            }
-        }
-        if let Some(i) = o.interior {
-            let _ = writeln!(out, "  interior ior {}", num(i.ior));
-        }
-        if o.no_shadow {
-            let _ = writeln!(out, "  no_shadow");
-        }
         Ok(())
     }
 
@@ -107,12 +105,43 @@ impl SceneDump {
     }
 }
 
-fn write_matrix(out: &mut String, name: &str, m: &DAffine3) {
-    let _ = writeln!(out, "  {name}");
+fn shape_text(shape: &Shape) -> String {
+    let detail = match shape {
+        Shape::Cylinder { open: true } => " open".to_string(),
+        Shape::Cone { open, cut } => format!(" cut {}{}", num(*cut), if *open { " open" } else { "" }),
+        _ => String::new(),
+    };
+    format!("{}{detail}", shape.name())
+}
+
+/// A primitive's matrix and material, each line starting with `indent`.
+fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
+    write_matrix(out, indent, "world_from_object", &o.world_from_object);
+    match o.texture {
+        Some(t) => {
+            let _ = writeln!(out, "{indent}pigment {}", pigment_text(&t.pigment, &o.texture_frame));
+            let _ = writeln!(out, "{indent}finish {}", finish_text(&t.finish));
+        }
+        None => {
+            let _ =
+                writeln!(out, "{indent}pigment (default) {}", pigment_text(&Pigment::default(), &DAffine3::IDENTITY));
+            let _ = writeln!(out, "{indent}finish (default)");
+        }
+    }
+    if let Some(i) = o.interior {
+        let _ = writeln!(out, "{indent}interior ior {}", num(i.ior));
+    }
+    if o.no_shadow {
+        let _ = writeln!(out, "{indent}no_shadow");
+    }
+}
+
+fn write_matrix(out: &mut String, indent: &str, name: &str, m: &DAffine3) {
+    let _ = writeln!(out, "{indent}{name}");
     for i in 0..3 {
         let _ = writeln!(
             out,
-            "    [{} {} {} | {}]",
+            "{indent}  [{} {} {} | {}]",
             num(m.matrix3.x_axis[i]),
             num(m.matrix3.y_axis[i]),
             num(m.matrix3.z_axis[i]),

@@ -1,10 +1,14 @@
-//! Flattening: nested objects to world-space instances.
+//! Flattening: nested objects to world-space primitives and CSG trees.
 //!
 //! Frame naming: `world_from_local` is an object's own transforms composed with its
 //! parents' (`world_from_parent * parent_from_local`, glam composes right to left), and
 //! `world_from_object = world_from_local * local_from_canonical` places the canonical
-//! shape. Each instance gets that matrix, its inverse `object_from_world` and the
+//! shape. Each primitive gets that matrix, its inverse `object_from_world` and the
 //! normal matrix, computed once here.
+//!
+//! A plain union dissolves into independent objects. A CSG object (and a union that is
+//! inverted or clipped) stays together as one tree, whose leaves have their own
+//! matrices; `inverse` is pushed down to the leaves by De Morgan's laws.
 //!
 //! Textures follow POV-Ray: a child with no texture of its own takes its parent's, in
 //! the parent's frame, so a checker on a union stays continuous across the children.
@@ -14,13 +18,13 @@ use std::rc::Rc;
 use glam::{DAffine3, DMat3};
 
 use super::flat::Light;
-use super::graph::{AttachedTexture, Interior, LightSpec, ObjectKind, ObjectNode, Texture};
+use super::graph::{AttachedTexture, CsgOp, Interior, LightSpec, ObjectKind, ObjectNode, Texture};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
 
-/// One flattened primitive, as handed to a [`FlatSink`].
-pub struct FlatObject<'a> {
-    pub shape: Shape,
+/// One flattened primitive: a plain object, or a leaf of a CSG tree.
+pub struct FlatLeaf<'a> {
+    pub shape: &'a Shape,
     pub world_from_object: DAffine3,
     pub object_from_world: DAffine3,
     /// Inverse transpose of the linear part of `world_from_object`.
@@ -33,18 +37,45 @@ pub struct FlatObject<'a> {
     pub texture_inherited: bool,
     pub interior: Option<&'a Rc<Interior>>,
     pub no_shadow: bool,
+    /// Inside a CSG tree: inside and outside swap.
+    pub inverted: bool,
     pub span: Span,
+}
+
+/// A node of a flattened CSG tree; children are indices of earlier nodes. Short-lived
+/// (one tree at a time), so the size difference of the variants does not matter.
+#[allow(clippy::large_enum_variant)]
+pub enum FlatNode<'a> {
+    Leaf(FlatLeaf<'a>),
+    Op { op: SetOp, children: Vec<u32>, clip: Vec<u32> },
+}
+
+/// The set operations a tree node performs, after `difference` and `inverse` are
+/// resolved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetOp {
+    Union,
+    Merge,
+    Intersection,
+}
+
+/// What flattening hands to a [`FlatSink`]: a plain primitive, or a CSG tree (root
+/// last) with the interior of its root. Only ever borrowed, one at a time.
+#[allow(clippy::large_enum_variant)]
+pub enum FlatObject<'a> {
+    Leaf(FlatLeaf<'a>),
+    Csg { nodes: Vec<FlatNode<'a>>, interior: Option<&'a Rc<Interior>>, span: Span },
 }
 
 /// Receives flattened objects and lights: the compact render scene, or the text dump.
 pub trait FlatSink {
     fn object(&mut self, object: &FlatObject<'_>) -> Result<(), Diagnostic>;
     fn light(&mut self, light: Light);
-    /// How many objects have been received so far.
+    /// How many primitives have been received so far.
     fn count(&self) -> usize;
 }
 
-/// A scene may hold at most this many objects. Declared objects are shared, so a few
+/// A scene may hold at most this many primitives. Declared objects are shared, so a few
 /// lines can describe an exponential number of them (a union of two copies of itself,
 /// forty times); the limit turns that into an error instead of an allocation failure.
 pub const MAX_OBJECTS: usize = 20_000_000;
@@ -73,56 +104,170 @@ pub fn flatten(node: &ObjectNode, sink: &mut impl FlatSink) -> Result<(), Diagno
     flatten_node(node, root, sink)
 }
 
-fn flatten_node<'a>(node: &'a ObjectNode, parent: Inherited<'a>, sink: &mut impl FlatSink) -> Result<(), Diagnostic> {
-    let world_from_local = parent.world_from_parent * node.transform;
-    let here = Inherited {
-        world_from_parent: world_from_local,
-        texture: match &node.texture {
-            Some(t) => Some((&t.texture, texture_frame(world_from_local, t))),
-            None => parent.texture,
-        },
-        texture_inherited: node.texture.is_none() && parent.texture.is_some(),
-        interior: node.interior.as_ref().or(parent.interior),
-        no_shadow: parent.no_shadow || node.no_shadow,
-    };
-    match &node.kind {
-        ObjectKind::Primitive(p) => {
-            if sink.count() >= MAX_OBJECTS {
-                return Err(Diagnostic::error(
-                    "rayscene::too_many_objects",
-                    format!("the scene has more than {MAX_OBJECTS} objects"),
-                    node.span,
-                )
-                .with_label("this object is one too many")
-                .with_help("a union that contains copies of a union multiplies the objects at every level"));
-            }
-            let world_from_object = world_from_local * p.base;
-            let (object_from_world, normal_to_world) = invert(&world_from_object, node.span)?;
-            sink.object(&FlatObject {
-                shape: p.shape,
-                world_from_object,
-                object_from_world,
-                normal_to_world,
-                texture: here.texture.map(|(t, _)| t),
-                texture_frame: here.texture.map_or(DAffine3::IDENTITY, |(_, f)| f),
-                texture_inherited: here.texture_inherited,
-                interior: here.interior,
-                no_shadow: here.no_shadow,
-                span: node.span,
-            })
+impl<'a> Inherited<'a> {
+    /// What `node` passes on to its children (and uses itself).
+    fn below(self, node: &'a ObjectNode) -> Inherited<'a> {
+        let world_from_local = self.world_from_parent * node.transform;
+        Inherited {
+            world_from_parent: world_from_local,
+            texture: match &node.texture {
+                Some(t) => Some((&t.texture, texture_frame(world_from_local, t))),
+                None => self.texture,
+            },
+            texture_inherited: node.texture.is_none() && self.texture.is_some(),
+            interior: node.interior.as_ref().or(self.interior),
+            no_shadow: self.no_shadow || node.no_shadow,
         }
-        ObjectKind::Union(children) => {
-            // The union's own texture reaches its children as an inherited one.
-            let inherited = Inherited { texture_inherited: here.texture.is_some(), ..here };
+    }
+
+    /// What a group passes to its children: its own texture reaches them as an
+    /// inherited one.
+    fn for_children(self) -> Inherited<'a> {
+        Inherited { texture_inherited: self.texture.is_some(), ..self }
+    }
+}
+
+fn flatten_node<'a>(node: &'a ObjectNode, parent: Inherited<'a>, sink: &mut impl FlatSink) -> Result<(), Diagnostic> {
+    let here = parent.below(node);
+    let grouped = node.inverse || !node.clipped_by().is_empty();
+    match &node.kind {
+        ObjectKind::Primitive(p) if !grouped => {
+            check_count(sink, node.span)?;
+            sink.object(&FlatObject::Leaf(leaf(&p.shape, &p.base, here, false, node.span)?))
+        }
+        ObjectKind::Union(children) if !grouped => {
             for child in children.iter() {
-                flatten_node(child, inherited, sink)?;
+                flatten_node(child, here.for_children(), sink)?;
             }
             Ok(())
         }
         ObjectKind::Light(spec) => {
-            sink.light(place_light(spec, &world_from_local));
+            sink.light(place_light(spec, &here.world_from_parent));
             Ok(())
         }
+        _ => {
+            let mut tree = Tree { nodes: Vec::new() };
+            tree.node(node, parent, false, sink)?;
+            sink.object(&FlatObject::Csg { nodes: tree.nodes, interior: here.interior, span: node.span })
+        }
+    }
+}
+
+fn check_count(sink: &impl FlatSink, span: Span) -> Result<(), Diagnostic> {
+    if sink.count() >= MAX_OBJECTS {
+        return Err(Diagnostic::error(
+            "rayscene::too_many_objects",
+            format!("the scene has more than {MAX_OBJECTS} objects"),
+            span,
+        )
+        .with_label("this object is one too many")
+        .with_help("a union that contains copies of a union multiplies the objects at every level"));
+    }
+    Ok(())
+}
+
+fn leaf<'a>(
+    shape: &'a Shape,
+    base: &DAffine3,
+    here: Inherited<'a>,
+    inverted: bool,
+    span: Span,
+) -> Result<FlatLeaf<'a>, Diagnostic> {
+    let world_from_object = here.world_from_parent * *base;
+    let (object_from_world, normal_to_world) = invert(&world_from_object, span)?;
+    Ok(FlatLeaf {
+        shape,
+        world_from_object,
+        object_from_world,
+        normal_to_world,
+        texture: here.texture.map(|(t, _)| t),
+        texture_frame: here.texture.map_or(DAffine3::IDENTITY, |(_, f)| f),
+        texture_inherited: here.texture_inherited,
+        interior: here.interior,
+        no_shadow: here.no_shadow,
+        inverted,
+        span,
+    })
+}
+
+/// A CSG tree being flattened.
+struct Tree<'a> {
+    nodes: Vec<FlatNode<'a>>,
+}
+
+impl<'a> Tree<'a> {
+    /// Adds `node` (and its subtree) with `invert` applied, and returns its index.
+    fn node(
+        &mut self,
+        node: &'a ObjectNode,
+        parent: Inherited<'a>,
+        invert: bool,
+        sink: &mut impl FlatSink,
+    ) -> Result<u32, Diagnostic> {
+        let here = parent.below(node);
+        let invert = invert != node.inverse;
+        let id = match &node.kind {
+            ObjectKind::Primitive(p) => {
+                check_count(sink, node.span)?;
+                // A shape without an inside (a triangle) is never inside, inverted or not.
+                let inverted = invert && p.shape.is_solid();
+                self.push(FlatNode::Leaf(leaf(&p.shape, &p.base, here, inverted, node.span)?))
+            }
+            ObjectKind::Union(children) => self.op(CsgOp::Union, children, here, invert, sink)?,
+            ObjectKind::Csg(op, children) => self.op(*op, children, here, invert, sink)?,
+            ObjectKind::Light(spec) => {
+                sink.light(place_light(spec, &here.world_from_parent));
+                // A light adds no surface: an empty union.
+                self.push(FlatNode::Op { op: SetOp::Union, children: Vec::new(), clip: Vec::new() })
+            }
+        };
+        let clips = node.clipped_by();
+        if !clips.is_empty() {
+            let mut clip = Vec::with_capacity(clips.len());
+            for c in clips {
+                // The clipping objects live in the object's frame and are never inverted
+                // along with it; they take its texture like children do, which no one sees.
+                clip.push(self.node(c, here.for_children(), false, sink)?);
+            }
+            match &mut self.nodes[id as usize] {
+                FlatNode::Op { clip: c, .. } => c.extend(clip),
+                FlatNode::Leaf(_) => {
+                    let leaf = id;
+                    return Ok(self.push(FlatNode::Op { op: SetOp::Union, children: vec![leaf], clip }));
+                }
+            }
+        }
+        Ok(id)
+    }
+
+    fn op(
+        &mut self,
+        op: CsgOp,
+        children: &'a [ObjectNode],
+        here: Inherited<'a>,
+        invert: bool,
+        sink: &mut impl FlatSink,
+    ) -> Result<u32, Diagnostic> {
+        let mut ids = Vec::with_capacity(children.len());
+        for (i, child) in children.iter().enumerate() {
+            // Every child after the first of a difference is inverted.
+            let negated = op == CsgOp::Difference && i > 0;
+            ids.push(self.node(child, here.for_children(), invert != negated, sink)?);
+        }
+        let set = match (op, invert) {
+            (CsgOp::Union, false) => SetOp::Union,
+            (CsgOp::Merge, false) => SetOp::Merge,
+            (CsgOp::Intersection | CsgOp::Difference, false) => SetOp::Intersection,
+            // De Morgan: the inverse of a union is the intersection of the inverses.
+            (CsgOp::Union | CsgOp::Merge, true) => SetOp::Intersection,
+            (CsgOp::Intersection | CsgOp::Difference, true) => SetOp::Merge,
+        };
+        Ok(self.push(FlatNode::Op { op: set, children: ids, clip: Vec::new() }))
+    }
+
+    fn push(&mut self, n: FlatNode<'a>) -> u32 {
+        self.nodes.push(n);
+        (self.nodes.len() - 1) as u32
     }
 }
 
@@ -141,14 +286,20 @@ pub fn place_light(spec: &LightSpec, world_from_local: &DAffine3) -> Light {
 }
 
 /// The inverse and the normal matrix. Every transform was checked for invertibility
-/// where it was written; this catches products that underflow to singular.
+/// where it was written; this catches products that underflow or overflow.
 fn invert(m: &DAffine3, span: Span) -> Result<(DAffine3, DMat3), Diagnostic> {
     let det = m.matrix3.determinant();
-    if !det.is_finite() || det.abs() < 1e-300 {
-        return Err(Diagnostic::error("rayscene::singular", "this object's transforms collapse it to nothing", span)
-            .with_label("the combined matrix cannot be inverted")
-            .with_help("look for a scale that is zero or extremely small along some axis"));
-    }
     let inv = m.inverse();
+    let usable = det.is_finite() && det.abs() >= 1e-300 && inv.matrix3.is_finite() && inv.translation.is_finite();
+    if !usable {
+        let (message, help) = if det.is_finite() && det.abs() < 1.0 {
+            ("this object's transforms collapse it to nothing", "look for a scale that is zero or extremely small")
+        } else {
+            ("this object's transforms make it too large to render", "look for an extremely large scale or size")
+        };
+        return Err(Diagnostic::error("rayscene::singular", message, span)
+            .with_label("the combined matrix cannot be inverted")
+            .with_help(help));
+    }
     Ok((inv, inv.matrix3.transpose()))
 }

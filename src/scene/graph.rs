@@ -232,19 +232,47 @@ pub struct ObjectNode {
     pub texture: Option<AttachedTexture>,
     pub interior: Option<Rc<Interior>>,
     pub no_shadow: bool,
+    /// `inverse`: inside and outside swap (for CSG).
+    pub inverse: bool,
+    /// `clipped_by` and `bounded_by`, which few objects have.
+    pub extra: Option<Box<ObjectExtra>>,
     /// Where the object was written, for errors found when the scene is built.
     pub span: Span,
+}
+
+/// The rarely used parts of an object.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct ObjectExtra {
+    /// `clipped_by { ... }`: only the parts inside all of these are kept. Written in the
+    /// object's own frame, so they move with it.
+    pub clipped_by: Vec<ObjectNode>,
+    /// `bounded_by { ... }`: a bound for speed only; it never changes the image.
+    pub bounded_by: Vec<ObjectNode>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
 pub enum ObjectKind {
     Primitive(Primitive),
+    /// A union whose children are separate objects for the tracer (`split_union on`,
+    /// POV-Ray's default).
     Union(Rc<[ObjectNode]>),
+    /// A CSG object whose children stay together as one tree.
+    Csg(CsgOp, Rc<[ObjectNode]>),
     /// A light source; inside a union it moves with the union.
     Light(LightSpec),
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CsgOp {
+    /// `union { split_union off }`, or a union inside another CSG object.
+    Union,
+    Merge,
+    Intersection,
+    /// An intersection of the first child with the inverse of the others.
+    Difference,
+}
+
+#[derive(Clone, Debug, PartialEq)]
 pub struct Primitive {
     pub shape: Shape,
     /// `local_from_canonical`.
@@ -253,7 +281,20 @@ pub struct Primitive {
 
 impl ObjectNode {
     pub fn new(kind: ObjectKind, span: Span) -> ObjectNode {
-        ObjectNode { kind, transform: DAffine3::IDENTITY, texture: None, interior: None, no_shadow: false, span }
+        ObjectNode {
+            kind,
+            transform: DAffine3::IDENTITY,
+            texture: None,
+            interior: None,
+            no_shadow: false,
+            inverse: false,
+            extra: None,
+            span,
+        }
+    }
+
+    pub fn clipped_by(&self) -> &[ObjectNode] {
+        self.extra.as_ref().map_or(&[], |e| &e.clipped_by)
     }
 }
 

@@ -60,15 +60,14 @@ pub fn cone(base: DVec3, r_base: f64, cap: DVec3, r_cap: f64, open: bool) -> Res
     }
     let (big, r_big, small, r_small) =
         if r_base > r_cap { (base, r_base, cap, r_cap) } else { (cap, r_cap, base, r_base) };
-    // The canonical cone stores its cut in single precision; the apex is placed from
-    // that rounded value so that the small end lands exactly where it should. Radii too
-    // close to tell apart in single precision make a cylinder.
-    let cut = (r_small / r_big) as f32;
-    if cut >= 1.0 {
+    // Radii that differ only by rounding make a cylinder: the apex of such a cone would
+    // lie absurdly far away.
+    let cut = r_small / r_big;
+    if cut > 1.0 - 1e-9 {
         return cylinder(base, cap, r_big, open);
     }
     // The apex lies beyond the small end, where the radius would reach zero.
-    let apex = big + (small - big) / (1.0 - f64::from(cut));
+    let apex = big + (small - big) / (1.0 - cut);
     Ok(Primitive { shape: Shape::Cone { open, cut }, base: along(big - apex, r_big, apex) })
 }
 
@@ -150,7 +149,7 @@ mod tests {
         assert!(matches!(p.shape, Shape::Cylinder { .. }));
         let p = cone(DVec3::ZERO, 0.3, DVec3::Y, 0.2999, false).unwrap();
         let Shape::Cone { cut, .. } = p.shape else { panic!("not a cone") };
-        let small = p.base.transform_point3(DVec3::new(0.0, f64::from(cut), 0.0));
+        let small = p.base.transform_point3(DVec3::new(0.0, cut, 0.0));
         assert!(small.abs_diff_eq(DVec3::Y, 1e-9), "{small}");
     }
 

@@ -1,0 +1,150 @@
+//! Instances: what the acceleration structure holds. An instance is a sphere (placed
+//! without a matrix, so that a million of them stay small), any canonical shape through
+//! its matrix, or a CSG tree. The shape store holds what instances refer to.
+
+use glam::DVec3;
+
+use super::csg::CsgTree;
+use super::{Aabb, Crossing, Interval, Ray, Shape, Xform, solve_quadratic};
+
+/// One renderable object. `material` and `medium` are the scene's: the material to
+/// shade a hit with, and the identity of the object's interior for the refraction
+/// stack.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Instance {
+    pub geom: Geom,
+    pub material: u32,
+    pub medium: u32,
+    /// `no_shadow`: the object casts no shadow.
+    pub no_shadow: bool,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum Geom {
+    /// A sphere moved and scaled uniformly: its centre and radius are all it needs.
+    Sphere { centre: DVec3, radius: f64 },
+    /// A canonical shape through `ShapeStore::xforms[xform]`.
+    Shape { xform: u32, shape: Shape },
+    /// The CSG tree `ShapeStore::csgs[i]`.
+    Csg(u32),
+}
+
+/// A world-space hit: the distance, the outward normal (not normalised), and what to
+/// shade it with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit {
+    pub t: f64,
+    pub normal: DVec3,
+    pub material: u32,
+    pub medium: u32,
+    pub no_shadow: bool,
+}
+
+/// The out-of-line data instances refer to.
+#[derive(Debug, Default)]
+pub struct ShapeStore {
+    pub xforms: Vec<Xform>,
+    pub csgs: Vec<CsgTree>,
+}
+
+thread_local! {
+    /// Object-space crossings of one shape, reused between calls.
+    static SCRATCH: std::cell::RefCell<Vec<Crossing>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Runs `f` with an empty scratch list of crossings.
+pub(crate) fn with_scratch<R>(f: impl FnOnce(&mut Vec<Crossing>) -> R) -> R {
+    SCRATCH.with(|s| match s.try_borrow_mut() {
+        Ok(mut v) => {
+            v.clear();
+            f(&mut v)
+        }
+        // Only reachable if a shape's crossings called back in here; stay correct anyway.
+        Err(_) => f(&mut Vec::new()),
+    })
+}
+
+impl ShapeStore {
+    /// The nearest hit of `ray` with `inst` inside `range`.
+    #[inline]
+    pub fn nearest(&self, inst: &Instance, ray: &Ray, range: Interval) -> Option<Hit> {
+        let hit = |t: f64, normal: DVec3| Hit {
+            t,
+            normal,
+            material: inst.material,
+            medium: inst.medium,
+            no_shadow: inst.no_shadow,
+        };
+        match &inst.geom {
+            Geom::Sphere { centre, radius } => {
+                let (t0, t1) = sphere_roots(ray, *centre, *radius)?;
+                let t = [t0, t1].into_iter().find(|&t| range.surrounds(t))?;
+                Some(hit(t, (ray.at(t) - *centre) / *radius))
+            }
+            Geom::Shape { xform, shape } => {
+                let x = &self.xforms[*xform as usize];
+                let h = shape.intersect(&x.ray_to_object(ray), range)?;
+                Some(hit(h.t, x.normal_to_world(h.normal)))
+            }
+            Geom::Csg(i) => self.csgs[*i as usize].nearest(ray, range),
+        }
+    }
+
+    /// Every hit of `ray` with `inst` inside `range`, appended to `out` in ascending
+    /// order.
+    pub fn crossings(&self, inst: &Instance, ray: &Ray, range: Interval, out: &mut Vec<Hit>) {
+        let hit = |t: f64, normal: DVec3| Hit {
+            t,
+            normal,
+            material: inst.material,
+            medium: inst.medium,
+            no_shadow: inst.no_shadow,
+        };
+        match &inst.geom {
+            Geom::Sphere { centre, radius } => {
+                if let Some((t0, t1)) = sphere_roots(ray, *centre, *radius) {
+                    for t in [t0, t1].into_iter().filter(|&t| range.surrounds(t)) {
+                        out.push(hit(t, (ray.at(t) - *centre) / *radius));
+                    }
+                }
+            }
+            Geom::Shape { xform, shape } => {
+                let x = &self.xforms[*xform as usize];
+                with_scratch(|local| {
+                    shape.crossings(&x.ray_to_object(ray), range, local);
+                    out.extend(local.iter().map(|c| hit(c.t, x.normal_to_world(c.normal))));
+                });
+            }
+            Geom::Csg(i) => self.csgs[*i as usize].crossings(ray, range, out),
+        }
+    }
+
+    /// POV-Ray's inside test for a world-space point.
+    pub fn inside(&self, inst: &Instance, p: DVec3) -> bool {
+        match &inst.geom {
+            Geom::Sphere { centre, radius } => (p - *centre).length_squared() < radius * radius,
+            Geom::Shape { xform, shape } => shape.inside(self.xforms[*xform as usize].point_to_object(p)),
+            Geom::Csg(i) => self.csgs[*i as usize].inside(p),
+        }
+    }
+
+    /// The world-space bounding box; `None` for unbounded instances.
+    pub fn bounds(&self, inst: &Instance) -> Option<Aabb> {
+        match &inst.geom {
+            Geom::Sphere { centre, radius } => Some(Aabb::new(*centre - *radius, *centre + *radius)),
+            Geom::Shape { xform, shape } => {
+                let world_from_object = self.xforms[*xform as usize].to_affine().inverse();
+                shape.local_bounds().map(|b| b.transformed(&world_from_object))
+            }
+            Geom::Csg(i) => self.csgs[*i as usize].bounds(),
+        }
+    }
+}
+
+/// The roots of |origin + t dir - centre|^2 = r^2.
+#[inline]
+fn sphere_roots(ray: &Ray, centre: DVec3, radius: f64) -> Option<(f64, f64)> {
+    let o = ray.origin - centre;
+    let d = ray.dir;
+    solve_quadratic(d.length_squared(), o.dot(d), o.length_squared() - radius * radius)
+}

@@ -1,0 +1,84 @@
+//! The closed set of canonical shapes, and dispatch to each one's maths.
+
+use glam::DVec3;
+
+use super::{Aabb, Crossing, Interval, LocalHit, Ray, cone, cube, cylinder, plane, sphere};
+
+/// The canonical primitives. Sizes are fixed where they can be; everything else is in
+/// the object's matrix.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    /// Unit sphere at the origin.
+    Sphere,
+    /// The plane y = 0, normal +y; its inside is y < 0.
+    Plane,
+    /// The cube [-1, 1]^3.
+    Cube,
+    /// Radius 1 around the y axis, y in [0, 1]; `open` drops the end caps.
+    Cylinder { open: bool },
+    /// The cone x^2 + z^2 = y^2 for y in [cut, 1] (apex at the origin, radius 1 at
+    /// y = 1); `cut` > 0 makes a frustum. `open` drops the end caps.
+    Cone { open: bool, cut: f64 },
+}
+
+impl Shape {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Shape::Sphere => "sphere",
+            Shape::Plane => "plane",
+            Shape::Cube => "box",
+            Shape::Cylinder { .. } => "cylinder",
+            Shape::Cone { .. } => "cone",
+        }
+    }
+
+    /// The object-space bounding box; `None` for unbounded shapes.
+    pub fn local_bounds(&self) -> Option<Aabb> {
+        match self {
+            Shape::Plane => None,
+            Shape::Sphere | Shape::Cube => Some(Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0))),
+            Shape::Cylinder { .. } => Some(Aabb::new(DVec3::new(-1.0, 0.0, -1.0), DVec3::ONE)),
+            Shape::Cone { cut, .. } => Some(Aabb::new(DVec3::new(-1.0, *cut, -1.0), DVec3::ONE)),
+        }
+    }
+
+    /// The nearest crossing of `ray` (already in object space) inside `range`.
+    pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<LocalHit> {
+        match *self {
+            Shape::Sphere => sphere::intersect(ray, range),
+            Shape::Plane => plane::intersect(ray, range),
+            Shape::Cube => cube::intersect(ray, range),
+            Shape::Cylinder { open } => cylinder::intersect(ray, range, open),
+            Shape::Cone { open, cut } => cone::intersect(ray, range, open, cut),
+        }
+    }
+
+    /// Every crossing of `ray` (in object space) inside `range`, appended to `out` in
+    /// ascending order.
+    pub fn crossings(&self, ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
+        match *self {
+            Shape::Sphere => sphere::crossings(ray, range, out),
+            Shape::Plane => plane::crossings(ray, range, out),
+            Shape::Cube => cube::crossings(ray, range, out),
+            Shape::Cylinder { open } => cylinder::crossings(ray, range, open, out),
+            Shape::Cone { open, cut } => cone::crossings(ray, range, open, cut, out),
+        }
+    }
+
+    /// POV-Ray's inside test for an object-space point.
+    pub fn inside(&self, p: DVec3) -> bool {
+        match *self {
+            Shape::Sphere => sphere::inside(p),
+            Shape::Plane => plane::inside(p),
+            Shape::Cube => cube::inside(p),
+            Shape::Cylinder { .. } => cylinder::inside(p),
+            Shape::Cone { cut, .. } => cone::inside(p, cut),
+        }
+    }
+
+    /// Whether the shape has an inside at all (a triangle has none), for `inverse` and
+    /// CSG.
+    pub fn is_solid(&self) -> bool {
+        true
+    }
+}
