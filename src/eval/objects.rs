@@ -15,7 +15,7 @@ use super::params::Args;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Span};
-use crate::scene::graph::{AttachedTexture, ObjectKind, ObjectNode, Pigment, Texture, Transform};
+use crate::scene::graph::{AttachedTexture, CsgOp, ObjectKind, ObjectNode, Pigment, Texture, Transform};
 use crate::scene::shapes::{self, ShapeError};
 use crate::syntax::ast::{Block, Expr, Item, ItemKind, Setting};
 use crate::syntax::keywords::Kw;
@@ -60,8 +60,8 @@ impl Evaluator<'_> {
             return self.object_reference(b);
         }
         let mut body = ObjectBody::new(b);
-        if b.kw == Kw::Union {
-            body.node = Some(ObjectNode::new(ObjectKind::Union(Rc::from([])), b.span));
+        if let Some(kind) = group_kind(b.kw) {
+            body.node = Some(ObjectNode::new(kind, b.span));
         }
         self.run(&b.items, &mut body)?;
         body.finish(self)
@@ -133,6 +133,17 @@ impl Evaluator<'_> {
     }
 }
 
+/// The empty group an object block of `kw` starts as, if it is a group.
+fn group_kind(kw: Kw) -> Option<ObjectKind> {
+    Some(match kw {
+        Kw::Union => ObjectKind::Union(Rc::from([])),
+        Kw::Merge => ObjectKind::Csg(CsgOp::Merge, Rc::from([])),
+        Kw::Intersection => ObjectKind::Csg(CsgOp::Intersection, Rc::from([])),
+        Kw::Difference => ObjectKind::Csg(CsgOp::Difference, Rc::from([])),
+        _ => return None,
+    })
+}
+
 /// The canonical shape and matrix for a primitive's parameters, or what is wrong with
 /// them and which parameter to point at.
 fn primitive(kw: Kw, a: &Args) -> Result<crate::scene::graph::Primitive, (ShapeError, Span)> {
@@ -190,16 +201,18 @@ pub(crate) struct ObjectBody {
     pub node: Option<ObjectNode>,
     /// The parameters read so far, while `node` is `None`.
     params: Vec<(Value, Span)>,
-    /// The children of a union, so far.
+    /// The children of a union or CSG object, so far.
     children: Vec<ObjectNode>,
     /// `open`, with where it was written.
     open: Option<Span>,
+    /// `split_union off`: a union that stays one object.
+    merged_union: bool,
 }
 
 impl ObjectBody {
     fn new(b: &Block) -> ObjectBody {
         let head = BlockHead { kw: b.kw, keyword: b.keyword, span: b.span };
-        ObjectBody { head, node: None, params: Vec::new(), children: Vec::new(), open: None }
+        ObjectBody { head, node: None, params: Vec::new(), children: Vec::new(), open: None, merged_union: false }
     }
 
     /// An object that already exists (the object of `object { Name ... }`).
@@ -223,15 +236,17 @@ impl ObjectBody {
         let kw = self.head.kw;
         let open = self.open;
         let children = std::mem::take(&mut self.children);
+        let merged_union = self.merged_union;
+        let keyword = self.head.keyword;
         let node = self.node(ev)?;
-        if kw == Kw::Union {
-            if children.is_empty() {
-                ev.warn(
-                    Diagnostic::warning("rayscene::empty_union", "this union has no objects", node.span)
-                        .with_label("empty"),
-                );
-            }
-            node.kind = ObjectKind::Union(children.into());
+        if group_kind(kw).is_some() {
+            check_group(ev, kw, keyword, children.len())?;
+            node.kind = match &node.kind {
+                ObjectKind::Union(_) if merged_union => ObjectKind::Csg(CsgOp::Union, children.into()),
+                ObjectKind::Union(_) => ObjectKind::Union(children.into()),
+                ObjectKind::Csg(op, _) => ObjectKind::Csg(*op, children.into()),
+                _ => unreachable!("a group block builds a group"),
+            };
         }
         if let Some(span) = open {
             let opened = match &mut node.kind {
@@ -259,12 +274,16 @@ impl Sink for ObjectBody {
         }
         match &item.kind {
             ItemKind::Block(b) if b.kw.is_object() => {
-                if self.head.kw != Kw::Union {
+                if group_kind(self.head.kw).is_none() {
                     return misplaced(item, &format!("`{}`", b.kw.text()), "this object")
                         .map_err(|e| e.with_help("group objects with `union { ... }`"));
                 }
                 let child = ev.object(b)?;
                 self.children.push(child);
+                Ok(())
+            }
+            ItemKind::Setting(s) if s.kw == Kw::SplitUnion && self.head.kw == Kw::Union => {
+                self.merged_union = !ev.flag(s)?;
                 Ok(())
             }
             ItemKind::Setting(s) if s.kw == Kw::Open => {
@@ -366,6 +385,16 @@ impl Evaluator<'_> {
                 node.interior = Some(Rc::new(self.interior(b, base)?));
                 Ok(())
             }
+            Kw::ClippedBy | Kw::BoundedBy => {
+                let objects = self.bounding_objects(node, b)?;
+                let extra = node.extra.get_or_insert_with(Default::default);
+                if b.kw == Kw::ClippedBy {
+                    extra.clipped_by = objects
+                } else {
+                    extra.bounded_by = objects
+                }
+                Ok(())
+            }
             other => misplaced(item, &format!("`{}`", other.text()), "an object"),
         }
     }
@@ -411,11 +440,21 @@ impl Evaluator<'_> {
             }
             // `hollow` only matters for media and fog inside objects.
             Kw::Hollow => self.flag(s).map(|_| ()),
-            Kw::Inverse => error(
-                "`inverse` on an object only matters for CSG, which rayscene does not support",
-                s.keyword_span,
-                "not supported",
-            ),
+            Kw::Inverse => {
+                self.no_args(s)?;
+                if let ObjectKind::Primitive(p) = &node.kind
+                    && !p.shape.is_solid()
+                {
+                    return error(
+                        format!("`inverse` has no effect on a {}, which has no inside", p.shape.name()),
+                        s.keyword_span,
+                        "this shape is never inside anything",
+                    )
+                    .map_err(|e| e.with_help("only solid shapes can be inverted; a mesh needs `inside_vector` first"));
+                }
+                node.inverse = !node.inverse;
+                Ok(())
+            }
             _ => misplaced(item, &describe(item), "an object"),
         }
     }
@@ -471,6 +510,101 @@ impl Evaluator<'_> {
         super::expr::finite(&c.to_array(), e.span)?;
         Ok(c)
     }
+}
+
+impl Evaluator<'_> {
+    /// The objects of `clipped_by { }` or `bounded_by { }`, in the object's frame as it
+    /// stands now. `clipped_by { bounded_by }` takes the bound as the clip, and the
+    /// other way round.
+    fn bounding_objects(&mut self, node: &ObjectNode, b: &Block) -> EvalResult<Vec<ObjectNode>> {
+        let mut sink = ObjectList::default();
+        self.run(&b.items, &mut sink)?;
+        let mut objects = sink.objects;
+        if let Some(other) = sink.other {
+            let extra = node.extra.as_deref();
+            let taken = match (b.kw, extra) {
+                (Kw::ClippedBy, Some(e)) => e.bounded_by.clone(),
+                (Kw::BoundedBy, Some(e)) => e.clipped_by.clone(),
+                _ => Vec::new(),
+            };
+            if taken.is_empty() {
+                let name = if b.kw == Kw::ClippedBy { "bounded_by" } else { "clipped_by" };
+                return error(
+                    format!("`{}` has no `{name}` to take", b.kw.text()),
+                    other,
+                    format!("this object has no `{name}` before this point"),
+                );
+            }
+            objects.extend(taken);
+        }
+        if objects.is_empty() {
+            return error(format!("`{}` needs an object", b.kw.text()), b.span, "empty")
+                .map_err(|e| e.with_help(&format!("write e.g. `{} {{ box {{ -1, 1 }} }}`", b.kw.text())));
+        }
+        // Transforms written after this point move the clip with the object; the ones
+        // before are in the object's frame already.
+        let local_from_world = node.transform.inverse();
+        for o in &mut objects {
+            o.transform = local_from_world * o.transform;
+        }
+        Ok(objects)
+    }
+}
+
+/// The objects inside `clipped_by { }` or `bounded_by { }`.
+#[derive(Default)]
+struct ObjectList {
+    objects: Vec<ObjectNode>,
+    /// Where `clipped_by { bounded_by }` (or the reverse) names the other list.
+    other: Option<Span>,
+}
+
+impl Sink for ObjectList {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        match &item.kind {
+            ItemKind::Block(b) if b.kw.is_object() => {
+                let o = ev.object(b)?;
+                self.objects.push(o);
+                Ok(())
+            }
+            ItemKind::Value(e) => match ev.eval(e)? {
+                Value::Object(o) => {
+                    self.objects.push((*o).clone());
+                    Ok(())
+                }
+                other => error(format!("expected an object, found {}", other.type_name()), e.span, "not an object"),
+            },
+            ItemKind::Setting(s) if matches!(s.kw, Kw::BoundedBy | Kw::ClippedBy) => {
+                ev.no_args(s)?;
+                self.other = Some(s.keyword_span);
+                Ok(())
+            }
+            _ => misplaced(item, &describe(item), "a list of objects"),
+        }
+    }
+}
+
+/// POV-Ray's checks on a CSG object's children: a difference needs something to cut
+/// from; fewer than two children is worth a warning.
+fn check_group(ev: &mut Evaluator<'_>, kw: Kw, keyword: Span, children: usize) -> EvalResult<()> {
+    if kw == Kw::Difference && children == 0 {
+        return error("this `difference` has no objects", keyword, "empty")
+            .map_err(|e| e.with_help("a difference cuts the objects after the first out of the first one"));
+    }
+    if children < 2 && kw != Kw::Union {
+        ev.warn(
+            Diagnostic::warning(
+                "rayscene::csg_children",
+                format!("this `{}` has {children} object{}", kw.text(), if children == 1 { "" } else { "s" }),
+                keyword,
+            )
+            .with_label("a CSG object should have at least 2 objects")
+            .with_help("with one object the result is that object"),
+        );
+    } else if children == 0 {
+        ev.warn(Diagnostic::warning("rayscene::empty_union", "this union has no objects", keyword).with_label("empty"));
+    }
+    Ok(())
 }
 
 fn shape_error(kw: Kw, e: ShapeError, span: Span) -> Stop {

@@ -229,13 +229,9 @@ impl<'a> Tree<'a> {
                 // along with it; they take its texture like children do, which no one sees.
                 clip.push(self.node(c, here.for_children(), false, sink)?);
             }
-            match &mut self.nodes[id as usize] {
-                FlatNode::Op { clip: c, .. } => c.extend(clip),
-                FlatNode::Leaf(_) => {
-                    let leaf = id;
-                    return Ok(self.push(FlatNode::Op { op: SetOp::Union, children: vec![leaf], clip }));
-                }
-            }
+            // A wrapper after the clipping subtrees, so that every node refers to
+            // earlier ones only.
+            return Ok(self.push(FlatNode::Op { op: SetOp::Union, children: vec![id], clip }));
         }
         Ok(id)
     }

@@ -290,7 +290,7 @@ kw_table! {
     Blue "blue" Info::set(1, 1, COLOUR);
     BlurSamples "blur_samples" Info::set(1, 2, CAMERA);
     Bokeh "bokeh" Info::unsupported();
-    BoundedBy "bounded_by" Info::part(OBJECT);
+    BoundedBy "bounded_by" Info::part(OBJECT).and_set(0, 0);
     Box "box" Info::shape(&BOX);
     Boxed "boxed" Info::set(0, 0, PATTERN);
     Bozo "bozo" Info::set(0, 0, PATTERN);
@@ -312,7 +312,7 @@ kw_table! {
     Checker "checker" Info::set(0, 2, PATTERN).with_entries();
     Chr "chr" Info::expr();
     Circular "circular" Info::set(0, 0, LIGHT);
-    ClippedBy "clipped_by" Info::part(OBJECT);
+    ClippedBy "clipped_by" Info::part(OBJECT).and_set(0, 0);
     Clock "clock" Info::expr();
     ClockDelta "clock_delta" Info::expr();
     ClockOn "clock_on" Info::expr();
