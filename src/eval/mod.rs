@@ -14,6 +14,7 @@ mod expr;
 mod flow;
 mod include;
 mod materials;
+mod modifiers;
 mod objects;
 mod params;
 mod scope;

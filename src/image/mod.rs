@@ -4,8 +4,11 @@
 //! atomically: to a temporary file beside the target, renamed into place only when
 //! complete.
 
+mod buffer;
 mod png;
 mod ppm;
+
+pub use buffer::Image;
 
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -13,7 +16,6 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use crate::colour::{srgb_decode, srgb_encode};
-use crate::render::Image;
 
 /// The output formats, chosen by file extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -16,6 +16,7 @@ use rayon::prelude::*;
 pub use sampler::Antialias;
 pub use trace::Tracer;
 
+use crate::image::Image;
 use crate::scene::Scene;
 use trace::RayState;
 
@@ -24,14 +25,6 @@ const TILE: u32 = 16;
 
 /// Stack for each render thread.
 const RENDER_STACK: usize = 64 << 20;
-
-/// A linear-light image, row 0 at the top.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Image {
-    pub width: u32,
-    pub height: u32,
-    pub pixels: Vec<[f32; 3]>,
-}
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RayCounts {
