@@ -26,6 +26,7 @@ cases=(
   "grid32k|grid32k.pov|800|600||-A"
   "spheres1M|spheres1M.pov|800|600|-D N=100|-A Declare=N=100"
   "whitted-aa|whitted.pov|800|600|--aa-threshold 0.3|+A0.3"
+  "csg10k|csg10k.pov|800|600||-A"
 )
 
 # Runs a command, appending "seconds kilobytes" to the file $1.

@@ -24,6 +24,9 @@ use super::{Aabb, Interval, Ray, Shape, Xform};
 #[derive(Clone, Debug, PartialEq)]
 pub struct CsgTree {
     pub nodes: Vec<CsgNode>,
+    /// `parents[i]`: the node that has node i as a child (`u32::MAX` for the root and
+    /// for clipping subtrees, whose crossings never count).
+    parents: Vec<u32>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -56,11 +59,24 @@ pub struct Leaf {
 }
 
 thread_local! {
-    /// Hits collected for one nearest-hit query, reused between calls.
-    static HITS: std::cell::RefCell<Vec<Hit>> = const { std::cell::RefCell::new(Vec::new()) };
+    /// Candidate hits of one nearest-hit query, with their leaves, reused between calls.
+    static CANDIDATES: std::cell::RefCell<Vec<(Hit, u32)>> = const { std::cell::RefCell::new(Vec::new()) };
 }
 
 impl CsgTree {
+    /// A tree over `nodes`, each of which refers only to earlier ones; the root is last.
+    pub fn new(nodes: Vec<CsgNode>) -> CsgTree {
+        let mut parents = vec![u32::MAX; nodes.len()];
+        for (i, n) in nodes.iter().enumerate() {
+            if let NodeKind::Union(c) | NodeKind::Merge(c) | NodeKind::Intersection(c) = &n.kind {
+                for &child in c {
+                    parents[child as usize] = i as u32;
+                }
+            }
+        }
+        CsgTree { nodes, parents }
+    }
+
     fn root(&self) -> u32 {
         (self.nodes.len() - 1) as u32
     }
@@ -69,17 +85,67 @@ impl CsgTree {
         self.nodes.last().and_then(|n| n.bounds)
     }
 
-    /// The nearest surviving crossing inside `range`.
+    /// The nearest surviving crossing inside `range`. The leaves' crossings are tried
+    /// nearest first, each checked against the filters of its ancestors, so that most
+    /// queries stop at the first candidate.
     pub fn nearest(&self, ray: &Ray, range: Interval) -> Option<Hit> {
-        let nearest = |hits: &mut Vec<Hit>| {
+        let nearest = |hits: &mut Vec<(Hit, u32)>| {
             hits.clear();
-            self.node_crossings(self.root(), ray, range, hits);
-            hits.iter().copied().min_by(|a, b| a.t.total_cmp(&b.t))
+            self.leaf_candidates(self.root(), ray, range, hits);
+            hits.sort_unstable_by(|a, b| a.0.t.total_cmp(&b.0.t));
+            hits.iter().find(|(h, leaf)| self.survives(*leaf, ray.at(h.t))).map(|(h, _)| *h)
         };
-        HITS.with(|h| match h.try_borrow_mut() {
+        CANDIDATES.with(|h| match h.try_borrow_mut() {
             Ok(mut hits) => nearest(&mut hits),
             Err(_) => nearest(&mut Vec::new()),
         })
+    }
+
+    /// The crossings of every leaf under `id` whose bounds the ray meets, unfiltered,
+    /// with the leaf they belong to.
+    fn leaf_candidates(&self, id: u32, ray: &Ray, range: Interval, out: &mut Vec<(Hit, u32)>) {
+        let node = &self.nodes[id as usize];
+        if node.bounds.is_some_and(|b| !b.hit(ray, range)) {
+            return;
+        }
+        match &node.kind {
+            NodeKind::Leaf(l) => {
+                let sign = if l.inverted { -1.0 } else { 1.0 };
+                with_scratch(|local| {
+                    l.shape.crossings(&l.xform.ray_to_object(ray), range, local);
+                    out.extend(local.iter().map(|c| (leaf_hit(l, c.t, sign * l.xform.normal_to_world(c.normal)), id)));
+                });
+            }
+            NodeKind::Union(c) | NodeKind::Merge(c) | NodeKind::Intersection(c) => {
+                for &child in c {
+                    self.leaf_candidates(child, ray, range, out);
+                }
+            }
+        }
+    }
+
+    /// Whether a crossing of node `id` at `p` survives the filters of `id` and of every
+    /// node above it.
+    fn survives(&self, mut id: u32, p: DVec3) -> bool {
+        loop {
+            let node = &self.nodes[id as usize];
+            if !node.clip.iter().all(|&c| self.node_inside(c, p)) {
+                return false;
+            }
+            let parent = self.parents[id as usize];
+            if parent == u32::MAX {
+                return true;
+            }
+            let siblings = match &self.nodes[parent as usize].kind {
+                NodeKind::Merge(c) => c.iter().filter(|&&s| s != id).all(|&s| !self.node_inside(s, p)),
+                NodeKind::Intersection(c) => c.iter().filter(|&&s| s != id).all(|&s| self.node_inside(s, p)),
+                _ => true,
+            };
+            if !siblings {
+                return false;
+            }
+            id = parent;
+        }
     }
 
     /// Every surviving crossing inside `range`, appended to `out` in ascending order.
@@ -155,14 +221,12 @@ fn leaf_crossings(l: &Leaf, ray: &Ray, range: Interval, out: &mut Vec<Hit>) {
     let sign = if l.inverted { -1.0 } else { 1.0 };
     with_scratch(|local| {
         l.shape.crossings(&l.xform.ray_to_object(ray), range, local);
-        out.extend(local.iter().map(|c| Hit {
-            t: c.t,
-            normal: sign * l.xform.normal_to_world(c.normal),
-            material: l.material,
-            medium: l.medium,
-            no_shadow: l.no_shadow,
-        }));
+        out.extend(local.iter().map(|c| leaf_hit(l, c.t, sign * l.xform.normal_to_world(c.normal))));
     });
+}
+
+fn leaf_hit(l: &Leaf, t: f64, normal: DVec3) -> Hit {
+    Hit { t, normal, material: l.material, medium: l.medium, no_shadow: l.no_shadow }
 }
 
 #[cfg(test)]
@@ -187,17 +251,17 @@ mod tests {
 
     /// Two unit spheres 1 apart along x, and a ray along x through both.
     fn two_spheres(kind: fn(Vec<u32>) -> NodeKind, second_inverted: bool) -> Vec<f64> {
-        let tree = CsgTree {
-            nodes: vec![
-                leaf(Shape::Sphere, sphere_at(0.0), false, 0),
-                leaf(Shape::Sphere, sphere_at(1.0), second_inverted, 1),
-                CsgNode { kind: kind(vec![0, 1]), bounds: None, clip: Vec::new() },
-            ],
-        };
+        let tree = CsgTree::new(vec![
+            leaf(Shape::Sphere, sphere_at(0.0), false, 0),
+            leaf(Shape::Sphere, sphere_at(1.0), second_inverted, 1),
+            CsgNode { kind: kind(vec![0, 1]), bounds: None, clip: Vec::new() },
+        ]);
         let ray = Ray::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
         let mut hits = Vec::new();
         tree.crossings(&ray, Interval::RAY, &mut hits);
-        hits.iter().map(|h| h.t).collect()
+        let ts: Vec<f64> = hits.iter().map(|h| h.t).collect();
+        assert_eq!(tree.nearest(&ray, Interval::RAY).map(|h| h.t), ts.first().copied());
+        ts
     }
 
     #[test]
@@ -212,13 +276,11 @@ mod tests {
 
     #[test]
     fn inverted_leaves_flip_the_normal_and_the_inside() {
-        let tree = CsgTree {
-            nodes: vec![
-                leaf(Shape::Cube, DAffine3::IDENTITY, false, 0),
-                leaf(Shape::Sphere, DAffine3::from_scale(DVec3::splat(0.5)), true, 7),
-                CsgNode { kind: NodeKind::Intersection(vec![0, 1]), bounds: None, clip: Vec::new() },
-            ],
-        };
+        let tree = CsgTree::new(vec![
+            leaf(Shape::Cube, DAffine3::IDENTITY, false, 0),
+            leaf(Shape::Sphere, DAffine3::from_scale(DVec3::splat(0.5)), true, 7),
+            CsgNode { kind: NodeKind::Intersection(vec![0, 1]), bounds: None, clip: Vec::new() },
+        ]);
         assert!(tree.inside(DVec3::new(0.9, 0.0, 0.0)));
         assert!(!tree.inside(DVec3::ZERO));
         let ray = Ray::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);

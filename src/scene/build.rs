@@ -183,7 +183,7 @@ impl SceneBuilder {
             };
             out.push(node);
         }
-        CsgTree { nodes: out }
+        CsgTree::new(out)
     }
 }
 
