@@ -13,6 +13,7 @@
 pub mod colour;
 pub mod diag;
 pub mod eval;
+pub mod function;
 pub mod geometry;
 pub mod image;
 pub mod load;

@@ -39,6 +39,7 @@ impl Evaluator<'_> {
             B::Concat => return self.concat(args, span),
             B::Select => return self.select(args, span),
             B::Vstr => return self.vstr(args, span),
+            B::Dimensions | B::DimensionSize => return self.dimensions(f, args, span),
             _ => {}
         }
         let (min, max) = arity(f);
@@ -204,9 +205,47 @@ impl Evaluator<'_> {
             [Expr { kind: ExprKind::Ident(sym), .. }] => {
                 Ok(Value::Float(f64::from(u8::from(self.scopes.get(*sym).is_some()))))
             }
+            [e @ Expr { kind: ExprKind::Index(..), .. }] => {
+                let (name, indices) = index_chain(e);
+                match name {
+                    Some(name) => Ok(Value::Float(f64::from(u8::from(self.element_defined(name, &indices)?)))),
+                    None => error("`defined` takes one identifier", span, "expected `defined(Name)`"),
+                }
+            }
             [Expr { kind: ExprKind::Const(_), .. }] => Ok(Value::Float(0.0)),
             _ => error("`defined` takes one identifier", span, "expected `defined(Name)`"),
         }
+    }
+
+    /// `dimensions(A)` and `dimension_size(A, d)` (d counts from 1).
+    fn dimensions(&mut self, f: Builtin, args: &[Expr], span: Span) -> EvalResult<Value> {
+        let want = if f == Builtin::Dimensions { 1 } else { 2 };
+        if args.len() != want {
+            return error(
+                format!("`{}` takes {want} argument{}", f.text(), if want == 1 { "" } else { "s" }),
+                span,
+                "wrong number of arguments",
+            );
+        }
+        let array = match self.eval(&args[0])? {
+            Value::Array(a) => a,
+            other => {
+                return error(
+                    format!("`{}` needs an array, found {}", f.text(), other.type_name()),
+                    args[0].span,
+                    "not an array",
+                );
+            }
+        };
+        if f == Builtin::Dimensions {
+            return Ok(Value::Float(array.dims.len() as f64));
+        }
+        let d = self.eval_float(&args[1])?;
+        let n = array.dims.len();
+        if !(d >= 1.0 && d < n as f64 + 1.0) {
+            return error(format!("this array has dimensions 1 to {n}"), args[1].span, "no such dimension");
+        }
+        Ok(Value::Float(array.dims[d as usize - 1] as f64))
     }
 
     fn min_max(&mut self, f: Builtin, args: &[Expr], span: Span) -> EvalResult<Value> {
@@ -341,6 +380,21 @@ fn arity(f: Builtin) -> (usize, usize) {
         B::BitwiseAnd | B::BitwiseOr | B::BitwiseXor => (2, 2),
         B::VaxisRotate | B::Str | B::Substr => (3, 3),
         _ => (1, 1),
+    }
+}
+
+/// `A[i][j]` as the array's name and its indices, outermost first.
+fn index_chain(e: &Expr) -> (Option<crate::syntax::ast::Ident>, Vec<&Expr>) {
+    let mut indices = Vec::new();
+    let mut at = e;
+    while let ExprKind::Index(base, i) = &at.kind {
+        indices.push(&**i);
+        at = base;
+    }
+    indices.reverse();
+    match at.kind {
+        ExprKind::Ident(sym) => (Some(crate::syntax::ast::Ident { sym, span: at.span }), indices),
+        _ => (None, indices),
     }
 }
 

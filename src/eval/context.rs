@@ -21,7 +21,8 @@ impl Sink for SceneItems {
                 Kw::Background => ev.background(b),
                 Kw::GlobalSettings => ev.global_settings(b),
                 kw if kw.is_object() => {
-                    let node = ev.object(b)?;
+                    let mut node = ev.object(b)?;
+                    ev.give_default_texture(&mut node);
                     ev.sink.object(node).map_err(Stop::from)
                 }
                 kw => misplaced(item, &format!("`{}`", kw.text()), "a scene's top level"),

@@ -60,7 +60,7 @@ impl Evaluator<'_> {
                 Some(v) => Ok(v.clone()),
                 None => Err(self.undefined(*sym, e.span)),
             },
-            ExprKind::Const(c) => Ok(self.constant(*c)),
+            ExprKind::Const(c) => Ok(self.constant_value(*c)),
             ExprKind::Vector(items) => self.vector_literal(items, e.span),
             ExprKind::Unary(op, a) => {
                 let v = self.eval(a)?;
@@ -82,17 +82,27 @@ impl Evaluator<'_> {
                 member(v, *m, a.span, e.span)
             }
             ExprKind::Call(f, args) => self.call_builtin(*f, args, e.span),
-            ExprKind::MacroCall(name, args) => self.macro_value(*name, args, e.span),
+            ExprKind::MacroCall(name, args) => match self.scopes.get(name.sym) {
+                Some(Value::Function(f)) => {
+                    let f = f.clone();
+                    self.call_function(&f, *name, args, e.span)
+                }
+                Some(Value::Spline(s)) => {
+                    let s = s.clone();
+                    self.call_spline(&s, args, e.span)
+                }
+                _ => self.macro_value(*name, args, e.span),
+            },
             ExprKind::Colour(base, channels) => self.colour_expr(base.as_deref(), channels),
             ExprKind::ColourModel(model, v) => self.colour_model(*model, v),
             ExprKind::Block(b) => self.block_value(b),
-            ExprKind::Index(..) | ExprKind::Function(_) | ExprKind::Array(_) => {
-                error("arrays and functions are not supported yet", e.span, "not supported")
-            }
+            ExprKind::Index(base, index) => self.index(base, index, e.span),
+            ExprKind::Array(lit) => self.array_literal(lit, e.span),
+            ExprKind::Function(def) => self.function_value(def, e.span),
         }
     }
 
-    fn constant(&self, c: Constant) -> Value {
+    pub(crate) fn constant_value(&self, c: Constant) -> Value {
         let o = self.options;
         match c {
             Constant::X => Value::Vector(Vector::new(&[1.0, 0.0, 0.0])),

@@ -42,12 +42,14 @@ impl Evaluator<'_> {
             Ok(v) => v,
             Err(e) => {
                 // Later uses of the name stay silent instead of reporting it as unknown.
-                self.assign(d, Value::Poison);
+                if d.indices.is_empty() {
+                    let _ = self.assign(d, Value::Poison);
+                }
                 return Err(e);
             }
         };
         let needs_semicolon = matches!(value, Value::Float(_) | Value::Vector(_) | Value::Colour(_));
-        self.assign(d, value);
+        self.assign(d, value)?;
         if needs_semicolon && d.semicolon.is_none() {
             let name = self.name(d.name.sym).to_string();
             return Err(Diagnostic::error(
@@ -62,12 +64,16 @@ impl Evaluator<'_> {
         Ok(())
     }
 
-    fn assign(&mut self, d: &Declare, value: Value) {
+    fn assign(&mut self, d: &Declare, value: Value) -> EvalResult<()> {
+        if !d.indices.is_empty() {
+            return self.assign_element(d.name, &d.indices, value);
+        }
         if d.local {
             self.scopes.local(d.name.sym, value);
         } else {
             self.scopes.declare(d.name.sym, value);
         }
+        Ok(())
     }
 
     pub(crate) fn run_if(&mut self, i: &If, sink: &mut dyn Sink) -> EvalResult<()> {
@@ -83,7 +89,11 @@ impl Evaluator<'_> {
     }
 
     pub(crate) fn run_ifdef(&mut self, i: &IfDef, sink: &mut dyn Sink) -> EvalResult<()> {
-        let defined = self.scopes.get(i.name.sym).is_some();
+        let defined = if i.indices.is_empty() {
+            self.scopes.get(i.name.sym).is_some()
+        } else {
+            self.element_defined(i.name, &i.indices.iter().collect::<Vec<_>>())?
+        };
         if defined != i.negated {
             self.run(&i.then, sink)
         } else {

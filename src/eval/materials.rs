@@ -106,7 +106,7 @@ impl Evaluator<'_> {
     }
 
     pub(crate) fn texture(&mut self, b: &Block) -> EvalResult<Texture> {
-        let mut sink = TextureBody { texture: Texture::new(&self.default_finish) };
+        let mut sink = TextureBody { texture: (*self.default_texture).clone() };
         self.run(&b.items, &mut sink)?;
         Ok(sink.texture)
     }
@@ -146,6 +146,49 @@ impl Evaluator<'_> {
             _ => {}
         }
         Ok(r)
+    }
+}
+
+impl Evaluator<'_> {
+    /// `#default { pigment { } finish { } texture { } }`: the texture objects without
+    /// one get from here on.
+    pub(crate) fn set_default(&mut self, items: &[Item]) -> EvalResult<()> {
+        let mut sink = DefaultBody { texture: (*self.default_texture).clone() };
+        self.run(items, &mut sink)?;
+        self.default_texture = Rc::new(sink.texture);
+        Ok(())
+    }
+
+    /// A top-level object without a texture gets the default texture in force now, as
+    /// in POV-Ray; its children without one take it from there.
+    pub(crate) fn give_default_texture(&self, node: &mut crate::scene::graph::ObjectNode) {
+        if node.texture.is_none() && !matches!(node.kind, crate::scene::graph::ObjectKind::Light(_)) {
+            self.attach_texture(node, (*self.default_texture).clone());
+        }
+    }
+}
+
+/// The body of `#default { }`.
+struct DefaultBody {
+    texture: Texture,
+}
+
+impl Sink for DefaultBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        let ItemKind::Block(b) = &item.kind else {
+            return misplaced(item, &describe(item), "`#default`");
+        };
+        match b.kw {
+            Kw::Pigment => self.texture.pigment = ev.pigment(b, self.texture.pigment.clone())?,
+            Kw::Finish => self.texture.finish = ev.finish(b, &self.texture.finish.clone())?,
+            Kw::Texture => self.texture = ev.texture(b)?,
+            _ => {
+                return misplaced(item, &describe(item), "`#default`").map_err(|e| {
+                    e.with_help("`#default` takes `pigment { }`, `normal { }`, `finish { }` or `texture { }`")
+                });
+            }
+        }
+        Ok(())
     }
 }
 

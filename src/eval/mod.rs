@@ -8,10 +8,12 @@
 //! object's body, a finish, and so on. A macro call splices its body into the sink of
 //! the place it was called from.
 
+mod arrays;
 mod builtins;
 mod context;
 mod expr;
 mod flow;
+mod functions;
 mod include;
 mod materials;
 mod modifiers;
@@ -19,6 +21,7 @@ mod objects;
 mod params;
 mod scope;
 mod settings;
+mod splines;
 mod value;
 
 use std::collections::HashMap;
@@ -31,7 +34,7 @@ pub use value::Value;
 
 use crate::diag::{Diagnostic, FileId, SourceMap, Span, did_you_mean};
 use crate::scene::GraphSink;
-use crate::scene::graph::{CameraSpec, Colour, Finish, GlobalSettings};
+use crate::scene::graph::{CameraSpec, Colour, Finish, GlobalSettings, Texture};
 use crate::syntax::ast::{Ast, ExprKind, Item, ItemKind};
 use crate::syntax::intern::{Interner, Symbol};
 use crate::syntax::keywords;
@@ -173,7 +176,8 @@ pub struct Evaluator<'a> {
     pub(crate) include_cache: HashMap<PathBuf, (Rc<Ast>, FileId)>,
     pub(crate) rand_streams: Vec<u32>,
     pub(crate) version: f64,
-    pub(crate) default_finish: Rc<Finish>,
+    /// What `#default` has made of the default texture so far.
+    pub(crate) default_texture: Rc<Texture>,
 }
 
 impl<'a> Evaluator<'a> {
@@ -200,7 +204,7 @@ impl<'a> Evaluator<'a> {
             include_cache: HashMap::new(),
             rand_streams: Vec::new(),
             version: 3.7,
-            default_finish: Rc::new(Finish::default()),
+            default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
         };
         ev.define_command_line();
         ev
@@ -291,12 +295,16 @@ impl Evaluator<'_> {
             ItemKind::For(f) => self.run_for(f, item.span, sink),
             ItemKind::Switch(s) => self.run_switch(s, sink),
             ItemKind::Break => Err(Stop::Break(item.span)),
+            ItemKind::Default(items) => self.set_default(items),
             ItemKind::Macro(m) => {
                 self.scopes.declare(m.name.sym, Value::Macro(m.clone()));
                 Ok(())
             }
             ItemKind::Value(e) => match &e.kind {
-                ExprKind::MacroCall(name, args) => self.call_macro(*name, args, e.span, sink),
+                // A macro call splices the macro's body in; a function or spline call is a value.
+                ExprKind::MacroCall(name, args) if !self.is_callable_value(name.sym) => {
+                    self.call_macro(*name, args, e.span, sink)
+                }
                 _ => sink.accept(self, item),
             },
             _ => sink.accept(self, item),
@@ -312,6 +320,12 @@ impl Evaluator<'_> {
         if !self.out.warnings.iter().any(|w| w.span == d.span && w.message == d.message) {
             self.out.warnings.push(d);
         }
+    }
+
+    /// Whether `sym` names a function (or another value called like one), rather than a
+    /// macro.
+    fn is_callable_value(&self, sym: Symbol) -> bool {
+        matches!(self.scopes.get(sym), Some(Value::Function(_) | Value::Spline(_)))
     }
 
     pub(crate) fn name(&self, sym: Symbol) -> &str {

@@ -40,8 +40,10 @@ impl Evaluator<'_> {
                 Ok(())
             }
             Kw::Finish => {
-                let base =
-                    node.texture.as_ref().map_or_else(|| self.default_finish.clone(), |t| t.texture.finish.clone());
+                let base = node
+                    .texture
+                    .as_ref()
+                    .map_or_else(|| self.default_texture.finish.clone(), |t| t.texture.finish.clone());
                 let finish = self.finish(b, &base)?;
                 self.edit_texture(node, |t| t.finish = finish);
                 Ok(())

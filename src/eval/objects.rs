@@ -30,13 +30,14 @@ impl Evaluator<'_> {
             k if k.is_object() => Value::Object(Rc::new(self.object(b)?)),
             Kw::Pigment => Value::Pigment(Rc::new(self.pigment(b, Default::default())?)),
             Kw::Finish => {
-                let base = self.default_finish.clone();
+                let base = self.default_texture.finish.clone();
                 Value::Finish(self.finish(b, &base)?)
             }
             Kw::Texture => Value::Texture(Rc::new(self.texture(b)?)),
             Kw::Interior => Value::Interior(Rc::new(self.interior(b, Default::default())?)),
             Kw::Transform => Value::Transform(Rc::new(self.transform_block(b)?)),
             Kw::Camera => Value::Camera(Rc::new(self.camera(b)?)),
+            Kw::Spline => self.spline(b)?,
             other => {
                 if other.info().unsupported {
                     return Err(crate::syntax::unsupported(other.text(), b.keyword).into());
@@ -122,7 +123,7 @@ impl Evaluator<'_> {
     pub(crate) fn edit_texture(&self, node: &mut ObjectNode, edit: impl FnOnce(&mut Texture)) {
         let now = node.transform;
         let att = node.texture.get_or_insert_with(|| AttachedTexture {
-            texture: Rc::new(Texture::new(&self.default_finish)),
+            texture: Rc::new((*self.default_texture).clone()),
             local_from_texture: Transform::IDENTITY,
         });
         let texture = Rc::make_mut(&mut att.texture);

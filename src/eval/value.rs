@@ -30,6 +30,9 @@ pub enum Value {
     /// More than five numbers in one `< >`: the coefficients of `matrix`, `cubic`,
     /// `quartic` or `poly`, which no arithmetic applies to.
     Coefficients(Rc<[f64]>),
+    Array(Rc<super::arrays::Array>),
+    Function(Arc<crate::function::Function>),
+    Spline(Rc<super::splines::Spline>),
     /// Stands in for a value whose computation failed and was already reported, so that
     /// later uses stay silent instead of cascading into more errors.
     Poison,
@@ -82,6 +85,11 @@ impl Value {
             Value::Camera(_) => "a camera".into(),
             Value::Macro(_) => "a macro".into(),
             Value::Coefficients(c) => format!("a list of {} numbers", c.len()),
+            Value::Function(_) => "a function".into(),
+            Value::Spline(_) => "a spline".into(),
+            Value::Array(a) => {
+                format!("an array of {} element{}", a.elems.len(), if a.elems.len() == 1 { "" } else { "s" })
+            }
             Value::Poison => "an invalid value".into(),
         }
     }

@@ -139,7 +139,6 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::map_entry => "a map entry `[value ...]`",
         Rule::albedo => "`albedo`",
         Rule::unknown_block | Rule::block_soup => "a block",
-        Rule::ident_arg => "a keyword",
         Rule::directive | Rule::unknown_directive | Rule::hash | Rule::directive_word => "a directive",
         Rule::declare | Rule::kw_declare => "`#declare`",
         Rule::kw_local => "`#local`",

@@ -449,7 +449,7 @@ kw_table! {
     Int "int" Info::expr();
     Interior "interior" Info::part(TEXTURE).and_set(2, 2);
     InteriorTexture "interior_texture" Info::part(OBJECT);
-    Internal "internal" Info::unsupported();
+    Internal "internal" Info::expr();
     Interpolate "interpolate" Info::set(1, 1, IMAGE);
     Intersection "intersection" Info::object();
     Intervals "intervals" Info::unsupported();
@@ -828,6 +828,7 @@ keyword_enum! {
         DimensionSize = "dimension_size", Dimensions = "dimensions", FileExists = "file_exists",
         Inside = "inside", Trace = "trace", MinExtent = "min_extent", MaxExtent = "max_extent",
         Vturbulence = "vturbulence", Datetime = "datetime", Sum = "sum", Prod = "prod",
+        Internal = "internal",
     }
 }
 

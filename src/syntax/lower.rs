@@ -125,7 +125,6 @@ impl Lowerer<'_> {
             Rule::setting => ItemKind::Setting(self.setting(pair)?),
             Rule::value_item => ItemKind::Value(self.expr(first(pair.into_inner()))),
             Rule::unknown_block => return self.unknown_block(pair),
-            Rule::ident_arg => return self.unknown_word(pair),
             Rule::unknown_directive => return self.unknown_directive(pair),
             _ => return None,
         };
@@ -413,24 +412,6 @@ impl Lowerer<'_> {
                 "objects are sphere, plane, box, cylinder, cone, torus, union, difference, and so on; \
                  a declared object is placed with `object { Name }`",
             ),
-        };
-        self.errors.push(d);
-        None
-    }
-
-    fn unknown_word(&mut self, pair: Pair<'_, Rule>) -> Option<Item> {
-        let word = first(pair.into_inner());
-        let span = self.span(&word);
-        let text = word.as_str();
-        let settings = Kw::ALL.iter().filter(|k| k.info().setting.is_some()).map(|k| k.text());
-        let d = if let Some(s) = did_you_mean(text, settings) {
-            Diagnostic::error("rayscene::unknown_keyword", format!("unknown keyword `{text}`"), span)
-                .with_label("not a keyword")
-                .with_help(format!("did you mean `{s}`?"))
-        } else {
-            Diagnostic::error("rayscene::syntax", format!("unexpected value after `{text}`"), span)
-                .with_label("a name followed by a value")
-                .with_help("only keywords take values here, as in `phong 0.5`")
         };
         self.errors.push(d);
         None

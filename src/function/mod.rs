@@ -1,0 +1,439 @@
+//! User functions of the scene language, compiled once to a compact stack code.
+//!
+//! The interpreter compiles `function { ... }` (src/eval/functions.rs) and calls the
+//! result for `F(1, 2, 3)`; the tracer calls the same code millions of times for
+//! isosurfaces, height fields and function patterns, so it is plain data, shareable
+//! between threads, and evaluates without allocating.
+
+pub mod internal;
+
+use std::sync::Arc;
+
+/// A compiled function of `arity` float arguments returning a float (or, for a pigment
+/// function, a colour: see [`Function::eval_colour`]).
+#[derive(Clone)]
+pub struct Function {
+    pub arity: usize,
+    code: Vec<Op>,
+    /// Functions this one calls.
+    callees: Vec<Arc<Function>>,
+    /// Built-in evaluators this one calls: patterns and pigments.
+    natives: Vec<Native>,
+    /// The deepest the value stack gets.
+    max_stack: usize,
+    /// Local slots, for the running variable of `sum` and `prod`.
+    locals: usize,
+}
+
+impl std::fmt::Debug for Function {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Function").field("arity", &self.arity).field("ops", &self.code.len()).finish()
+    }
+}
+
+/// An evaluator the function language cannot express: a pattern or a pigment at a
+/// point. It returns five channels (a pattern's value is in the first).
+pub type Native = Arc<dyn Fn(glam::DVec3) -> [f64; 5] + Send + Sync>;
+
+/// One-argument maths functions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum F1 {
+    Abs,
+    Sin,
+    Cos,
+    Tan,
+    Asin,
+    Acos,
+    Atan,
+    Sinh,
+    Cosh,
+    Tanh,
+    Asinh,
+    Acosh,
+    Atanh,
+    Sqrt,
+    Exp,
+    Ln,
+    Log,
+    Floor,
+    Ceil,
+    Int,
+    Radians,
+    Degrees,
+}
+
+/// Two-argument maths functions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum F2 {
+    Pow,
+    Atan2,
+    Mod,
+    Div,
+    BitwiseAnd,
+    BitwiseOr,
+    BitwiseXor,
+}
+
+/// The binary operators of the function language.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Lt,
+    Le,
+    Eq,
+    Ne,
+    Ge,
+    Gt,
+    And,
+    Or,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Op {
+    Const(f64),
+    Arg(u8),
+    Local(u8),
+    SetLocal(u8),
+    Neg,
+    Not,
+    Bin(BinOp),
+    F1(F1),
+    F2(F2),
+    /// `min`/`max` of the top `n` values.
+    Min(u8),
+    Max(u8),
+    /// `select(a, b, c)`: b if a < 0, else c.
+    Select3,
+    /// `select(a, b, c, d)`: b if a < 0, c if a = 0, d if a > 0.
+    Select4,
+    /// Jump to the op index if the popped value is zero.
+    JumpIfZero(u32),
+    Jump(u32),
+    /// Calls `callees[i]` with the top `argc` values.
+    Call(u32),
+    /// Calls internal function `id` with the top `argc` values.
+    Internal(u16, u8),
+    /// Calls `natives[i]` at the point made of the top three values, keeping channel `c`.
+    Native(u32, u8),
+}
+
+/// Where a function is being assembled.
+#[derive(Default)]
+pub struct Builder {
+    code: Vec<Op>,
+    callees: Vec<Arc<Function>>,
+    natives: Vec<Native>,
+    depth: usize,
+    max_stack: usize,
+    locals: usize,
+}
+
+impl Builder {
+    /// Appends `op`; `effect` is how many values it adds to the stack (negative when it
+    /// takes more than it leaves).
+    pub fn push(&mut self, op: Op) -> usize {
+        let effect: isize = match op {
+            Op::Const(_) | Op::Arg(_) | Op::Local(_) => 1,
+            Op::SetLocal(_) | Op::Bin(_) | Op::F2(_) | Op::JumpIfZero(_) => -1,
+            Op::Neg | Op::Not | Op::F1(_) | Op::Jump(_) => 0,
+            Op::Min(n) | Op::Max(n) => 1 - isize::from(n),
+            Op::Select3 => -2,
+            Op::Select4 => -3,
+            Op::Call(i) => 1 - self.callees[i as usize].arity as isize,
+            Op::Internal(_, argc) => 1 - isize::from(argc),
+            Op::Native(..) => -2,
+        };
+        self.depth = (self.depth as isize + effect).max(0) as usize;
+        self.max_stack = self.max_stack.max(self.depth);
+        self.code.push(op);
+        self.code.len() - 1
+    }
+
+    /// Where the next op will go, for jumps.
+    pub fn here(&self) -> u32 {
+        self.code.len() as u32
+    }
+
+    /// Points the jump at `at` to `target`.
+    pub fn patch(&mut self, at: usize, target: u32) {
+        match &mut self.code[at] {
+            Op::Jump(t) | Op::JumpIfZero(t) => *t = target,
+            other => unreachable!("patching a non-jump {other:?}"),
+        }
+    }
+
+    /// The stack depth the code has reached, to rewind it for the other arm of `?:`.
+    pub fn depth(&self) -> usize {
+        self.depth
+    }
+
+    pub fn set_depth(&mut self, d: usize) {
+        self.depth = d;
+    }
+
+    pub fn callee(&mut self, f: Arc<Function>) -> u32 {
+        self.callees.push(f);
+        (self.callees.len() - 1) as u32
+    }
+
+    pub fn native(&mut self, f: Native) -> u32 {
+        self.natives.push(f);
+        (self.natives.len() - 1) as u32
+    }
+
+    pub fn local(&mut self) -> u8 {
+        self.locals += 1;
+        (self.locals - 1) as u8
+    }
+
+    pub fn finish(self, arity: usize) -> Function {
+        Function {
+            arity,
+            code: self.code,
+            callees: self.callees,
+            natives: self.natives,
+            max_stack: self.max_stack,
+            locals: self.locals,
+        }
+    }
+}
+
+/// Stack space kept on the Rust stack; deeper functions use the heap.
+const INLINE_STACK: usize = 32;
+
+impl Function {
+    /// Calls the function. `args` has exactly `arity` values.
+    pub fn eval(&self, args: &[f64]) -> f64 {
+        if self.max_stack <= INLINE_STACK && self.locals <= 8 {
+            let mut stack = [0.0; INLINE_STACK];
+            let mut locals = [0.0; 8];
+            self.run(args, &mut stack, &mut locals)
+        } else {
+            let mut stack = vec![0.0; self.max_stack.max(1)];
+            let mut locals = vec![0.0; self.locals];
+            self.run(args, &mut stack, &mut locals)
+        }
+    }
+
+    /// A pigment function's colour: the one native it calls, with all five channels.
+    pub fn eval_colour(&self, args: &[f64]) -> Option<[f64; 5]> {
+        let native = self.natives.first()?;
+        let p = |i: usize| args.get(i).copied().unwrap_or(0.0);
+        Some(native(glam::DVec3::new(p(0), p(1), p(2))))
+    }
+
+    fn run(&self, args: &[f64], stack: &mut [f64], locals: &mut [f64]) -> f64 {
+        let mut sp = 0usize;
+        let mut pc = 0usize;
+        while pc < self.code.len() {
+            match self.code[pc] {
+                Op::Const(c) => push(stack, &mut sp, c),
+                Op::Arg(i) => push(stack, &mut sp, args.get(i as usize).copied().unwrap_or(0.0)),
+                Op::Local(i) => push(stack, &mut sp, locals[i as usize]),
+                Op::SetLocal(i) => {
+                    sp -= 1;
+                    locals[i as usize] = stack[sp];
+                }
+                Op::Neg => stack[sp - 1] = -stack[sp - 1],
+                Op::Not => stack[sp - 1] = truth(stack[sp - 1].abs() <= EQUALITY),
+                Op::Bin(op) => {
+                    sp -= 1;
+                    stack[sp - 1] = binary(op, stack[sp - 1], stack[sp]);
+                }
+                Op::F1(f) => stack[sp - 1] = f1(f, stack[sp - 1]),
+                Op::F2(f) => {
+                    sp -= 1;
+                    stack[sp - 1] = f2(f, stack[sp - 1], stack[sp]);
+                }
+                Op::Min(n) | Op::Max(n) => {
+                    let n = n as usize;
+                    let vals = &stack[sp - n..sp];
+                    let v = if matches!(self.code[pc], Op::Min(_)) {
+                        vals.iter().copied().fold(f64::INFINITY, f64::min)
+                    } else {
+                        vals.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                    };
+                    sp -= n;
+                    push(stack, &mut sp, v);
+                }
+                Op::Select3 => {
+                    sp -= 2;
+                    let (a, b, c) = (stack[sp - 1], stack[sp], stack[sp + 1]);
+                    stack[sp - 1] = if a < 0.0 { b } else { c };
+                }
+                Op::Select4 => {
+                    sp -= 3;
+                    let (a, b, c, d) = (stack[sp - 1], stack[sp], stack[sp + 1], stack[sp + 2]);
+                    stack[sp - 1] = if a < 0.0 {
+                        b
+                    } else if a == 0.0 {
+                        c
+                    } else {
+                        d
+                    };
+                }
+                Op::JumpIfZero(t) => {
+                    sp -= 1;
+                    if stack[sp].abs() <= EQUALITY {
+                        pc = t as usize;
+                        continue;
+                    }
+                }
+                Op::Jump(t) => {
+                    pc = t as usize;
+                    continue;
+                }
+                Op::Call(i) => {
+                    let f = &self.callees[i as usize];
+                    let n = f.arity;
+                    let v = f.eval(&stack[sp - n..sp]);
+                    sp -= n;
+                    push(stack, &mut sp, v);
+                }
+                Op::Internal(id, argc) => {
+                    let n = argc as usize;
+                    let v = internal::call(id, &stack[sp - n..sp]);
+                    sp -= n;
+                    push(stack, &mut sp, v);
+                }
+                Op::Native(i, channel) => {
+                    sp -= 3;
+                    let p = glam::DVec3::new(stack[sp], stack[sp + 1], stack[sp + 2]);
+                    let v = (self.natives[i as usize])(p)[channel as usize];
+                    push(stack, &mut sp, v);
+                }
+            }
+            pc += 1;
+        }
+        if sp == 0 { 0.0 } else { stack[sp - 1] }
+    }
+}
+
+#[inline(always)]
+fn push(stack: &mut [f64], sp: &mut usize, v: f64) {
+    stack[*sp] = v;
+    *sp += 1;
+}
+
+/// POV-Ray's tolerance for `=` and for truth.
+const EQUALITY: f64 = 1e-10;
+
+fn truth(b: bool) -> f64 {
+    if b { 1.0 } else { 0.0 }
+}
+
+fn binary(op: BinOp, x: f64, y: f64) -> f64 {
+    match op {
+        BinOp::Add => x + y,
+        BinOp::Sub => x - y,
+        BinOp::Mul => x * y,
+        BinOp::Div => x / y,
+        BinOp::Lt => truth(x < y),
+        BinOp::Le => truth(x <= y),
+        BinOp::Eq => truth((x - y).abs() <= EQUALITY),
+        BinOp::Ne => truth((x - y).abs() > EQUALITY),
+        BinOp::Ge => truth(x >= y),
+        BinOp::Gt => truth(x > y),
+        BinOp::And => truth(x.abs() > EQUALITY && y.abs() > EQUALITY),
+        BinOp::Or => truth(x.abs() > EQUALITY || y.abs() > EQUALITY),
+    }
+}
+
+/// POV-Ray's definitions: `log` is base 10, `int` truncates toward zero.
+fn f1(f: F1, x: f64) -> f64 {
+    match f {
+        F1::Abs => x.abs(),
+        F1::Sin => x.sin(),
+        F1::Cos => x.cos(),
+        F1::Tan => x.tan(),
+        F1::Asin => x.clamp(-1.0, 1.0).asin(),
+        F1::Acos => x.clamp(-1.0, 1.0).acos(),
+        F1::Atan => x.atan(),
+        F1::Sinh => x.sinh(),
+        F1::Cosh => x.cosh(),
+        F1::Tanh => x.tanh(),
+        F1::Asinh => x.asinh(),
+        F1::Acosh => x.acosh(),
+        F1::Atanh => x.atanh(),
+        F1::Sqrt => x.sqrt(),
+        F1::Exp => x.exp(),
+        F1::Ln => x.ln(),
+        F1::Log => x.log10(),
+        F1::Floor => x.floor(),
+        F1::Ceil => x.ceil(),
+        F1::Int => x.trunc(),
+        F1::Radians => x.to_radians(),
+        F1::Degrees => x.to_degrees(),
+    }
+}
+
+/// `mod` is C's `fmod`; `div` truncates toward zero.
+fn f2(f: F2, x: f64, y: f64) -> f64 {
+    let bits = |v: f64| v as i64;
+    match f {
+        F2::Pow => x.powf(y),
+        F2::Atan2 => x.atan2(y),
+        F2::Mod => x % y,
+        F2::Div => (x / y).trunc(),
+        F2::BitwiseAnd => (bits(x) & bits(y)) as f64,
+        F2::BitwiseOr => (bits(x) | bits(y)) as f64,
+        F2::BitwiseXor => (bits(x) ^ bits(y)) as f64,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// x * x + 2 * y, with a `?:` that picks 10 when x is 0.
+    fn sample() -> Function {
+        let mut b = Builder::default();
+        b.push(Op::Arg(0));
+        let jz = b.push(Op::JumpIfZero(0));
+        b.push(Op::Arg(0));
+        b.push(Op::Arg(0));
+        b.push(Op::Bin(BinOp::Mul));
+        b.push(Op::Const(2.0));
+        b.push(Op::Arg(1));
+        b.push(Op::Bin(BinOp::Mul));
+        b.push(Op::Bin(BinOp::Add));
+        let j = b.push(Op::Jump(0));
+        let else_at = b.here();
+        b.set_depth(0);
+        b.push(Op::Const(10.0));
+        let end = b.here();
+        b.patch(jz, else_at);
+        b.patch(j, end);
+        b.finish(2)
+    }
+
+    #[test]
+    fn arithmetic_and_branches() {
+        let f = sample();
+        assert_eq!(f.eval(&[3.0, 1.0]), 11.0);
+        assert_eq!(f.eval(&[0.0, 5.0]), 10.0);
+    }
+
+    #[test]
+    fn calls_and_pov_rays_maths() {
+        let g = Arc::new(sample());
+        let mut b = Builder::default();
+        let i = b.callee(g);
+        b.push(Op::Const(-7.0));
+        b.push(Op::Const(2.0));
+        b.push(Op::F2(F2::Mod));
+        b.push(Op::Arg(0));
+        b.push(Op::Call(i));
+        b.push(Op::Const(1.0));
+        b.push(Op::Bin(BinOp::Add));
+        let f = b.finish(1);
+        // f(a) = g(fmod(-7, 2), a) + 1 = g(-1, 4) + 1 = (1 + 8) + 1.
+        assert_eq!(f.eval(&[4.0]), 10.0);
+        assert_eq!(f1(F1::Log, 1000.0), 3.0);
+        assert_eq!(f1(F1::Int, -2.5), -2.0);
+        assert_eq!(f2(F2::Div, -7.0, 2.0), -3.0);
+    }
+}
