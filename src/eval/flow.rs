@@ -206,7 +206,7 @@ impl Evaluator<'_> {
         }
     }
 
-    fn count_iteration(&mut self, span: Span) -> EvalResult<()> {
+    pub(crate) fn count_iteration(&mut self, span: Span) -> EvalResult<()> {
         self.loop_iterations += 1;
         let max = self.options.limits.max_loop_iterations;
         if self.loop_iterations > max {
@@ -256,7 +256,10 @@ impl Evaluator<'_> {
             self.scopes.bind(sym, slot);
         }
         self.macro_depth += 1;
-        let result = self.run(&def.body, sink);
+        let result = match &def.deferred {
+            Some((span, text)) => self.run_deferred_body(*span, text, sink),
+            None => self.run(&def.body, sink),
+        };
         self.macro_depth -= 1;
         self.scopes.pop_frame();
         match result {

@@ -11,6 +11,7 @@
 mod arrays;
 mod builtins;
 mod context;
+mod deferred;
 mod expr;
 mod flow;
 mod functions;
@@ -178,6 +179,9 @@ pub struct Evaluator<'a> {
     pub(crate) version: f64,
     /// What `#default` has made of the default texture so far.
     pub(crate) default_texture: Rc<Texture>,
+    /// Regions kept as text that are being read, innermost last, with their text as read
+    /// (conditionals decided), for the regions nested in them.
+    pub(crate) fragments: Vec<(Span, std::sync::Arc<str>)>,
 }
 
 impl<'a> Evaluator<'a> {
@@ -205,6 +209,7 @@ impl<'a> Evaluator<'a> {
             rand_streams: Vec::new(),
             version: 3.7,
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
+            fragments: Vec::new(),
         };
         ev.define_command_line();
         ev
@@ -296,6 +301,7 @@ impl Evaluator<'_> {
             ItemKind::Switch(s) => self.run_switch(s, sink),
             ItemKind::Break => Err(Stop::Break(item.span)),
             ItemKind::Default(items) => self.set_default(items),
+            ItemKind::Deferred(span) => self.run_deferred(*span, sink),
             ItemKind::Macro(m) => {
                 self.scopes.declare(m.name.sym, Value::Macro(m.clone()));
                 Ok(())

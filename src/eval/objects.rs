@@ -77,8 +77,9 @@ impl Evaluator<'_> {
             return Ok(self.light_node(&args, b.span));
         }
         match primitive(b.kw, &args) {
-            Ok(prim) => Ok(ObjectNode::new(ObjectKind::Primitive(prim), b.span)),
-            Err((e, span)) => Err(shape_error(b.kw, e, span)),
+            Some(Ok(prim)) => Ok(ObjectNode::new(ObjectKind::Primitive(prim), b.span)),
+            Some(Err((e, span))) => Err(shape_error(b.kw, e, span)),
+            None => Err(crate::syntax::unsupported(b.kw.text(), b.keyword).into()),
         }
     }
 
@@ -146,8 +147,8 @@ fn group_kind(kw: Kw) -> Option<ObjectKind> {
 
 /// The canonical shape and matrix for a primitive's parameters, or what is wrong with
 /// them and which parameter to point at.
-fn primitive(kw: Kw, a: &Args) -> Result<crate::scene::graph::Primitive, (ShapeError, Span)> {
-    match kw {
+fn primitive(kw: Kw, a: &Args) -> Option<Result<crate::scene::graph::Primitive, (ShapeError, Span)>> {
+    Some(match kw {
         Kw::Sphere => shapes::sphere(a.vec3(0), a.float(1)).map_err(|e| (e, a.span(1))),
         Kw::Box => shapes::cuboid(a.vec3(0), a.vec3(1)).map_err(|e| (e, a.span(0).to(a.span(1)))),
         Kw::Cylinder => {
@@ -159,8 +160,8 @@ fn primitive(kw: Kw, a: &Args) -> Result<crate::scene::graph::Primitive, (ShapeE
             shapes::cone(a.vec3(0), a.float(1), a.vec3(2), a.float(3), false).map_err(|e| (e, a.span(0).to(a.span(3))))
         }
         Kw::Plane => shapes::plane(a.vec3(0), a.float(1)).map_err(|e| (e, a.span(0))),
-        other => unreachable!("not a primitive with parameters: {other:?}"),
-    }
+        _ => return None,
+    })
 }
 
 /// Where a texture attached now sits relative to the object: the inverse of the

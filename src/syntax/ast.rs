@@ -60,6 +60,10 @@ pub enum ItemKind {
     MapEntry(Box<MapEntry>),
     /// A bare value or a macro call.
     Value(Expr),
+    /// A top-level item kept as text, whose conditional branches open blocks that close
+    /// after them (`#if (A) merge { #else union { #end ... }`); it is read once the
+    /// conditions are known.
+    Deferred(Span),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -171,6 +175,9 @@ pub struct MacroDef {
     pub name: Ident,
     pub params: Vec<Ident>,
     pub body: Vec<Item>,
+    /// A body kept as text, read at each call (see [`ItemKind::Deferred`]): where it
+    /// is, and the text (its conditionals as they were when the macro was defined).
+    pub deferred: Option<(Span, Arc<str>)>,
     pub span: Span,
 }
 

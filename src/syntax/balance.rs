@@ -18,6 +18,12 @@ pub const MAX_NESTING: usize = 200;
 pub struct Structure {
     /// Byte offsets at nesting depth 0 where a top-level item may start, ascending.
     pub resume_points: Vec<usize>,
+    /// Top-level items (start, end) in which a branch of `#if`, `#ifdef` or `#ifndef`
+    /// opens a block that is closed after the `#end`, as in
+    /// `#if (A) merge { #else union { #end ... }`. POV-Ray reads tokens, so this is
+    /// legal; the grammar reads whole items, so these are kept as text and read once
+    /// their conditions are known.
+    pub loose_regions: Vec<(usize, usize)>,
 }
 
 impl Structure {
@@ -60,21 +66,49 @@ impl Opener {
 struct Scanner<'a> {
     src: &'a [u8],
     file: FileId,
+    /// Added to every span: the text may be a fragment of a file.
+    offset: usize,
     pos: usize,
     stack: Vec<(Opener, Span)>,
     errors: Vec<Diagnostic>,
     structure: Structure,
+    /// The open conditionals, with how their branches leave the braces.
+    conditionals: Vec<Conditional>,
+    /// Where the current top-level item started, and whether it holds a loose
+    /// conditional.
+    top_start: usize,
+    top_loose: bool,
+}
+
+/// An open `#if`, `#ifdef` or `#ifndef`.
+struct Conditional {
+    /// Its place on the stack.
+    depth: usize,
+    /// How many braces each branch so far left open (they must agree).
+    opens: Option<usize>,
+    /// The braces the first branch left open, put back after `#end`.
+    lifted: Vec<(Opener, Span)>,
 }
 
 /// Scans `text`; returns its structure, or every structural error found.
 pub fn check(text: &str, file: FileId) -> Result<Structure, Vec<Diagnostic>> {
+    check_at(text, file, 0)
+}
+
+/// [`check`] for a fragment of a file that starts at byte `offset`; positions in the
+/// result are relative to the fragment, spans in errors to the file.
+pub fn check_at(text: &str, file: FileId, offset: usize) -> Result<Structure, Vec<Diagnostic>> {
     let mut s = Scanner {
         src: text.as_bytes(),
         file,
+        offset,
         pos: 0,
         stack: Vec::new(),
         errors: Vec::new(),
         structure: Structure::default(),
+        conditionals: Vec::new(),
+        top_start: 0,
+        top_loose: false,
     };
     s.run();
     if s.errors.is_empty() { Ok(s.structure) } else { Err(s.errors) }
@@ -82,7 +116,7 @@ pub fn check(text: &str, file: FileId) -> Result<Structure, Vec<Diagnostic>> {
 
 impl Scanner<'_> {
     fn span(&self, start: usize, end: usize) -> Span {
-        Span::new(self.file, start, end)
+        Span::new(self.file, start + self.offset, end + self.offset)
     }
 
     fn peek(&self, ahead: usize) -> u8 {
@@ -189,7 +223,20 @@ impl Scanner<'_> {
             self.stack.clear();
             return;
         }
+        if self.stack.is_empty() {
+            self.top_start = self.structure.resume_points.last().copied().unwrap_or(0);
+            self.top_loose = false;
+        }
         self.stack.push((opener, span));
+    }
+
+    /// The stack is empty again: the top-level item ends here.
+    fn top_level_ends(&mut self) {
+        self.structure.resume_points.push(self.pos);
+        if self.top_loose {
+            self.structure.loose_regions.push((self.top_start, self.pos));
+            self.top_loose = false;
+        }
     }
 
     fn close(&mut self, closer: Opener, len: usize) {
@@ -201,11 +248,15 @@ impl Scanner<'_> {
             {
                 self.stack.pop();
                 if self.stack.is_empty() {
-                    self.structure.resume_points.push(self.pos);
+                    self.top_level_ends();
                 }
             }
-            Some((top, top_span)) => self.errors.push(unclosed(top, top_span, Some((closer, span)))),
-            None => self.errors.push(stray(closer, span)),
+            Some((top, top_span)) => {
+                self.fail(unclosed(top, top_span, Some((closer, span))));
+            }
+            None => {
+                self.fail(stray(closer, span));
+            }
         }
     }
 
@@ -238,20 +289,99 @@ impl Scanner<'_> {
         }
     }
 
+    /// Reports a structural mistake, unless it lies inside a macro: POV-Ray reads a
+    /// macro's body as tokens when it is called, so a body that only balances token by
+    /// token (`#write (F, ...` continued in later branches) is legal until the macro is
+    /// called. Such a macro is kept as text and read at the call. Returns true if the
+    /// mistake was absorbed that way.
+    fn fail(&mut self, d: Diagnostic) -> bool {
+        let Some(m) = self.stack.iter().rposition(|(o, _)| *o == Opener::Directive("macro")) else {
+            self.errors.push(d);
+            return false;
+        };
+        let start = self.stack[m].1.start as usize - self.offset;
+        self.pos = directive_block_end(self.src, start);
+        self.stack.truncate(m);
+        self.conditionals.retain(|c| c.depth < m);
+        if self.stack.is_empty() {
+            self.top_loose = true;
+            self.top_level_ends();
+        } else {
+            self.top_loose = true;
+        }
+        true
+    }
+
     fn open_directive(&mut self, name: &'static str, span: Span) {
         self.push(Opener::Directive(name), span);
+        if matches!(name, "if" | "ifdef" | "ifndef") {
+            self.conditionals.push(Conditional { depth: self.stack.len() - 1, opens: None, lifted: Vec::new() });
+        }
+    }
+
+    /// A branch of the innermost conditional ends here (at `#else`, `#elseif` or
+    /// `#end`): braces its branch opened are lifted off the stack, to be put back after
+    /// `#end`. Returns false (after reporting why) if the branch cannot end here.
+    fn end_branch(&mut self, span: Span) -> bool {
+        let Some(c) = self.conditionals.last_mut() else { return true };
+        if c.depth >= self.stack.len() || !matches!(self.stack[c.depth].0, Opener::Directive(_)) {
+            return true;
+        }
+        let above = &self.stack[c.depth + 1..];
+        if above.iter().any(|(o, _)| *o != Opener::Brace) {
+            return true;
+        }
+        let opens = above.len();
+        match c.opens {
+            Some(n) if n != opens => {
+                let d = Diagnostic::error(
+                    "rayscene::unbalanced_branches",
+                    "the branches of this conditional open different numbers of `{`",
+                    self.stack[c.depth].1,
+                )
+                .with_label(format!("one branch leaves {n} open, another {opens}"))
+                .with_note(span, "this branch ends here")
+                .with_help("every branch must open (or leave open) the same blocks");
+                if self.fail(d) {
+                    return false;
+                }
+                // The rest of the file would only report this again, differently.
+                self.pos = self.src.len();
+                self.stack.clear();
+                return false;
+            }
+            _ => c.opens = Some(opens),
+        }
+        let lifted = self.stack.split_off(c.depth + 1);
+        if c.lifted.is_empty() {
+            c.lifted = lifted;
+        }
+        if opens > 0 {
+            self.top_loose = true;
+        }
+        true
     }
 
     fn close_directive(&mut self, span: Span) {
+        let is_conditional = self.conditionals.last().is_some_and(|c| {
+            c.depth < self.stack.len() && self.stack[c.depth + 1..].iter().all(|(o, _)| *o == Opener::Brace)
+        });
+        if is_conditional && !self.end_branch(span) {
+            return;
+        }
         match self.stack.last().copied() {
             Some((Opener::Directive(_), _)) => {
                 self.stack.pop();
+                if self.conditionals.last().is_some_and(|c| c.depth == self.stack.len()) {
+                    let c = self.conditionals.pop().expect("checked above");
+                    self.stack.extend(c.lifted);
+                }
                 if self.stack.is_empty() {
-                    self.structure.resume_points.push(self.pos);
+                    self.top_level_ends();
                 }
             }
             Some((top, top_span)) => {
-                self.errors.push(unclosed(top, top_span, Some((Opener::Directive("end"), span))))
+                self.fail(unclosed(top, top_span, Some((Opener::Directive("end"), span))));
             }
             None => self.errors.push(
                 Diagnostic::error("rayscene::unmatched_directive", "`#end` without an open directive", span)
@@ -262,6 +392,9 @@ impl Scanner<'_> {
     }
 
     fn continue_directive(&mut self, word: &str, allowed: &[&str], span: Span) {
+        if matches!(word, "else" | "elseif") && !self.end_branch(span) {
+            return;
+        }
         let inside = self.stack.iter().rev().find_map(|(o, s)| match o {
             Opener::Directive(d) => Some((*d, *s)),
             _ => None,
@@ -271,7 +404,7 @@ impl Scanner<'_> {
             Some((d, _)) if top_is_directive && allowed.contains(&d) => {}
             Some((_, _)) if !top_is_directive => {
                 let (top, top_span) = *self.stack.last().unwrap(); // non-empty: `inside` found an entry
-                self.errors.push(unclosed(top, top_span, Some((Opener::Directive("else"), span))));
+                self.fail(unclosed(top, top_span, Some((Opener::Directive("else"), span))));
             }
             _ => {
                 let list = allowed.iter().map(|a| format!("`#{a}`")).collect::<Vec<_>>().join(" or ");
@@ -283,6 +416,54 @@ impl Scanner<'_> {
             }
         }
     }
+}
+
+/// Just past the `#end` that closes the directive block starting at `start`, counting
+/// directives only (braces and parentheses may not balance in a macro's body); strings
+/// and comments are skipped. The end of the text if there is none.
+fn directive_block_end(src: &[u8], start: usize) -> usize {
+    let mut depth = 0usize;
+    let mut p = start;
+    while p < src.len() {
+        match src[p] {
+            b'/' if src.get(p + 1) == Some(&b'/') => {
+                while p < src.len() && src[p] != b'\n' {
+                    p += 1;
+                }
+            }
+            b'/' if src.get(p + 1) == Some(&b'*') => p = block_comment_end(src, p).unwrap_or(src.len()),
+            b'"' => {
+                p += 1;
+                while p < src.len() && src[p] != b'"' && src[p] != b'\n' {
+                    p += if src[p] == b'\\' { 2 } else { 1 };
+                }
+                p += 1;
+            }
+            b'#' => {
+                let mut q = p + 1;
+                while q < src.len() && (src[q] == b' ' || src[q] == b'\t') {
+                    q += 1;
+                }
+                let w0 = q;
+                while q < src.len() && (src[q].is_ascii_alphanumeric() || src[q] == b'_') {
+                    q += 1;
+                }
+                match &src[w0..q] {
+                    b"if" | b"ifdef" | b"ifndef" | b"while" | b"for" | b"switch" | b"macro" => depth += 1,
+                    b"end" => {
+                        depth = depth.saturating_sub(1);
+                        if depth == 0 {
+                            return q;
+                        }
+                    }
+                    _ => {}
+                }
+                p = q.max(p + 1);
+            }
+            _ => p += 1,
+        }
+    }
+    src.len()
 }
 
 /// Just past the block comment that starts at `start`, or `None` if it is never closed.
@@ -353,7 +534,10 @@ mod tests {
         assert_eq!(errors("union {\n sphere { 0, 1 }\n"), ["unclosed `{`@6"]);
         assert_eq!(errors("sphere { 0, 1 } }"), ["unexpected `}`@16"]);
         assert_eq!(errors("#end"), ["`#end` without an open directive@0"]);
-        assert_eq!(errors("#if (1) sphere { #end }"), ["unclosed `{`@15"]);
+        assert_eq!(
+            errors("#if (1) sphere { #else box { } #end }"),
+            ["the branches of this conditional open different numbers of `{`@0"]
+        );
         assert_eq!(errors("a /* b"), ["unterminated block comment@2"]);
         assert_eq!(errors("\"abc\n"), ["unterminated string@0"]);
         assert_eq!(errors("#else"), ["`#else` outside `#if` or `#ifdef` or `#ifndef` or `#switch`@0"]);
@@ -364,6 +548,26 @@ mod tests {
         let s = check("a {\n b\n}\nc\n", FileId(0)).unwrap();
         assert_eq!(s.resume_points, vec![0, 8, 9]);
         assert_eq!(s.resume_after(3), Some(8));
+    }
+
+    /// A block opened in every branch of a conditional and closed after its `#end` is
+    /// legal, as in POV-Ray; the top-level item holding it is recorded.
+    #[test]
+    fn blocks_opened_in_conditional_branches_are_loose_regions() {
+        let text = "sphere { 0, 1 }\n#if (A) merge {\n#else union {\n#end sphere { 0, 1 } }\nbox { 0, 1 }\n";
+        let s = check(text, FileId(0)).unwrap();
+        let end = text.find("}\nbox").unwrap() + 1;
+        assert_eq!(s.loose_regions, vec![(16, end)]);
+        let in_macro = "#macro M(U)\n  #if (U) merge { #else union { #end\n    sphere { 0, 1 }\n  }\n#end\n";
+        let s = check(in_macro, FileId(0)).unwrap();
+        assert_eq!(s.loose_regions, vec![(0, in_macro.len() - 1)]);
+        // A single branch may leave a block open too.
+        assert!(errors("#if (1) sphere { #end 0, 1 }").is_empty());
+        // A macro body that only balances token by token is kept whole.
+        let tokens = "#macro W(F)\n #if (F) #write (X, \"a\",\n #else mesh2 { a {\n #end\n#end\nbox { 0, 1 }\n";
+        let s = check(tokens, FileId(0)).unwrap();
+        assert_eq!(s.loose_regions, vec![(0, tokens.find("\nbox").unwrap())]);
+        assert_eq!(check("#if (1) box { 0, 1 } #end", FileId(0)).unwrap().loose_regions, vec![]);
     }
 
     #[test]

@@ -173,5 +173,8 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::macro_dir | Rule::kw_macro => "`#macro`",
         Rule::macro_params => "parameter names",
         Rule::scene_step => "an object, modifier or directive",
+        Rule::if_head | Rule::elseif_head | Rule::ifdef_head | Rule::while_head => "a condition",
+        Rule::macro_head => "`#macro`",
+        Rule::for_head => "`#for`",
     }
 }

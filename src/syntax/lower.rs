@@ -335,7 +335,7 @@ impl Lowerer<'_> {
             }
         }
         let body = self.items_of(body);
-        MacroDef { name, params, body, span }
+        MacroDef { name, params, body, deferred: None, span }
     }
 
     pub(super) fn check_new_param(&mut self, params: &[Ident], id: &Ident) {

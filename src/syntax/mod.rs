@@ -8,6 +8,7 @@
 
 pub mod ast;
 mod balance;
+pub mod deferred;
 mod errors;
 pub mod intern;
 pub mod keywords;
@@ -20,7 +21,7 @@ mod remap;
 pub use balance::MAX_NESTING;
 pub use lower::{is_unsupported, unsupported};
 pub use lower_expr::unescape;
-pub use reader::{Items, ReadPlan, read_items};
+pub use reader::{Items, ReadPlan, read_fragment, read_items};
 
 use crate::diag::{Diagnostic, FileId};
 use ast::Ast;

@@ -123,6 +123,7 @@ impl Printer<'_> {
                 let t = format!("#write ({}, {})", self.names.name(w.file.sym), self.list(&w.values));
                 self.line(item, t)
             }
+            ItemKind::Deferred(_) => self.line(item, "(kept as text until its conditions are known)".into()),
             ItemKind::Block(b) => {
                 self.line(item, b.kw.text().to_string());
                 self.nested(&b.items);

@@ -19,11 +19,11 @@ use std::sync::{Condvar, Mutex, MutexGuard};
 
 use pest::Parser as _;
 
-use super::ast::Item;
+use super::ast::{Item, ItemKind};
 use super::balance::{self, Structure, block_comment_end};
 use super::intern::{Interner, Symbol};
 use super::{MAX_ERRORS, Rule, SceneParser, errors, lower, remap};
-use crate::diag::{Diagnostic, FileId};
+use crate::diag::{Diagnostic, FileId, Span};
 
 /// How a file is read.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -116,6 +116,24 @@ pub fn read_items<T>(
     })
 }
 
+/// The items of a fragment of a file that starts at byte `base`: a region kept as text
+/// until its conditions were known, or a macro body read when the macro is called. The
+/// spans point into the file.
+pub fn read_fragment(
+    text: &str,
+    file: FileId,
+    base: usize,
+    names: &mut Interner,
+) -> Result<Vec<Item>, Vec<Diagnostic>> {
+    let structure = balance::check_at(text, file, base)?;
+    let mut items = Items::Sequential(Stretch { base, ..Stretch::new(text, file, &structure, 0, usize::MAX) });
+    let mut out = Vec::new();
+    while let Some(item) = items.next_item(names) {
+        out.push(item);
+    }
+    items.finish().map(|()| out)
+}
+
 /// [`read_items`] on the caller's thread only.
 fn read_alone<T>(
     text: &str,
@@ -173,6 +191,8 @@ impl Items<'_> {
 pub struct Stretch<'t> {
     text: &'t str,
     file: FileId,
+    /// Where `text` starts in the file: non-zero for a fragment read on its own.
+    base: usize,
     structure: &'t Structure,
     pos: usize,
     limit: usize,
@@ -184,7 +204,18 @@ pub struct Stretch<'t> {
 
 impl<'t> Stretch<'t> {
     fn new(text: &'t str, file: FileId, structure: &'t Structure, pos: usize, limit: usize) -> Stretch<'t> {
-        Stretch { text, file, structure, pos, limit, errors: Vec::new(), group_ends: Vec::new() }
+        Stretch { text, file, base: 0, structure, pos, limit, errors: Vec::new(), group_ends: Vec::new() }
+    }
+
+    /// A top-level item kept as text until it is evaluated (see
+    /// [`Structure::loose_regions`]), if one starts at `pos`.
+    fn loose_region(&mut self) -> Option<Item> {
+        let regions = &self.structure.loose_regions;
+        let i = regions.partition_point(|&(_, end)| end <= self.pos);
+        let &(start, end) = regions.get(i).filter(|&&(start, _)| start <= self.pos)?;
+        self.pos = end;
+        let span = Span::new(self.file, self.base + start, self.base + end);
+        Some(Item { kind: ItemKind::Deferred(span), span })
     }
 
     fn next_item(&mut self, interner: &mut Interner) -> Option<Item> {
@@ -194,6 +225,9 @@ impl<'t> Stretch<'t> {
             self.pos = skip_trivia(self.text, self.pos);
             if self.pos >= self.limit {
                 break;
+            }
+            if let Some(item) = self.loose_region() {
+                return Some(item);
             }
             let item = self.parse_one(interner);
             if self.group_ends.last().copied().unwrap_or(0) != self.errors.len() {
@@ -218,13 +252,22 @@ impl<'t> Stretch<'t> {
                     return None;
                 };
                 self.pos = pos + pair.as_span().end();
-                let mut lowerer =
-                    lower::Lowerer { file: self.file, offset: pos, interner, errors: &mut self.errors, depth: 0 };
+                let mut lowerer = lower::Lowerer {
+                    file: self.file,
+                    offset: self.base + pos,
+                    interner,
+                    errors: &mut self.errors,
+                    depth: 0,
+                };
                 lowerer.item(pair)
             }
             Err(err) => {
-                let diag = errors::parse_error(&err, self.text, pos, self.file);
+                let mut diag = errors::parse_error(&err, self.text, pos, self.file);
                 let at = diag.span.map_or(pos, |s| s.start as usize);
+                if let Some(s) = &mut diag.span {
+                    s.start += self.base as u32;
+                    s.end += self.base as u32;
+                }
                 self.errors.push(diag);
                 self.pos = self.structure.resume_after(at).unwrap_or(self.text.len() + 1);
                 None

@@ -99,7 +99,7 @@ impl Remap<'_> {
             ItemKind::Break => {}
             ItemKind::Macro(def) => {
                 let def = Arc::get_mut(def).expect("a freshly lowered macro has no other owner");
-                let MacroDef { name, params, body, span: _ } = def;
+                let MacroDef { name, params, body, deferred: _, span: _ } = def;
                 self.ident(name);
                 for p in params {
                     self.ident(p);
@@ -127,6 +127,7 @@ impl Remap<'_> {
                 self.exprs(values);
             }
             ItemKind::Block(b) => self.block(b),
+            ItemKind::Deferred(_) => {}
             ItemKind::Setting(s) => {
                 let Setting { kw: _, keyword_span: _, albedo: _, args } = s;
                 self.exprs(args);

@@ -1,0 +1,238 @@
+//! Items kept as text because a branch of a conditional opens a block that closes after
+//! the conditional (`#if (A) merge { #else union { #end ... }`, as in `shapes.inc`).
+//! POV-Ray reads tokens, so this is legal there; here the text is read once the
+//! conditions are known.
+//!
+//! Reading such a region: the conditionals at its outer level are decided (with the
+//! variables as they are when the region is reached), the branches not taken are
+//! blanked out, keeping every byte where it was so that spans stay right, and the rest
+//! is parsed and run. Nested loose regions come out of that reading as regions of their
+//! own, and are read when they are reached. A `#macro` whose body is such a region keeps
+//! the body as text and reads it at each call; a loop reads its body at each iteration.
+
+use std::sync::Arc;
+
+use super::expr::truthy;
+use super::value::Value;
+use super::{EvalResult, Evaluator, Sink, Stop, error};
+use crate::diag::{Diagnostic, Span};
+use crate::syntax::ast::{Expr, MacroDef};
+use crate::syntax::deferred::{Directive, Head, directives};
+
+/// Deferred regions read inside each other at most this deep.
+const MAX_DEPTH: usize = 64;
+
+impl Evaluator<'_> {
+    /// Runs a region kept as text.
+    pub(crate) fn run_deferred(&mut self, span: Span, sink: &mut dyn Sink) -> EvalResult<()> {
+        let text = self.deferred_text(span);
+        let dirs = self.directives_of(&text, span)?;
+        match dirs.first().filter(|d| text[..d.start].trim().is_empty()).map(|d| &d.head) {
+            Some(Head::Macro { .. }) => self.define_deferred_macro(&text, &dirs, span),
+            Some(Head::For { .. } | Head::While(_)) => self.run_deferred_loop(&text, &dirs, span, sink),
+            _ => self.run_resolved(&text, &dirs, span, sink),
+        }
+    }
+
+    /// The text of a region: from the innermost fragment being read that holds it (its
+    /// conditionals already decided), else from the file.
+    fn deferred_text(&self, span: Span) -> Arc<str> {
+        for (outer, text) in self.fragments.iter().rev() {
+            if outer.file == span.file && outer.start <= span.start && span.end <= outer.end {
+                let from = (span.start - outer.start) as usize;
+                return text[from..from + span.len()].into();
+            }
+        }
+        self.sources.text(span).into()
+    }
+
+    fn directives_of(&mut self, text: &str, span: Span) -> EvalResult<Vec<Directive>> {
+        directives(text, span.file, span.start as usize, self.names).map_err(Stop::from)
+    }
+
+    /// Decides the conditionals at the outer level of `text`, then reads and runs it.
+    fn run_resolved(&mut self, text: &str, dirs: &[Directive], span: Span, sink: &mut dyn Sink) -> EvalResult<()> {
+        let resolved = self.resolve(text, dirs)?;
+        self.run_fragment(resolved, span, sink)
+    }
+
+    /// Parses `text` (the region `span`, conditionals decided) and runs its items.
+    fn run_fragment(&mut self, text: String, span: Span, sink: &mut dyn Sink) -> EvalResult<()> {
+        if self.fragments.len() >= MAX_DEPTH {
+            return error("blocks opened in conditional branches are nested too deeply", span, "too deep");
+        }
+        let text: Arc<str> = text.into();
+        let items = crate::syntax::read_fragment(&text, span.file, span.start as usize, self.names)
+            .map_err(|mut errors| Stop::from(errors.swap_remove(0)))?;
+        self.fragments.push((span, text));
+        let result = self.run(&items, sink);
+        self.fragments.pop();
+        result
+    }
+
+    /// `text` with the conditionals at its outer level decided: each one's directives
+    /// and the branches not taken become blanks.
+    fn resolve(&mut self, text: &str, dirs: &[Directive]) -> EvalResult<String> {
+        let mut out = text.as_bytes().to_vec();
+        let mut i = 0;
+        let mut depth = 0usize;
+        while i < dirs.len() {
+            let d = &dirs[i];
+            match &d.head {
+                Head::If(_) | Head::Ifdef { .. } if depth == 0 => {
+                    i = self.decide(dirs, i, &mut out)?;
+                    continue;
+                }
+                h if h.opens() => depth += 1,
+                Head::End => depth = depth.saturating_sub(1),
+                _ => {}
+            }
+            i += 1;
+        }
+        // Only ASCII blanks replaced whole characters, so the text is still UTF-8.
+        Ok(String::from_utf8(out).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned()))
+    }
+
+    /// Decides the conditional starting at `dirs[at]`, blanks all of it but the body of
+    /// the branch taken, and returns the index of the directive after its `#end`.
+    fn decide(&mut self, dirs: &[Directive], at: usize, out: &mut [u8]) -> EvalResult<usize> {
+        // The branch heads at this level, and the matching #end.
+        let mut branches = vec![at];
+        let mut depth = 0usize;
+        let mut end = None;
+        for (j, d) in dirs.iter().enumerate().skip(at + 1) {
+            match &d.head {
+                h if h.opens() => depth += 1,
+                Head::End if depth == 0 => {
+                    end = Some(j);
+                    break;
+                }
+                Head::End => depth -= 1,
+                Head::Elseif(_) | Head::Else if depth == 0 => branches.push(j),
+                _ => {}
+            }
+        }
+        let Some(end) = end else {
+            let span = Span::new(self.fragments.last().map_or(crate::diag::FileId(0), |f| f.0.file), 0, 0);
+            return error("this conditional has no `#end`", span, "unclosed");
+        };
+        let mut taken = None;
+        for &b in &branches {
+            let go = match &dirs[b].head {
+                Head::If(c) | Head::Elseif(c) => truthy(self.eval_float(c)?),
+                Head::Ifdef { negated, name, indices } => {
+                    let defined = if indices.is_empty() {
+                        self.scopes.get(name.sym).is_some()
+                    } else {
+                        self.element_defined(*name, &indices.iter().collect::<Vec<&Expr>>())?
+                    };
+                    defined != *negated
+                }
+                _ => true,
+            };
+            if go {
+                taken = Some(b);
+                break;
+            }
+        }
+        // Blank from the #if to the end of #end, except the body taken.
+        let (keep_from, keep_to) = match taken {
+            Some(b) => {
+                let next = branches.iter().find(|&&x| x > b).copied().unwrap_or(end);
+                (dirs[b].end, dirs[next].start)
+            }
+            None => (0, 0),
+        };
+        for (k, byte) in out.iter_mut().enumerate().take(dirs[end].end).skip(dirs[at].start) {
+            if !(keep_from..keep_to).contains(&k) && *byte != b'\n' && *byte != b'\r' {
+                *byte = b' ';
+            }
+        }
+        Ok(end + 1)
+    }
+
+    /// `#macro Name(params) ... #end` whose body is read at each call.
+    fn define_deferred_macro(&mut self, text: &str, dirs: &[Directive], span: Span) -> EvalResult<()> {
+        let (head, end) = (&dirs[0], matching_end(dirs, 0));
+        let Head::Macro { name, params } = &head.head else { unreachable!("checked by the caller") };
+        let body_start = head.end;
+        let body_end = dirs[end].start;
+        let body_span = Span::new(span.file, span.start as usize + body_start, span.start as usize + body_end);
+        let body: Arc<str> = text[body_start..body_end].into();
+        let def =
+            MacroDef { name: *name, params: params.clone(), body: Vec::new(), deferred: Some((body_span, body)), span };
+        self.scopes.declare(name.sym, Value::Macro(Arc::new(def)));
+        Ok(())
+    }
+
+    /// Runs the body of a macro kept as text, in the macro's frame.
+    pub(crate) fn run_deferred_body(&mut self, span: Span, body: &str, sink: &mut dyn Sink) -> EvalResult<()> {
+        let dirs = self.directives_of(body, span)?;
+        self.run_resolved(body, &dirs, span, sink)
+    }
+
+    /// `#while` or `#for` whose body is read at each iteration.
+    fn run_deferred_loop(&mut self, text: &str, dirs: &[Directive], span: Span, sink: &mut dyn Sink) -> EvalResult<()> {
+        let end = matching_end(dirs, 0);
+        let (body_start, body_end) = (dirs[0].end, dirs[end].start);
+        let body_span = Span::new(span.file, span.start as usize + body_start, span.start as usize + body_end);
+        let body = &text[body_start..body_end];
+        let body_dirs = self.directives_of(body, body_span)?;
+        let head = &dirs[0].head;
+        let mut iteration = |ev: &mut Evaluator<'_>| -> EvalResult<()> {
+            ev.count_iteration(span)?;
+            ev.run_resolved(body, &body_dirs, body_span, sink)
+        };
+        match head {
+            Head::While(cond) => {
+                while truthy(self.eval_float(cond)?) {
+                    match iteration(self) {
+                        Err(Stop::Break(_)) => return Ok(()),
+                        other => other?,
+                    }
+                }
+                Ok(())
+            }
+            Head::For { var, start, end, step } => {
+                let (from, to) = (self.eval_float(start)?, self.eval_float(end)?);
+                let step = match step {
+                    Some(s) => self.eval_float(s)?,
+                    None => 1.0,
+                };
+                if step == 0.0 || !(from.is_finite() && to.is_finite() && step.is_finite()) {
+                    return Err(Diagnostic::error("rayscene::eval", "this `#for` cannot run", span)
+                        .with_label("its start, end or step is not a usable number")
+                        .into());
+                }
+                let mut i = from;
+                while if step > 0.0 { i <= to + 1e-10 } else { i >= to - 1e-10 } {
+                    self.scopes.local(var.sym, Value::Float(i));
+                    match iteration(self) {
+                        Err(Stop::Break(_)) => return Ok(()),
+                        other => other?,
+                    }
+                    i = match self.scopes.get(var.sym) {
+                        Some(Value::Float(v)) => *v + step,
+                        _ => return error("the `#for` variable must stay a float", var.span, "changed by the loop"),
+                    };
+                }
+                Ok(())
+            }
+            _ => unreachable!("checked by the caller"),
+        }
+    }
+}
+
+/// The index of the `#end` that closes `dirs[at]`.
+fn matching_end(dirs: &[Directive], at: usize) -> usize {
+    let mut depth = 0usize;
+    for (j, d) in dirs.iter().enumerate().skip(at + 1) {
+        match &d.head {
+            h if h.opens() => depth += 1,
+            Head::End if depth == 0 => return j,
+            Head::End => depth -= 1,
+            _ => {}
+        }
+    }
+    dirs.len() - 1
+}
