@@ -16,6 +16,7 @@ pub mod eval;
 pub mod geometry;
 pub mod image;
 pub mod load;
+pub mod pattern;
 pub mod render;
 pub mod report;
 pub mod scene;

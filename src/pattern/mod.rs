@@ -1,0 +1,8 @@
+//! Patterns: POV-Ray's scalar functions of a point, with their modifiers.
+//!
+//! Pure maths, depending only on `glam`: solid noise ([`noise`]), turbulence
+//! ([`turbulence`]), wave shaping ([`wave`]), warps ([`warp`]), the patterns themselves
+//! ([`patterns`]), the full evaluation pipeline ([`spec`]) and normal perturbation
+//! ([`normals`]).
+
+pub mod noise;

@@ -1,0 +1,248 @@
+//! Solid noise: `noise_generator 1 | 2 | 3`, and the vector noise behind turbulence and bumps.
+//!
+//! ```pov
+//! pigment { bozo noise_generator 2 }   // 1: original, 2: range corrected (default), 3: Perlin
+//! ```
+//!
+//! All three generators rest on one gradient noise of our own, Perlin's improved noise (2002:
+//! quintic fade, twelve cube-edge gradients), over a permutation table built at compile time from
+//! a seeded hash. POV-Ray's noise tables are its own code; ours differ, so noise patterns match
+//! POV-Ray in their statistics, not pixel by pixel. The constants below were measured with
+//! POV-Ray 3.7 (see `tools/pattern-probe/README.md`):
+//!
+//! * POV-Ray's raw noise `R` (the x component of `DNoise`) has, over a volume, mean -0.017 and
+//!   standard deviation 0.254, and spans about -1.05..1.0. [`raw_noise`] is scaled to the same
+//!   moments, and stretched in space so that its autocorrelation matches.
+//! * Generator 1 is `clamp(R + 0.5, 0, 1)`: about 2.6 % of points clip to 0 and 1.8 % to 1, the
+//!   plateaus the manual mentions.
+//! * Generator 2 is `clamp(0.4899 R + 0.5156, 0, 1)`: in POV-Ray it is exactly an affine image
+//!   of `R` (correlation 0.9999999), which never clips in practice.
+//! * Generator 3 (POV-Ray's Perlin noise) has mean 0.494 and standard deviation 0.143 over a
+//!   volume, and the autocorrelation of improved noise at unit scale.
+//!
+//! Everything here is a pure function of the point: no state, no allocation.
+
+use glam::DVec3;
+
+/// Which of POV-Ray's three noise generators a pattern uses (`noise_generator N`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum NoiseGenerator {
+    /// `noise_generator 1`: POV-Ray 3.1's noise, which clips to plateaus at 0 and 1.
+    Original,
+    /// `noise_generator 2`, the default: the original noise rescaled so that it does not clip.
+    #[default]
+    RangeCorrected,
+    /// `noise_generator 3`: Perlin's improved noise.
+    Perlin,
+}
+
+impl NoiseGenerator {
+    /// The generator for POV-Ray's number; values outside 1..=3 are clamped into that range.
+    pub fn from_number(n: i64) -> Self {
+        match n {
+            i64::MIN..=1 => Self::Original,
+            2 => Self::RangeCorrected,
+            _ => Self::Perlin,
+        }
+    }
+}
+
+/// Scale from improved noise (standard deviation 0.2706 over a volume) to POV-Ray's raw noise
+/// spread (0.254 over a volume).
+const RAW_SCALE: f64 = 0.9386;
+/// POV-Ray's raw noise is centred slightly below zero.
+const RAW_MEAN: f64 = -0.017;
+/// POV-Ray's original noise is smoother than improved noise: its autocorrelation at a lag `d`
+/// matches ours at `0.89 d`.
+const RAW_FREQUENCY: f64 = 0.89;
+/// Generator 2's affine map of the raw noise, fitted to POV-Ray's output.
+const GEN2_SCALE: f64 = 0.4899;
+const GEN2_OFFSET: f64 = 0.5156;
+/// Generator 3's affine map of improved noise, fitted to POV-Ray's mean and spread.
+const GEN3_SCALE: f64 = 0.5296;
+const GEN3_OFFSET: f64 = 0.494;
+
+/// Offsets that decorrelate the three components of [`dnoise`] and the Perlin generator.
+const OFFSET_Y: DVec3 = DVec3::new(31.341, -43.123, 12.089);
+const OFFSET_Z: DVec3 = DVec3::new(-27.953, 19.617, -55.372);
+const OFFSET_PERLIN: DVec3 = DVec3::new(73.177, 41.911, -67.439);
+
+/// POV-Ray's `Noise()`: scalar solid noise in [0, 1], centred near 0.5.
+#[inline]
+pub fn noise(p: DVec3, generator: NoiseGenerator) -> f64 {
+    let v = match generator {
+        NoiseGenerator::Original => raw_noise(p) + 0.5,
+        NoiseGenerator::RangeCorrected => GEN2_SCALE * raw_noise(p) + GEN2_OFFSET,
+        NoiseGenerator::Perlin => GEN3_SCALE * improved_noise(p + OFFSET_PERLIN) + GEN3_OFFSET,
+    };
+    v.clamp(0.0, 1.0)
+}
+
+/// The unclamped noise that generators 1 and 2 rescale, with POV-Ray's moments (mean -0.017,
+/// standard deviation 0.254 over a volume, range about -1..1).
+#[inline]
+pub fn raw_noise(p: DVec3) -> f64 {
+    RAW_SCALE * improved_noise(p * RAW_FREQUENCY) + RAW_MEAN
+}
+
+/// POV-Ray's `DNoise()`: a vector noise whose components each have the distribution of
+/// [`raw_noise`] (roughly -1..1) and are mutually uncorrelated. Its x component is
+/// [`raw_noise`] itself, as in POV-Ray. It does not depend on the noise generator.
+#[inline]
+pub fn dnoise(p: DVec3) -> DVec3 {
+    DVec3::new(raw_noise(p), raw_noise(p + OFFSET_Y), raw_noise(p + OFFSET_Z))
+}
+
+/// Perlin's improved noise (2002) over our own permutation; range about -1..1, zero at every
+/// lattice point.
+#[inline]
+pub fn improved_noise(p: DVec3) -> f64 {
+    let cell = p.floor();
+    let f = p - cell;
+    // Wrapping into 0..256 keeps the lattice lookups in range for any finite or huge input.
+    let xi = (cell.x.rem_euclid(256.0)) as usize & 255;
+    let yi = (cell.y.rem_euclid(256.0)) as usize & 255;
+    let zi = (cell.z.rem_euclid(256.0)) as usize & 255;
+    let (u, v, w) = (fade(f.x), fade(f.y), fade(f.z));
+
+    let a = PERM[xi] as usize + yi;
+    let b = PERM[xi + 1] as usize + yi;
+    let (aa, ab) = (PERM[a] as usize + zi, PERM[a + 1] as usize + zi);
+    let (ba, bb) = (PERM[b] as usize + zi, PERM[b + 1] as usize + zi);
+
+    let (x, y, z) = (f.x, f.y, f.z);
+    let x0 = lerp(u, grad(PERM[aa], x, y, z), grad(PERM[ba], x - 1.0, y, z));
+    let x1 = lerp(u, grad(PERM[ab], x, y - 1.0, z), grad(PERM[bb], x - 1.0, y - 1.0, z));
+    let x2 = lerp(u, grad(PERM[aa + 1], x, y, z - 1.0), grad(PERM[ba + 1], x - 1.0, y, z - 1.0));
+    let x3 = lerp(u, grad(PERM[ab + 1], x, y - 1.0, z - 1.0), grad(PERM[bb + 1], x - 1.0, y - 1.0, z - 1.0));
+    lerp(w, lerp(v, x0, x1), lerp(v, x2, x3))
+}
+
+#[inline]
+fn fade(t: f64) -> f64 {
+    t * t * t * (t * (t * 6.0 - 15.0) + 10.0)
+}
+
+#[inline]
+fn lerp(t: f64, a: f64, b: f64) -> f64 {
+    a + t * (b - a)
+}
+
+/// Dot product of the offset with one of the twelve cube-edge gradients (four repeated).
+#[inline]
+fn grad(hash: u8, x: f64, y: f64, z: f64) -> f64 {
+    let h = hash & 15;
+    let u = if h < 8 { x } else { y };
+    let v = if h < 4 {
+        y
+    } else if h == 12 || h == 14 {
+        x
+    } else {
+        z
+    };
+    (if h & 1 == 0 { u } else { -u }) + (if h & 2 == 0 { v } else { -v })
+}
+
+/// The permutation of 0..256, repeated so that `PERM[i + 1]` and `PERM[PERM[i] + j + 1]` never
+/// need a wrap.
+static PERM: [u8; 514] = build_permutation(0x5eed_0f_7a5c_e11e);
+
+/// A Fisher-Yates shuffle of 0..256 driven by splitmix64.
+const fn build_permutation(seed: u64) -> [u8; 514] {
+    let mut base = [0u8; 256];
+    let mut i = 0;
+    while i < 256 {
+        base[i] = i as u8;
+        i += 1;
+    }
+    let mut state = seed;
+    let mut n = 255;
+    while n > 0 {
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let r = splitmix(state);
+        let j = (r % (n as u64 + 1)) as usize;
+        let t = base[n];
+        base[n] = base[j];
+        base[j] = t;
+        n -= 1;
+    }
+    let mut out = [0u8; 514];
+    let mut k = 0;
+    while k < 514 {
+        out[k] = base[k & 255];
+        k += 1;
+    }
+    out
+}
+
+/// splitmix64's output mix: a good 64-bit hash of a counter.
+pub(crate) const fn splitmix(mut z: u64) -> u64 {
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Mean and standard deviation of `f` over a fixed grid of non-lattice points.
+    fn moments(f: impl Fn(DVec3) -> f64) -> (f64, f64) {
+        let mut sum = 0.0;
+        let mut sq = 0.0;
+        let mut n = 0.0;
+        for i in 0..40 {
+            for j in 0..40 {
+                for k in 0..10 {
+                    let p = DVec3::new(i as f64 * 0.737 + 0.13, j as f64 * 0.611 + 0.29, k as f64 * 1.93 + 0.41);
+                    let v = f(p);
+                    sum += v;
+                    sq += v * v;
+                    n += 1.0;
+                }
+            }
+        }
+        let mean = sum / n;
+        (mean, (sq / n - mean * mean).sqrt())
+    }
+
+    #[test]
+    fn improved_noise_vanishes_on_the_lattice_and_is_deterministic() {
+        for p in [DVec3::ZERO, DVec3::new(3.0, -7.0, 12.0), DVec3::new(-256.0, 512.0, 1e6)] {
+            assert_eq!(improved_noise(p), 0.0);
+        }
+        let p = DVec3::new(1.3, 2.7, -0.4);
+        assert_eq!(improved_noise(p), improved_noise(p));
+        assert_ne!(improved_noise(p), improved_noise(p + DVec3::X * 0.5));
+    }
+
+    #[test]
+    fn the_generators_have_povray_moments() {
+        // POV-Ray 3.7 over a volume: raw -0.017 / 0.254, gen1 0.484 / 0.247, gen2 0.507 / 0.124,
+        // gen3 0.494 / 0.143.
+        let (m, s) = moments(raw_noise);
+        assert!((m + 0.017).abs() < 0.015 && (s - 0.254).abs() < 0.015, "raw {m} {s}");
+        let (m, s) = moments(|p| noise(p, NoiseGenerator::Original));
+        assert!((m - 0.484).abs() < 0.015 && (s - 0.247).abs() < 0.015, "gen1 {m} {s}");
+        let (m, s) = moments(|p| noise(p, NoiseGenerator::RangeCorrected));
+        assert!((m - 0.507).abs() < 0.01 && (s - 0.124).abs() < 0.008, "gen2 {m} {s}");
+        let (m, s) = moments(|p| noise(p, NoiseGenerator::Perlin));
+        assert!((m - 0.494).abs() < 0.01 && (s - 0.143).abs() < 0.008, "gen3 {m} {s}");
+    }
+
+    #[test]
+    fn noise_stays_in_range_for_extreme_points() {
+        for p in [DVec3::splat(1e300), DVec3::splat(-1e300), DVec3::splat(f64::NAN), DVec3::splat(f64::INFINITY)] {
+            for g in [NoiseGenerator::Original, NoiseGenerator::RangeCorrected, NoiseGenerator::Perlin] {
+                let v = noise(p, g);
+                assert!(v.is_nan() || (0.0..=1.0).contains(&v));
+            }
+        }
+    }
+
+    #[test]
+    fn dnoise_x_is_the_raw_noise() {
+        let p = DVec3::new(0.3, 9.1, -4.2);
+        assert_eq!(dnoise(p).x, raw_noise(p));
+    }
+}
