@@ -6,3 +6,6 @@
 //! ([`normals`]).
 
 pub mod noise;
+pub mod turbulence;
+pub mod warp;
+pub mod wave;
