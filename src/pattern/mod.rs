@@ -5,7 +5,12 @@
 //! ([`patterns`]), the full evaluation pipeline ([`spec`]) and normal perturbation
 //! ([`normals`]).
 
+pub mod blocks;
+pub mod cellular;
+pub mod fractals;
 pub mod noise;
+pub mod patterns;
 pub mod turbulence;
 pub mod warp;
 pub mod wave;
+pub mod waves;

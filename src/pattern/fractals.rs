@@ -1,0 +1,183 @@
+//! The fractal patterns, iterated on the point's (x, y) as a complex number.
+//!
+//! ```pov
+//! pigment { mandel 50 exponent 3 exterior 1, 1 interior 0, 1 }
+//! pigment { julia <0.353, 0.288>, 30 interior 1, 1 }
+//! pigment { magnet 1 mandel 40 }   // magnet 1|2, mandel | julia <c>
+//! ```
+//!
+//! Bailout is `|z|^2 > 4`. The exterior value of the default type 1 is the number of completed
+//! iterations over `max_iteration`; the interior default type 0 gives 1 (both times the factor
+//! except for exterior types 1, 7 and 8, as the manual says).
+
+use glam::{DVec2, DVec3};
+
+/// Which set to iterate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FractalKind {
+    /// `mandel`: `z <- z^exponent + p`, from `z = p`.
+    Mandel,
+    /// `julia C`: `z <- z^exponent + C`, from `z = p`.
+    Julia(DVec2),
+    /// `magnet 1|2 mandel`: the magnet map with `c = p`, from `z = 0`.
+    MagnetMandel(MagnetType),
+    /// `magnet 1|2 julia C`: the magnet map with `c = C`, from `z = p`.
+    MagnetJulia(MagnetType, DVec2),
+}
+
+/// The two magnetic renormalisation maps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MagnetType {
+    /// `magnet 1`: `z <- ((z^2 + c - 1) / (2z + c - 2))^2`.
+    One,
+    /// `magnet 2`: `z <- ((z^3 + 3(c-1)z + (c-1)(c-2)) / (3z^2 + 3(c-2)z + (c-1)(c-2) + 1))^2`.
+    Two,
+}
+
+/// A fractal pattern with its colouring.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fractal {
+    /// The set.
+    pub kind: FractalKind,
+    /// Iteration limit; POV-Ray accepts 1..2^32-1. 0 is treated as 1.
+    pub max_iteration: u32,
+    /// `exponent`, 2..=33 for mandel and julia (clamped here); ignored by magnet.
+    pub exponent: u32,
+    /// `exterior TYPE, FACTOR`: type 0..=8 (default 1, factor 1); others act as 1.
+    pub exterior: (u8, f64),
+    /// `interior TYPE, FACTOR`: type 0..=6 (default 0, factor 1); others act as 0.
+    pub interior: (u8, f64),
+}
+
+impl Fractal {
+    /// A set with POV-Ray's default exponent and colouring.
+    pub fn new(kind: FractalKind, max_iteration: u32) -> Self {
+        Fractal { kind, max_iteration, exponent: 2, exterior: (1, 1.0), interior: (0, 1.0) }
+    }
+
+    /// The pattern value at `p` (only x and y are used).
+    pub fn value(&self, p: DVec3) -> f64 {
+        let point = DVec2::new(p.x, p.y);
+        let max = self.max_iteration.max(1);
+        let (mut z, c) = match self.kind {
+            FractalKind::Mandel => (point, point),
+            FractalKind::Julia(c) => (point, c),
+            FractalKind::MagnetMandel(_) => (DVec2::ZERO, point),
+            FractalKind::MagnetJulia(_, c) => (point, c),
+        };
+        let mut smallest = f64::INFINITY;
+        for n in 0..max {
+            if z.length_squared() > 4.0 {
+                return self.exterior_value(n, max, z);
+            }
+            smallest = smallest.min(z.length());
+            z = self.step(z, c);
+        }
+        if z.length_squared() > 4.0 {
+            return self.exterior_value(max, max, z);
+        }
+        self.interior_value(z, smallest.min(z.length()))
+    }
+
+    fn step(&self, z: DVec2, c: DVec2) -> DVec2 {
+        match self.kind {
+            FractalKind::Mandel | FractalKind::Julia(_) => cpow(z, self.exponent.clamp(2, 33)) + c,
+            FractalKind::MagnetMandel(t) | FractalKind::MagnetJulia(t, _) => magnet_step(t, z, c),
+        }
+    }
+
+    fn exterior_value(&self, n: u32, max: u32, z: DVec2) -> f64 {
+        let (kind, factor) = self.exterior;
+        let n = n as f64;
+        match kind {
+            0 => factor,
+            2..=6 => orbit_value(kind, z) * factor,
+            7 if factor != 0.0 => (n % factor) / factor,
+            8 if factor != 0.0 => (n % (factor + 1.0)) / factor,
+            _ => n / max as f64,
+        }
+    }
+
+    fn interior_value(&self, z: DVec2, smallest: f64) -> f64 {
+        let (kind, factor) = self.interior;
+        match kind {
+            1 => smallest * factor,
+            2..=6 => orbit_value(kind, z) * factor,
+            _ => factor,
+        }
+    }
+}
+
+/// Colouring types 2 to 6 from the last point of the orbit.
+fn orbit_value(kind: u8, z: DVec2) -> f64 {
+    match kind {
+        2 => z.x,
+        3 => z.y,
+        4 => z.x * z.x,
+        5 => z.y * z.y,
+        _ => z.length(),
+    }
+}
+
+fn cmul(a: DVec2, b: DVec2) -> DVec2 {
+    DVec2::new(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x)
+}
+
+fn cdiv(a: DVec2, b: DVec2) -> DVec2 {
+    let d = b.length_squared();
+    if d == 0.0 {
+        return DVec2::splat(f64::INFINITY);
+    }
+    DVec2::new(a.x * b.x + a.y * b.y, a.y * b.x - a.x * b.y) / d
+}
+
+/// `z^n` by repeated multiplication (n is at most 33).
+fn cpow(z: DVec2, n: u32) -> DVec2 {
+    let mut r = z;
+    for _ in 1..n {
+        r = cmul(r, z);
+    }
+    r
+}
+
+fn magnet_step(t: MagnetType, z: DVec2, c: DVec2) -> DVec2 {
+    let one = DVec2::X;
+    let q = match t {
+        MagnetType::One => cdiv(cmul(z, z) + c - one, 2.0 * z + c - 2.0 * one),
+        MagnetType::Two => {
+            let (c1, c2) = (c - one, c - 2.0 * one);
+            let num = cpow(z, 3) + 3.0 * cmul(c1, z) + cmul(c1, c2);
+            let den = 3.0 * cmul(z, z) + 3.0 * cmul(c2, z) + cmul(c1, c2) + one;
+            cdiv(num, den)
+        }
+    };
+    cmul(q, q)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mandel_escape_counts() {
+        let m = Fractal::new(FractalKind::Mandel, 10);
+        // Inside the main cardioid: interior type 0 gives 1.
+        assert_eq!(m.value(DVec3::new(-0.1, 0.1, 0.0)), 1.0);
+        // c = 3: |z|^2 = 9 > 4 at once: no iteration completed.
+        assert_eq!(m.value(DVec3::new(3.0, 0.0, 0.0)), 0.0);
+        // c = 1: 1, 2, 5 -> escapes after two steps.
+        assert_eq!(m.value(DVec3::new(1.0, 0.0, 0.0)), 0.2);
+    }
+
+    #[test]
+    fn exponents_and_magnets_stay_finite() {
+        for e in [2, 3, 4, 7, 33, 0, 100] {
+            let m = Fractal { exponent: e, ..Fractal::new(FractalKind::Julia(DVec2::new(0.35, 0.29)), 30) };
+            assert!(m.value(DVec3::new(0.2, 0.1, 0.0)).is_finite());
+        }
+        for t in [MagnetType::One, MagnetType::Two] {
+            let m = Fractal::new(FractalKind::MagnetMandel(t), 20);
+            assert!(m.value(DVec3::new(1.0, 0.0, 0.0)).is_finite());
+        }
+    }
+}

@@ -1,0 +1,404 @@
+//! Every POV-Ray 3.7 pattern as one closed enum, and its raw value at a point.
+//!
+//! ```pov
+//! pigment { PATTERN [parameters] [modifiers] color_map { ... } }
+//! ```
+//!
+//! [`Pattern::value`] is POV-Ray's raw value, before frequency, phase and wave; the block
+//! patterns answer [`Pattern::block_index`] instead. Formulas are the manual's, with the details
+//! it leaves open read back from POV-Ray 3.7 renders (`tools/pattern-probe/README.md`).
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use glam::DVec3;
+
+use super::blocks::{self, fract};
+use super::cellular::{self, Crackle};
+use super::fractals::Fractal;
+use super::noise::{NoiseGenerator, dnoise, noise};
+use super::turbulence::Turbulence;
+
+/// A pattern and its own parameters (the modifiers shared by all patterns live in
+/// [`super::spec::PatternSpec`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Pattern {
+    /// `agate [agate_turb T]`: banded noise; `turb` defaults to 1.
+    Agate { turb: f64 },
+    /// `aoi`: the angle between ray and normal; needs a [`PatternContext`].
+    Aoi,
+    /// `boxed`: `1 - min(1, max(|x|, |y|, |z|))`.
+    Boxed,
+    /// `bozo`: noise.
+    Bozo,
+    /// `brick [brick_size S] [mortar M]`: block pattern, 0 mortar, 1 brick. Size components
+    /// should be > 0, mortar >= 0.
+    Brick { size: DVec3, mortar: f64 },
+    /// `bumps` as a pigment: noise, like bozo.
+    Bumps,
+    /// `cells`: a random value per unit cube.
+    Cells,
+    /// `checker`: block pattern of unit cubes, 2 entries.
+    Checker,
+    /// `crackle ...`.
+    Crackle(Crackle),
+    /// `cubic`: block pattern of six pyramids, 6 entries.
+    Cubic,
+    /// `cylindrical`: `1 - min(1, sqrt(x^2 + z^2))`.
+    Cylindrical,
+    /// `dents` as a pigment: the cube of the noise.
+    Dents,
+    /// `gradient V`: `fract(p . V / |V|)`; a zero vector gives 0.
+    Gradient(DVec3),
+    /// `granite`: six octaves of folded noise.
+    Granite,
+    /// `hexagon`: block pattern, 3 entries.
+    Hexagon,
+    /// `mandel`, `julia`, `magnet`.
+    Fractal(Fractal),
+    /// `leopard`: `((sin x + sin y + sin z) / 3)^2`.
+    Leopard,
+    /// `marble`: `x`, plus the x amount of a classic turbulence times `Turbulence()`.
+    Marble,
+    /// `onion`: `fract(|p|)`.
+    Onion,
+    /// `planar`: `1 - min(1, |y|)`.
+    Planar,
+    /// `quilted [control0 C0] [control1 C1]` (both default 1, any finite values).
+    Quilted { control0: f64, control1: f64 },
+    /// `radial`: the angle about y, 0 at +x, 0.25 at -z.
+    Radial,
+    /// `ripples`: rings about the wave sources.
+    Ripples,
+    /// `spherical`: `1 - min(1, |p|)`.
+    Spherical,
+    /// `spiral1 N`: `z + r + N phi / 2 pi`, phi about z; any arm count.
+    Spiral1(f64),
+    /// `spiral2 N`: two spirals winding in opposite directions (not verified against POV-Ray).
+    Spiral2(f64),
+    /// `spotted`: noise, like bozo.
+    Spotted,
+    /// `square`: block pattern, 4 entries.
+    Square,
+    /// `triangular`: block pattern, 6 entries.
+    Triangular,
+    /// `waves`: broader rings about the wave sources.
+    Waves,
+    /// `wood`: `sqrt(x^2 + y^2)`, with a classic turbulence folded in.
+    Wood,
+    /// `wrinkles` as a pigment: ten octaves of noise.
+    Wrinkles,
+}
+
+/// The surface information `aoi` needs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatternContext {
+    /// The unit surface normal as the object reports it (not flipped towards the ray).
+    pub normal: DVec3,
+    /// The unit ray direction.
+    pub ray_dir: DVec3,
+}
+
+/// The shared settings some patterns read while computing their value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatternEnv {
+    /// `noise_generator`.
+    pub generator: NoiseGenerator,
+    /// A `turbulence` written directly in the pattern, for the patterns that fold it in.
+    pub classic_turbulence: Option<Turbulence>,
+    /// The pattern's frequency and phase, which ripples and waves also use inside.
+    pub frequency: f64,
+    /// See `frequency`.
+    pub phase: f64,
+    /// `global_settings { number_of_waves N }` (default 10); 0 acts as 1.
+    pub number_of_waves: u32,
+    /// Surface information for `aoi`; without it aoi gives 0.5.
+    pub context: Option<PatternContext>,
+}
+
+impl Default for PatternEnv {
+    fn default() -> Self {
+        PatternEnv {
+            generator: NoiseGenerator::default(),
+            classic_turbulence: None,
+            frequency: 1.0,
+            phase: 0.0,
+            number_of_waves: 10,
+            context: None,
+        }
+    }
+}
+
+impl Pattern {
+    /// The number of list entries of a block pattern, or `None` for a continuous pattern.
+    pub fn block_count(&self) -> Option<usize> {
+        match self {
+            Pattern::Checker | Pattern::Brick { .. } => Some(2),
+            Pattern::Hexagon => Some(3),
+            Pattern::Square => Some(4),
+            Pattern::Triangular | Pattern::Cubic => Some(6),
+            _ => None,
+        }
+    }
+
+    /// The list entry a block pattern picks at `p`; 0 for continuous patterns.
+    pub fn block_index(&self, p: DVec3) -> usize {
+        match self {
+            Pattern::Checker => blocks::checker(p),
+            Pattern::Brick { size, mortar } => blocks::brick(p, *size, *mortar),
+            Pattern::Hexagon => blocks::hexagon(p),
+            Pattern::Square => blocks::square(p),
+            Pattern::Triangular => blocks::triangular(p),
+            Pattern::Cubic => blocks::cubic(p),
+            _ => 0,
+        }
+    }
+
+    /// The wave POV-Ray uses when none is written: triangle for marble, wood and the spirals.
+    pub fn default_wave(&self) -> super::wave::Wave {
+        match self {
+            Pattern::Marble | Pattern::Wood | Pattern::Spiral1(_) | Pattern::Spiral2(_) => super::wave::Wave::Triangle,
+            _ => super::wave::Wave::Ramp,
+        }
+    }
+
+    /// Whether a `turbulence` written in the pattern block is folded into the pattern's own
+    /// formula (marble, wood, agate, spiral1, spiral2) instead of displacing the point first.
+    /// Measured: marble and the spirals use only the x amount, wood the x and y amounts.
+    pub fn uses_classic_turbulence(&self) -> bool {
+        matches!(
+            self,
+            Pattern::Marble | Pattern::Wood | Pattern::Agate { .. } | Pattern::Spiral1(_) | Pattern::Spiral2(_)
+        )
+    }
+
+    /// The raw value with default settings (noise generator 2, no classic turbulence).
+    pub fn value(&self, p: DVec3) -> f64 {
+        self.value_in(p, &PatternEnv::default())
+    }
+
+    /// The raw value: for block patterns, the index as a float.
+    pub fn value_in(&self, p: DVec3, env: &PatternEnv) -> f64 {
+        let g = env.generator;
+        match self {
+            Pattern::Agate { turb } => agate(p, *turb, env),
+            Pattern::Aoi => env.context.map_or(0.5, aoi),
+            Pattern::Boxed => 1.0 - p.abs().max_element().min(1.0),
+            Pattern::Bozo | Pattern::Bumps | Pattern::Spotted => noise(p, g),
+            Pattern::Cells => cellular::cells(p),
+            Pattern::Crackle(c) => c.value(p),
+            Pattern::Cylindrical => 1.0 - (p.x * p.x + p.z * p.z).sqrt().min(1.0),
+            Pattern::Dents => noise(p, g).powi(3),
+            Pattern::Gradient(v) => gradient(p, *v),
+            Pattern::Granite => granite(p, g),
+            Pattern::Fractal(f) => f.value(p),
+            Pattern::Leopard => ((p.x.sin() + p.y.sin() + p.z.sin()) / 3.0).powi(2),
+            Pattern::Marble => p.x + classic_scalar(p, env, |t| t.amount.x),
+            Pattern::Onion => fract(p.length()),
+            Pattern::Planar => 1.0 - p.y.abs().min(1.0),
+            Pattern::Quilted { control0, control1 } => quilted(p, *control0, *control1),
+            Pattern::Radial => radial(p),
+            Pattern::Ripples => super::waves::ripples(p, env),
+            Pattern::Spherical => 1.0 - p.length().min(1.0),
+            Pattern::Spiral1(arms) => spiral1(p, *arms) + classic_scalar(p, env, |t| t.amount.x),
+            Pattern::Spiral2(arms) => spiral2(p, *arms) + classic_scalar(p, env, |t| t.amount.x),
+            Pattern::Waves => super::waves::waves(p, env),
+            Pattern::Wood => wood(p, env),
+            Pattern::Wrinkles => wrinkles(p, g),
+            _ => self.block_index(p) as f64,
+        }
+    }
+}
+
+/// `amount(turbulence) * Turbulence(p)` for the patterns with classic turbulence, else 0.
+fn classic_scalar(p: DVec3, env: &PatternEnv, amount: impl Fn(&Turbulence) -> f64) -> f64 {
+    env.classic_turbulence.map_or(0.0, |t| amount(&t) * t.scalar(p, env.generator))
+}
+
+/// `gradient`: measured to normalise the vector and to wrap by itself, so that the pipeline's
+/// period of 1.00001 never shows (x = 1.0000025 gives 0).
+fn gradient(p: DVec3, v: DVec3) -> f64 {
+    let n = v.normalize_or_zero();
+    fract(p.dot(n))
+}
+
+/// `radial`: 0 at +x, 0.25 at -z, 0.5 at -x, 0.75 at +z; 0.25 on the y axis (measured).
+fn radial(p: DVec3) -> f64 {
+    if p.x == 0.0 && p.z == 0.0 {
+        return 0.25;
+    }
+    let a = (-p.z).atan2(p.x) / TAU;
+    if a < 0.0 { a + 1.0 } else { a }
+}
+
+/// The angle of (x, y) about the z axis used by the spirals: 0 at -y, pi/2 at +x.
+fn spiral_angle(p: DVec3, rad: f64) -> f64 {
+    if rad == 0.0 {
+        return 0.0;
+    }
+    let s = (p.y / rad).clamp(-1.0, 1.0).asin();
+    if p.x < 0.0 { 3.0 * FRAC_PI_2 - s } else { FRAC_PI_2 + s }
+}
+
+/// `spiral1`: measured as `z + r + arms * phi / 2 pi`.
+fn spiral1(p: DVec3, arms: f64) -> f64 {
+    let rad = (p.x * p.x + p.y * p.y).sqrt();
+    p.z + rad + arms * spiral_angle(p, rad) / TAU
+}
+
+/// `spiral2`: the mean of two opposite spirals' triangle waves (our own, not POV-Ray's).
+fn spiral2(p: DVec3, arms: f64) -> f64 {
+    let rad = (p.x * p.x + p.y * p.y).sqrt();
+    let turn = arms * spiral_angle(p, rad) / TAU;
+    let tri = |v: f64| super::wave::Wave::Triangle.apply(fract(v));
+    0.5 * (tri(p.z + rad + turn) + tri(p.z + rad - turn))
+}
+
+/// `quilted`: with `v = fract(p) - 0.5` and `t = |v|`, the Bezier
+/// `t^3 + 3t(1-t)^2 c0 + 3t^2(1-t) c1` times `(|vx| + |vy| + |vz|) / (1.5 sqrt 3)`;
+/// the normalisation was fitted to POV-Ray to 1e-5.
+fn quilted(p: DVec3, c0: f64, c1: f64) -> f64 {
+    let v = p - p.floor() - DVec3::splat(0.5);
+    let t = v.length();
+    let it = 1.0 - t;
+    let q = t * t * t + 3.0 * t * it * it * c0 + 3.0 * t * t * it * c1;
+    q * (v.x.abs() + v.y.abs() + v.z.abs()) / (1.5 * 3f64.sqrt())
+}
+
+/// `aoi`: `acos(N . D) / pi`: 1 for a ray hitting a surface head-on, 0.5 at grazing.
+fn aoi(c: PatternContext) -> f64 {
+    c.normal.dot(c.ray_dir).clamp(-1.0, 1.0).acos() / PI
+}
+
+/// `agate`: `0.5 (1 + sin(2 pi (1.3 t + 1.1 z)))^0.77` with `t = agate_turb * Turbulence(p)`,
+/// the turbulence taking its octaves, omega and lambda from a classic turbulence if any.
+fn agate(p: DVec3, agate_turb: f64, env: &PatternEnv) -> f64 {
+    let t = env.classic_turbulence.unwrap_or_default();
+    let turb = agate_turb * t.scalar(p, env.generator);
+    let v = 0.5 * (1.0 + (TAU * (1.3 * turb + 1.1 * p.z)).sin());
+    v.clamp(0.0, 1.0).powf(0.77)
+}
+
+/// `wood`: the distance from the z axis, after a classic turbulence bends x and y by
+/// `sin(2 pi (p + DTurbulence(p)) * amount)` (measured: a z-only amount changes nothing).
+fn wood(p: DVec3, env: &PatternEnv) -> f64 {
+    let q = match env.classic_turbulence {
+        Some(t) => {
+            let d = t.vector(p);
+            let bend = |c: f64, dc: f64, a: f64| c + (TAU * (c + dc) * a).sin();
+            DVec3::new(bend(p.x, d.x, t.amount.x), bend(p.y, d.y, t.amount.y), p.z)
+        }
+        None => p,
+    };
+    (q.x * q.x + q.y * q.y).sqrt()
+}
+
+/// `granite`: `sum_i |0.5 - N(2^i p)| / 2^i` over six octaves, generators 2 and 3 using the
+/// stretched octave `2 N - 0.5` of the turbulence.
+fn granite(p: DVec3, g: NoiseGenerator) -> f64 {
+    let mut sum = 0.0;
+    let mut freq = 1.0;
+    for _ in 0..6 {
+        let n = noise(p * (4.0 * freq), g);
+        let n = if g == NoiseGenerator::Original { n } else { (2.0 * n - 0.5).clamp(0.0, 1.0) };
+        sum += (0.5 - n).abs() / freq;
+        freq *= 2.0;
+    }
+    sum
+}
+
+/// `wrinkles` as a pigment: ten octaves `sum omega^i N(lambda^i p)`, halved.
+fn wrinkles(p: DVec3, g: NoiseGenerator) -> f64 {
+    let octave = |q: DVec3| {
+        let n = noise(q, g);
+        if g == NoiseGenerator::Original { n } else { (2.0 * n - 0.5).clamp(0.0, 1.0) }
+    };
+    let (mut lambda, mut omega, mut v) = (2.0, 0.5, octave(p));
+    for _ in 1..10 {
+        v += omega * octave(p * lambda);
+        lambda *= 2.0;
+        omega *= 0.5;
+    }
+    v / 2.0
+}
+
+/// The vector noise, for callers that build their own perturbations.
+pub fn vector_noise(p: DVec3) -> DVec3 {
+    dnoise(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(x: f64, y: f64, z: f64) -> DVec3 {
+        DVec3::new(x, y, z)
+    }
+
+    fn close(a: f64, b: f64) -> bool {
+        (a - b).abs() < 2e-5
+    }
+
+    #[test]
+    fn documented_formulas() {
+        assert!(close(Pattern::Boxed.value(at(0.3, 0.2, 0.0)), 0.7));
+        assert!(close(Pattern::Boxed.value(at(0.6, -0.5, 0.0)), 0.4));
+        assert!(close(Pattern::Cylindrical.value(at(0.3, 5.0, 0.4)), 0.5));
+        assert!(close(Pattern::Spherical.value(at(0.3, 0.0, 0.4)), 0.5));
+        assert!(close(Pattern::Planar.value(at(9.0, -0.25, 3.0)), 0.75));
+        assert!(close(Pattern::Onion.value(at(0.3, 0.2, 0.0)), 0.36056));
+        assert!(close(Pattern::Onion.value(at(-0.2, -0.9, 0.0)), 0.92195));
+        assert!(close(Pattern::Leopard.value(at(0.3, 0.2, 0.0)), 0.02713));
+        assert!(close(Pattern::Leopard.value(at(1.7, 0.3, 0.0)), 0.18410));
+        assert!(close(Pattern::Marble.value(at(-0.75, 3.0, 1.0)), -0.75));
+        assert!(close(Pattern::Wood.value(at(0.3, 0.4, 7.0)), 0.5));
+    }
+
+    #[test]
+    fn measured_values() {
+        // Read back from POV-Ray 3.7 (ramp_wave where the default wave is triangle).
+        let wrapped = |v: f64| super::super::wave::frequency_phase(v, 1.0, 0.0);
+        assert!(close(wrapped(Pattern::Spiral1(3.0).value(at(0.3, 0.2, 0.0))), 0.39130));
+        assert!(close(wrapped(Pattern::Spiral1(3.0).value(at(-0.7, 0.4, 0.0))), 0.80833));
+        assert!(close(Pattern::Gradient(DVec3::X * 2.0).value(at(0.0625, 0.0, 0.0)), 0.0625));
+        assert!(close(Pattern::Gradient(DVec3::new(1.0, 1.0, 0.0)).value(at(0.125, 0.5, 0.0)), 0.44194));
+        assert!(Pattern::Gradient(DVec3::X).value(at(1.0000025, 0.0, 0.0)) < 1e-5);
+        let q = Pattern::Quilted { control0: 1.0, control1: 1.0 };
+        assert!(close(q.value(at(0.3, 0.2, 0.0)), 0.36318));
+        assert!(close(q.value(DVec3::ZERO), 0.57597));
+        let q = Pattern::Quilted { control0: 0.0, control1: 1.0 };
+        assert!(close(q.value(at(0.05, 0.5, 0.5)), 0.07366));
+        assert!(close(Pattern::Radial.value(DVec3::ZERO), 0.25));
+        assert!(close(Pattern::Radial.value(at(0.0, 0.0, -1.0)), 0.25));
+        assert!(close(Pattern::Radial.value(at(-1.0, 0.0, 0.0)), 0.5));
+    }
+
+    #[test]
+    fn block_counts_and_indices_agree() {
+        let size = DVec3::new(8.0, 3.0, 4.5);
+        for p in [
+            Pattern::Checker,
+            Pattern::Hexagon,
+            Pattern::Square,
+            Pattern::Triangular,
+            Pattern::Cubic,
+            Pattern::Brick { size, mortar: 0.5 },
+        ] {
+            let n = p.block_count().unwrap();
+            for i in 0..50 {
+                let q = at(i as f64 * 0.37 - 9.0, i as f64 * 0.21 - 4.0, i as f64 * -0.53 + 7.0);
+                assert!(p.block_index(q) < n);
+            }
+        }
+        assert_eq!(Pattern::Bozo.block_count(), None);
+    }
+
+    #[test]
+    fn noise_patterns_stay_in_range() {
+        for p in [Pattern::Bozo, Pattern::Dents, Pattern::Wrinkles, Pattern::Agate { turb: 1.0 }, Pattern::Cells] {
+            for i in 0..100 {
+                let v = p.value(at(i as f64 * 0.37, i as f64 * 0.11, 0.5));
+                assert!((0.0..=1.0).contains(&v), "{p:?} {v}");
+            }
+        }
+    }
+}
