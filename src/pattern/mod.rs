@@ -10,6 +10,7 @@ pub mod cellular;
 pub mod fractals;
 pub mod noise;
 pub mod patterns;
+pub mod spec;
 pub mod turbulence;
 pub mod warp;
 pub mod wave;

@@ -89,6 +89,23 @@ pub enum Pattern {
     Wrinkles,
 }
 
+/// What a `turbulence` outside any `warp` does to a pattern, as measured with POV-Ray 3.7 by
+/// comparing `P turbulence T` with `P warp { turbulence T }` and with the formulas below.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ClassicTurbulence {
+    /// Most patterns: exactly a turbulence warp applied first in pattern space, i.e. after all
+    /// the pattern's transformations and warps (bit-identical renders).
+    Displace,
+    /// marble (`x + T.x Turbulence(p)`) and wood (x and y bent by `sin(2 pi (p + DTurbulence)
+    /// T)`): the point does not move; the pattern folds the turbulence into its formula.
+    BuiltIn,
+    /// agate and the spirals: the point moves as for [`ClassicTurbulence::Displace`], and the
+    /// pattern then also reads the turbulence at the moved point: agate its octaves, omega and
+    /// lambda (the amount being `agate_turb`), the spirals `T.x Turbulence(p)` (spiral1 with a
+    /// y-only amount equals the warp exactly; with an x amount not verified).
+    DisplaceAndBuiltIn,
+}
+
 /// The surface information `aoi` needs.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PatternContext {
@@ -161,14 +178,20 @@ impl Pattern {
         }
     }
 
-    /// Whether a `turbulence` written in the pattern block is folded into the pattern's own
-    /// formula (marble, wood, agate, spiral1, spiral2) instead of displacing the point first.
-    /// Measured: marble and the spirals use only the x amount, wood the x and y amounts.
+    /// How a `turbulence` written directly in the pattern block acts (measured, see
+    /// [`ClassicTurbulence`]).
+    pub fn classic_turbulence(&self) -> ClassicTurbulence {
+        match self {
+            Pattern::Marble | Pattern::Wood => ClassicTurbulence::BuiltIn,
+            Pattern::Agate { .. } | Pattern::Spiral1(_) | Pattern::Spiral2(_) => ClassicTurbulence::DisplaceAndBuiltIn,
+            _ => ClassicTurbulence::Displace,
+        }
+    }
+
+    /// Whether the pattern's own formula reads a classic turbulence (marble, wood, agate and
+    /// the spirals); see [`Pattern::classic_turbulence`] for whether the point moves as well.
     pub fn uses_classic_turbulence(&self) -> bool {
-        matches!(
-            self,
-            Pattern::Marble | Pattern::Wood | Pattern::Agate { .. } | Pattern::Spiral1(_) | Pattern::Spiral2(_)
-        )
+        self.classic_turbulence() != ClassicTurbulence::Displace
     }
 
     /// The raw value with default settings (noise generator 2, no classic turbulence).

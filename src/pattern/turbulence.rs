@@ -6,9 +6,10 @@
 //! ```
 //!
 //! Octave `i` (from 0) samples the noise at `lambda^i p` and weighs it by `omega^i`; the first
-//! octave has weight 1. Measured with POV-Ray 3.7: with `lambda 1` two octaves give exactly
-//! 1.5 times one octave, and the scalar sum's octaves are `clamp(2 Noise - 0.5, 0, 1)` for
-//! generators 2 and 3 but plain `Noise` for generator 1.
+//! octave has weight 1. Measured with POV-Ray 3.7, using its own noise read back from `bozo`
+//! renders as the oracle (exact to 2e-4): with `lambda 1` two octaves give exactly 1.5 times
+//! one octave; for generators 2 and 3 the scalar sum's first octave is `clamp(2 N - 0.5, 0, 1)`
+//! and the later ones `2 N - 0.5` unclamped; generator 1 sums plain `N`.
 
 use glam::DVec3;
 
@@ -44,13 +45,13 @@ impl Turbulence {
         self.octaves.clamp(1, 32)
     }
 
-    /// The weighted octave sum `sum_i omega^i f(lambda^i p)`.
-    fn sum<T>(&self, p: DVec3, zero: T, f: impl Fn(DVec3) -> T) -> T
+    /// The weighted sum of `count` octaves, `sum_i omega^i f(lambda^i p)`.
+    fn sum<T>(&self, p: DVec3, count: u32, zero: T, f: impl Fn(DVec3) -> T) -> T
     where
         T: std::ops::Add<Output = T> + std::ops::Mul<f64, Output = T>,
     {
         let (mut scale, mut weight, mut total) = (1.0, 1.0, zero);
-        for _ in 0..self.octave_count() {
+        for _ in 0..count {
             total = total + f(p * scale) * weight;
             scale *= self.lambda;
             weight *= self.omega;
@@ -58,16 +59,18 @@ impl Turbulence {
         total
     }
 
-    /// POV-Ray's scalar `Turbulence()`, used by the classic turbulence of marble, agate and the
-    /// spirals. Non-negative; about 0..2 with the default omega.
+    /// POV-Ray's scalar `Turbulence()`, used by marble, agate and the spirals; about -0.5..2
+    /// with the default omega.
     pub fn scalar(&self, p: DVec3, generator: NoiseGenerator) -> f64 {
-        self.sum(p, 0.0, |q| turbulence_octave(q, generator))
+        let first = turbulence_octave(p, generator).clamp(0.0, 1.0);
+        let rest = self.sum(p * self.lambda, self.octave_count() - 1, 0.0, |q| turbulence_octave(q, generator));
+        first + self.omega * rest
     }
 
     /// POV-Ray's `DTurbulence()`: the vector octave sum of [`dnoise`], not yet scaled by
     /// `amount`. Each component is about -2..2 with the default omega.
     pub fn vector(&self, p: DVec3) -> DVec3 {
-        self.sum(p, DVec3::ZERO, dnoise)
+        self.sum(p, self.octave_count(), DVec3::ZERO, dnoise)
     }
 
     /// The turbulence warp: `p + amount * DTurbulence(p)`.
@@ -77,13 +80,13 @@ impl Turbulence {
 }
 
 /// One octave of the scalar turbulence: generator 1 uses the noise as it is, the others stretch
-/// it about 0.5 and clip it.
+/// it about 0.5 (the caller clips the first octave only).
 #[inline]
 fn turbulence_octave(p: DVec3, generator: NoiseGenerator) -> f64 {
     let n = noise(p, generator);
     match generator {
         NoiseGenerator::Original => n,
-        _ => (2.0 * n - 0.5).clamp(0.0, 1.0),
+        _ => 2.0 * n - 0.5,
     }
 }
 
@@ -112,6 +115,11 @@ mod tests {
         assert!((ratio - DVec3::splat(1.5)).abs().max_element() < 1e-12);
         let two = turb(2, 0.5, 2.0).vector(p);
         assert!((two - (dnoise(p) + 0.5 * dnoise(2.0 * p))).abs().max_element() < 1e-12);
+        // The scalar sum clips only its first octave.
+        let g = NoiseGenerator::RangeCorrected;
+        let octave = |q: DVec3| 2.0 * noise(q, g) - 0.5;
+        let expected = octave(p).clamp(0.0, 1.0) + 0.5 * octave(2.0 * p) + 0.25 * octave(4.0 * p);
+        assert!((turb(3, 0.5, 2.0).scalar(p, g) - expected).abs() < 1e-12);
     }
 
     #[test]
