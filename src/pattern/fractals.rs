@@ -8,7 +8,9 @@
 //!
 //! Bailout is `|z|^2 > 4`. The exterior value of the default type 1 is the number of completed
 //! iterations over `max_iteration`; the interior default type 0 gives 1 (both times the factor
-//! except for exterior types 1, 7 and 8, as the manual says).
+//! except for exterior types 1, 7 and 8, as the manual says). Mandel and julia match POV-Ray
+//! exactly (exponents 2, 3 and 5 and several colourings measured); magnet does not yet: POV-Ray
+//! escapes at points where these published magnet maps converge, for reasons not found.
 
 use glam::{DVec2, DVec3};
 
@@ -65,15 +67,23 @@ impl Fractal {
             FractalKind::MagnetMandel(_) => (DVec2::ZERO, point),
             FractalKind::MagnetJulia(_, c) => (point, c),
         };
+        // Measured: with exponent 2 POV-Ray tests each new point after the step (counting one
+        // fewer completed iteration); its generic higher exponents test before the step.
+        let test_after_step = self.exponent == 2 && matches!(self.kind, FractalKind::Mandel | FractalKind::Julia(_));
         let mut smallest = f64::INFINITY;
         for n in 0..max {
+            if test_after_step {
+                z = self.step(z, c);
+            }
             if z.length_squared() > 4.0 {
                 return self.exterior_value(n, max, z);
             }
             smallest = smallest.min(z.length());
-            z = self.step(z, c);
+            if !test_after_step {
+                z = self.step(z, c);
+            }
         }
-        if z.length_squared() > 4.0 {
+        if !test_after_step && z.length_squared() > 4.0 {
             return self.exterior_value(max, max, z);
         }
         self.interior_value(z, smallest.min(z.length()))
@@ -163,10 +173,14 @@ mod tests {
         let m = Fractal::new(FractalKind::Mandel, 10);
         // Inside the main cardioid: interior type 0 gives 1.
         assert_eq!(m.value(DVec3::new(-0.1, 0.1, 0.0)), 1.0);
-        // c = 3: |z|^2 = 9 > 4 at once: no iteration completed.
+        // c = 3: the first step escapes: no iteration completed.
         assert_eq!(m.value(DVec3::new(3.0, 0.0, 0.0)), 0.0);
-        // c = 1: 1, 2, 5 -> escapes after two steps.
-        assert_eq!(m.value(DVec3::new(1.0, 0.0, 0.0)), 0.2);
+        // c = 1: 1, 2, 5: the second step escapes (POV-Ray counts 1 of 10).
+        assert_eq!(m.value(DVec3::new(1.0, 0.0, 0.0)), 0.1);
+        // Measured in POV-Ray 3.7 (`mandel 30`): -1.3 + 0.1i gives 12/30, -0.75 + 0.12i 25/30.
+        let m = Fractal::new(FractalKind::Mandel, 30);
+        assert!((m.value(DVec3::new(-1.3, 0.1, 0.0)) - 12.0 / 30.0).abs() < 1e-12);
+        assert!((m.value(DVec3::new(-0.75, 0.12, 0.0)) - 25.0 / 30.0).abs() < 1e-12);
     }
 
     #[test]

@@ -47,7 +47,7 @@ pub enum Pattern {
     Cylindrical,
     /// `dents` as a pigment: the cube of the noise.
     Dents,
-    /// `gradient V`: `fract(p . V / |V|)`; a zero vector gives 0.
+    /// `gradient V`: `p . V / |V|`, wrapped when above 1; a zero vector gives 0.
     Gradient(DVec3),
     /// `granite`: six octaves of folded noise.
     Granite,
@@ -237,20 +237,24 @@ fn classic_scalar(p: DVec3, env: &PatternEnv, amount: impl Fn(&Turbulence) -> f6
     env.classic_turbulence.map_or(0.0, |t| amount(&t) * t.scalar(p, env.generator))
 }
 
-/// `gradient`: measured to normalise the vector and to wrap by itself, so that the pipeline's
-/// period of 1.00001 never shows (x = 1.0000025 gives 0).
+/// `gradient`: measured to normalise the vector and to wrap values above 1 itself (x =
+/// 1.0000025 gives 0) while negative values reach the pipeline's wrap unchanged, which shows
+/// with a frequency: `gradient x frequency 3` differs by 3e-5 between the two at x = -0.3.
 fn gradient(p: DVec3, v: DVec3) -> f64 {
-    let n = v.normalize_or_zero();
-    fract(p.dot(n))
+    let d = p.dot(v.normalize_or_zero());
+    if d > 1.0 { fract(d) } else { d }
 }
 
-/// `radial`: 0 at +x, 0.25 at -z, 0.5 at -x, 0.75 at +z; 0.25 on the y axis (measured).
+/// `radial`: 0.25 at -z, 0.5 at -x, 0.75 at +z, 1 at +x and 0.25 on the y axis. Measured:
+/// the raw value lies in [0.25, 1.25), so the first quadrant is its fraction plus 1, which
+/// shows with a frequency through the pipeline's period of 1.00001.
 fn radial(p: DVec3) -> f64 {
     if p.x == 0.0 && p.z == 0.0 {
         return 0.25;
     }
     let a = (-p.z).atan2(p.x) / TAU;
-    if a < 0.0 { a + 1.0 } else { a }
+    let a = if a < 0.0 { a + 1.0 } else { a };
+    if a < 0.25 { a + 1.0 } else { a }
 }
 
 /// The angle of (x, y) about the z axis used by the spirals: 0 at -y, pi/2 at +x.
@@ -393,6 +397,8 @@ mod tests {
         assert!(close(Pattern::Radial.value(DVec3::ZERO), 0.25));
         assert!(close(Pattern::Radial.value(at(0.0, 0.0, -1.0)), 0.25));
         assert!(close(Pattern::Radial.value(at(-1.0, 0.0, 0.0)), 0.5));
+        assert!(close(Pattern::Radial.value(at(0.0, 0.0, 1.0)), 0.75));
+        assert!(close(Pattern::Radial.value(at(1.0, 0.0, -0.1)), 1.0 + (0.1f64).atan() / TAU));
     }
 
     #[test]
