@@ -8,11 +8,12 @@
 //! `cells` gives each unit cube a uniform random value in [0, 1). `crackle` scatters one
 //! uniform random point in each unit cube and combines the distances to the three nearest
 //! (searched in the 27 cubes around the point) with `form`. Neither can equal POV-Ray's values,
-//! whose random tables are its own, but the distributions are the same.
+//! whose random tables are its own, but the distributions are the same (measured: see
+//! `tools/pattern-probe/README.md`).
 
 use glam::DVec3;
 
-use super::noise::splitmix;
+use super::noise::{NoiseGenerator, noise, splitmix};
 
 /// A hash of an integer cube to 64 bits.
 fn cube_hash(cell: DVec3, salt: u64) -> u64 {
@@ -48,7 +49,7 @@ pub struct Crackle {
     pub metric: f64,
     /// Distance along a fourth axis added to every distance (default 0).
     pub offset: f64,
-    /// `solid`: the value of the nearest point's cell instead of the distance form.
+    /// `solid`: one value per cell (the noise at its point) instead of the distance form.
     pub solid: bool,
 }
 
@@ -59,8 +60,8 @@ impl Default for Crackle {
 }
 
 impl Crackle {
-    /// The crackle value at `p`.
-    pub fn value(&self, p: DVec3) -> f64 {
+    /// The crackle value at `p`; `solid` reads the noise of `generator` at the nearest point.
+    pub fn value(&self, p: DVec3, generator: NoiseGenerator) -> f64 {
         let base = p.floor();
         let mut best = [(f64::INFINITY, DVec3::ZERO); 3];
         for dx in -1..=1 {
@@ -73,7 +74,9 @@ impl Crackle {
             }
         }
         if self.solid {
-            return unit(cube_hash(best[0].1, 0x0ce1_15));
+            // POV-Ray's solid cells have the spread of its noise (mean 0.51, sd 0.12), not a
+            // uniform one.
+            return noise(feature_point(best[0].1), generator);
         }
         self.form.x * best[0].0 + self.form.y * best[1].0 + self.form.z * best[2].0
     }
@@ -137,13 +140,13 @@ mod tests {
 
     #[test]
     fn crackle_is_zero_on_cell_borders_and_positive_inside() {
-        let c = Crackle::default();
+        let (c, g) = (Crackle::default(), NoiseGenerator::default());
         let f = feature_point(DVec3::ZERO);
-        assert!(c.value(f) > 0.0);
+        assert!(c.value(f, g) > 0.0);
         let solid = Crackle { solid: true, ..c };
-        assert_eq!(solid.value(f), solid.value(f + DVec3::splat(1e-6)));
+        assert_eq!(solid.value(f, g), solid.value(f + DVec3::splat(1e-6), g));
         for m in [1.0, 3.0, 0.0, f64::NAN] {
-            let v = Crackle { metric: m, offset: 0.3, ..c }.value(DVec3::new(0.3, 2.1, -4.2));
+            let v = Crackle { metric: m, offset: 0.3, ..c }.value(DVec3::new(0.3, 2.1, -4.2), g);
             assert!(v.is_finite() && v >= 0.0);
         }
     }

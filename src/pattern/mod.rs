@@ -9,6 +9,7 @@ pub mod blocks;
 pub mod cellular;
 pub mod fractals;
 pub mod noise;
+pub mod normals;
 pub mod patterns;
 pub mod spec;
 pub mod turbulence;

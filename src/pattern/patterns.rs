@@ -47,6 +47,8 @@ pub enum Pattern {
     Cylindrical,
     /// `dents` as a pigment: the cube of the noise.
     Dents,
+    /// `facets [coords C | size S]`: normal only (a POV-Ray pigment error); its value is 0.
+    Facets(Facets),
     /// `gradient V`: `p . V / |V|`, wrapped when above 1; a zero vector gives 0.
     Gradient(DVec3),
     /// `granite`: six octaves of folded noise.
@@ -87,6 +89,16 @@ pub enum Pattern {
     Wood,
     /// `wrinkles` as a pigment: ten octaves of noise.
     Wrinkles,
+}
+
+/// The two forms of `facets` (see [`super::normals::facets_size`] and
+/// [`super::normals::facets_coords`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Facets {
+    /// `facets size S` (the default form, S = 0.1): facets on curved surfaces. S > 0.
+    Size(f64),
+    /// `facets coords C`: facets the size of crackle cells scaled by C. C != 0.
+    Coords(f64),
 }
 
 /// What a `turbulence` outside any `warp` does to a pattern, as measured with POV-Ray 3.7 by
@@ -208,9 +220,10 @@ impl Pattern {
             Pattern::Boxed => 1.0 - p.abs().max_element().min(1.0),
             Pattern::Bozo | Pattern::Bumps | Pattern::Spotted => noise(p, g),
             Pattern::Cells => cellular::cells(p),
-            Pattern::Crackle(c) => c.value(p),
+            Pattern::Crackle(c) => c.value(p, g),
             Pattern::Cylindrical => 1.0 - (p.x * p.x + p.z * p.z).sqrt().min(1.0),
             Pattern::Dents => noise(p, g).powi(3),
+            Pattern::Facets(_) => 0.0,
             Pattern::Gradient(v) => gradient(p, *v),
             Pattern::Granite => granite(p, g),
             Pattern::Fractal(f) => f.value(p),

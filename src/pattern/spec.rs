@@ -11,7 +11,7 @@
 //! written first); then the raw value; then, unless the frequency is 0, `fmod(v * frequency +
 //! phase, 1.00001)` wrapped to be non-negative; then the wave.
 
-use glam::DVec3;
+use glam::{DMat3, DVec3};
 
 use super::noise::NoiseGenerator;
 use super::patterns::{ClassicTurbulence, Pattern, PatternContext, PatternEnv};
@@ -98,6 +98,15 @@ impl PatternSpec {
     pub fn shape(&self, v: f64) -> f64 {
         let v = if self.frequency != 0.0 { frequency_phase(v, self.frequency, self.phase) } else { v };
         self.wave.unwrap_or_else(|| self.pattern.default_wave()).apply(v)
+    }
+
+    /// The linear part of the map from the evaluation space into pattern space: the product of
+    /// the transformations in the warp list (warps themselves are not linear and are left out).
+    pub fn pattern_from_world_linear(&self) -> DMat3 {
+        self.warps.iter().rev().fold(DMat3::IDENTITY, |m, w| match w {
+            Warp::Transform(t) => t.matrix3 * m,
+            _ => m,
+        })
     }
 
     /// The list entry of a block pattern at `p` (0 for continuous patterns).

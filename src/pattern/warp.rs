@@ -232,7 +232,7 @@ fn angle_about_y(p: DVec3, len: f64) -> f64 {
 }
 
 /// Box uv mapping: the six faces laid out as a cross in the unit square (u in quarters,
-/// v in thirds), measured on the -x face.
+/// v in thirds): -x, +z, +x, -z across the middle row, -y below and +y above; measured.
 fn cubic_uv(p: DVec3) -> DVec3 {
     let a = p.abs();
     let depth = a.max_element();
@@ -244,7 +244,7 @@ fn cubic_uv(p: DVec3) -> DVec3 {
         if p.x < 0.0 { (0.0, 1.0, p.z / a.x, p.y / a.x) } else { (2.0, 1.0, -p.z / a.x, p.y / a.x) }
     } else if a.y >= a.z {
         if p.y > 0.0 { (1.0, 2.0, p.x / a.y, -p.z / a.y) } else { (1.0, 0.0, p.x / a.y, p.z / a.y) }
-    } else if p.z < 0.0 {
+    } else if p.z > 0.0 {
         (1.0, 1.0, p.x / a.z, p.y / a.z)
     } else {
         (3.0, 1.0, -p.x / a.z, p.y / a.z)
