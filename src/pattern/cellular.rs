@@ -30,12 +30,12 @@ fn unit(h: u64) -> f64 {
 
 /// `cells`: the random value of the unit cube containing `p`.
 pub fn cells(p: DVec3) -> f64 {
-    unit(cube_hash(p.floor(), 0x0ce1_15))
+    unit(cube_hash(p.floor(), 0x000c_e115))
 }
 
 /// The random point inside a cube (uniform).
 fn feature_point(cell: DVec3) -> DVec3 {
-    let h = cube_hash(cell, 0xc4ac_91e);
+    let h = cube_hash(cell, 0x0c4a_c91e);
     let (a, b, c) = (unit(h), unit(splitmix(h ^ 1)), unit(splitmix(h ^ 2)));
     cell + DVec3::new(a, b, c)
 }

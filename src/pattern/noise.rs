@@ -65,7 +65,13 @@ const GEN3_OFFSET: f64 = 0.494;
 /// Offsets that decorrelate the three components of [`dnoise`] and the Perlin generator.
 const OFFSET_Y: DVec3 = DVec3::new(31.341, -43.123, 12.089);
 const OFFSET_Z: DVec3 = DVec3::new(-27.953, 19.617, -55.372);
-const OFFSET_PERLIN: DVec3 = DVec3::new(73.177, 41.911, -67.439);
+/// Whole cells, so that generator 3 keeps Perlin's lattice where POV-Ray has it: its spread is
+/// lowest on the integer planes (0.138 at z = 0 against 0.151 at z = 0.37).
+const OFFSET_PERLIN: DVec3 = DVec3::new(73.0, 41.0, -67.0);
+/// Half a cell, so that our lattice planes fall between POV-Ray's: its original noise spreads
+/// most on the integer planes (0.133 at z = 0 against 0.117 at z = 0.37), where improved noise
+/// spreads least.
+const OFFSET_RAW: DVec3 = DVec3::splat(0.5);
 
 /// POV-Ray's `Noise()`: scalar solid noise in [0, 1], centred near 0.5.
 #[inline]
@@ -82,7 +88,7 @@ pub fn noise(p: DVec3, generator: NoiseGenerator) -> f64 {
 /// standard deviation 0.254 over a volume, range about -1..1).
 #[inline]
 pub fn raw_noise(p: DVec3) -> f64 {
-    RAW_SCALE * improved_noise(p * RAW_FREQUENCY) + RAW_MEAN
+    RAW_SCALE * improved_noise(p * RAW_FREQUENCY + OFFSET_RAW) + RAW_MEAN
 }
 
 /// POV-Ray's `DNoise()`: a vector noise whose components each have the distribution of
@@ -145,7 +151,7 @@ fn grad(hash: u8, x: f64, y: f64, z: f64) -> f64 {
 
 /// The permutation of 0..256, repeated so that `PERM[i + 1]` and `PERM[PERM[i] + j + 1]` never
 /// need a wrap.
-static PERM: [u8; 514] = build_permutation(0x5eed_0f_7a5c_e11e);
+static PERM: [u8; 514] = build_permutation(0x005e_ed0f_7a5c_e11e);
 
 /// A Fisher-Yates shuffle of 0..256 driven by splitmix64.
 const fn build_permutation(seed: u64) -> [u8; 514] {

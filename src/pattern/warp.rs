@@ -118,7 +118,7 @@ impl BlackHole {
     pub fn apply(&self, p: DVec3) -> DVec3 {
         let d = p - self.hole_center(p);
         let len = d.length();
-        if !(len < self.radius) || len == 0.0 {
+        if len.partial_cmp(&self.radius) != Some(std::cmp::Ordering::Less) || len == 0.0 {
             return p;
         }
         let closeness = 1.0 - len / self.radius;

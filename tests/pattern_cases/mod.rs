@@ -410,6 +410,16 @@ pub fn stats_cases() -> Vec<Case> {
         .depth(0.37)
         .stats(),
         Case::new("bozo_g2", "bozo", spec(Pattern::Bozo), Xy, big).depth(0.37).stats(),
+        Case::new("bozo_g2_z0", "bozo", spec(Pattern::Bozo), Xy, big).stats(),
+        Case::new("bozo_g2_z05", "bozo", spec(Pattern::Bozo), Xy, big).depth(0.5).stats(),
+        Case::new(
+            "bozo_g3_z0",
+            "bozo noise_generator 3",
+            with(spec(Pattern::Bozo), generator(NoiseGenerator::Perlin)),
+            Xy,
+            big,
+        )
+        .stats(),
         Case::new(
             "bozo_g3",
             "bozo noise_generator 3",
