@@ -103,12 +103,13 @@ pub fn dnoise(p: DVec3) -> DVec3 {
 /// lattice point.
 #[inline]
 pub fn improved_noise(p: DVec3) -> f64 {
-    let cell = p.floor();
+    let cell = DVec3::new(fast_floor(p.x), fast_floor(p.y), fast_floor(p.z));
     let f = p - cell;
-    // Wrapping into 0..256 keeps the lattice lookups in range for any finite or huge input.
-    let xi = (cell.x.rem_euclid(256.0)) as usize & 255;
-    let yi = (cell.y.rem_euclid(256.0)) as usize & 255;
-    let zi = (cell.z.rem_euclid(256.0)) as usize & 255;
+    // The lattice repeats every 256 cells; the saturating cast keeps huge and NaN inputs in
+    // range, and two's complement makes `& 255` a Euclidean remainder for negative cells.
+    let xi = (cell.x as i64 & 255) as usize;
+    let yi = (cell.y as i64 & 255) as usize;
+    let zi = (cell.z as i64 & 255) as usize;
     let (u, v, w) = (fade(f.x), fade(f.y), fade(f.z));
 
     let a = PERM[xi] as usize + yi;
@@ -122,6 +123,17 @@ pub fn improved_noise(p: DVec3) -> f64 {
     let x2 = lerp(u, grad(PERM[aa + 1], x, y, z - 1.0), grad(PERM[ba + 1], x - 1.0, y, z - 1.0));
     let x3 = lerp(u, grad(PERM[ab + 1], x, y - 1.0, z - 1.0), grad(PERM[bb + 1], x - 1.0, y - 1.0, z - 1.0));
     lerp(w, lerp(v, x0, x1), lerp(v, x2, x3))
+}
+
+/// `x.floor()` without the library call that baseline x86-64 makes of it.
+#[inline]
+fn fast_floor(x: f64) -> f64 {
+    if x.abs() < 1e15 {
+        let t = x as i64 as f64;
+        if t > x { t - 1.0 } else { t }
+    } else {
+        x.floor()
+    }
 }
 
 #[inline]
@@ -244,6 +256,14 @@ mod tests {
                 assert!(v.is_nan() || (0.0..=1.0).contains(&v));
             }
         }
+    }
+
+    #[test]
+    fn fast_floor_is_floor() {
+        for x in [0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 2.999, -2.999, 1e14 + 0.5, -1e14 - 0.5, 1e300, -1e300] {
+            assert_eq!(fast_floor(x), x.floor(), "{x}");
+        }
+        assert!(fast_floor(f64::NAN).is_nan());
     }
 
     #[test]
