@@ -121,7 +121,8 @@ pub enum ClassicTurbulence {
 /// The surface information `aoi` needs.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PatternContext {
-    /// The unit surface normal as the object reports it (not flipped towards the ray).
+    /// The unit surface normal turned to face the ray (measured: a plane seen from its back
+    /// gives 1 head-on, like its front).
     pub normal: DVec3,
     /// The unit ray direction.
     pub ray_dir: DVec3,
@@ -304,7 +305,8 @@ fn quilted(p: DVec3, c0: f64, c1: f64) -> f64 {
     q * (v.x.abs() + v.y.abs() + v.z.abs()) / (1.5 * 3f64.sqrt())
 }
 
-/// `aoi`: `acos(N . D) / pi`: 1 for a ray hitting a surface head-on, 0.5 at grazing.
+/// `aoi`: `acos(N . D) / pi` with N facing the ray: 1 head-on, 0.5 at grazing (matches POV-Ray
+/// on an orthographic view of a sphere to 1e-5).
 fn aoi(c: PatternContext) -> f64 {
     c.normal.dot(c.ray_dir).clamp(-1.0, 1.0).acos() / PI
 }
@@ -412,6 +414,16 @@ mod tests {
         assert!(close(Pattern::Radial.value(at(-1.0, 0.0, 0.0)), 0.5));
         assert!(close(Pattern::Radial.value(at(0.0, 0.0, 1.0)), 0.75));
         assert!(close(Pattern::Radial.value(at(1.0, 0.0, -0.1)), 1.0 + (0.1f64).atan() / TAU));
+    }
+
+    #[test]
+    fn aoi_matches_povray_on_a_sphere() {
+        // Orthographic view of a unit sphere along +z: at x = -0.733, y = 0 POV-Ray gives 0.73796.
+        let (x, y) = (-0.733_333_f64, 0.0_f64);
+        let normal = DVec3::new(x, y, -(1.0 - x * x - y * y).sqrt());
+        let env = PatternEnv { context: Some(PatternContext { normal, ray_dir: DVec3::Z }), ..PatternEnv::default() };
+        assert!(close(Pattern::Aoi.value_in(normal, &env), 0.73796));
+        assert_eq!(Pattern::Aoi.value(DVec3::ZERO), 0.5);
     }
 
     #[test]

@@ -34,7 +34,7 @@ pub enum Warp {
     BlackHole(BlackHole),
     /// `warp { cylindrical | spherical | toroidal | cubic ... }`.
     Mapping(Mapping),
-    /// `warp { planar [normal, distance] }`: the plane's coordinates, extruded along z.
+    /// `warp { planar [normal, distance] }`: the pattern of a plane, extruded along z.
     Planar {
         /// Normal of the source plane (default z). Any non-zero vector; zero means z.
         normal: DVec3,
@@ -156,7 +156,8 @@ pub struct Mapping {
     /// Which surface to map from.
     pub kind: MappingKind,
     /// The axis of the mapping (default z). Measured for z, x and y; other directions use the
-    /// rotation about `z x orientation` and are not verified against POV-Ray.
+    /// rotation about `z x orientation`, which does NOT match POV-Ray (it also turns the point
+    /// before mapping, in a way not yet found).
     pub orientation: DVec3,
     /// Scales u (and v for spherical and toroidal) by `distance^dist_exp` (default 0).
     pub dist_exp: f64,
@@ -270,13 +271,11 @@ fn orient(v: DVec3, o: DVec3) -> DVec3 {
     glam::DQuat::from_axis_angle(axis.normalize(), angle) * v
 }
 
-/// `warp { planar N, D }`: measured for the default plane (z, 0) as `(x, y, 0)`. Another plane
-/// (not verified against POV-Ray) takes the pattern from that plane: `(x, y)` become
-/// coordinates within it, at distance `D` along `N`.
+/// `warp { planar N, D }`: measured as `(x, y, D)` turned like the mapping warps' result, so
+/// the default `(z, 0)` gives `(x, y, 0)`, `planar y, 0.5` gives `(x, -0.5, y)` and
+/// `planar x, 0` gives `(0, y, -x)`.
 fn planar(p: DVec3, normal: DVec3, distance: f64) -> DVec3 {
-    let n = normal.normalize_or_zero();
-    let n = if n == DVec3::ZERO { DVec3::Z } else { n };
-    glam::DQuat::from_rotation_arc(DVec3::Z, n) * DVec3::new(p.x, p.y, 0.0) + n * distance
+    orient(DVec3::new(p.x, p.y, distance), normal)
 }
 
 #[cfg(test)]
@@ -296,6 +295,22 @@ mod tests {
         assert!(close(r.apply(DVec3::new(0.8667, 0.9778, 0.0)), DVec3::new(0.1333, -0.7278, 0.5)));
         assert!(close(r.apply(DVec3::new(0.2889, 0.7333, 0.0)), DVec3::new(0.2889, 0.7333, 0.0)));
         assert!(close(r.apply(DVec3::new(-0.2889, 0.4889, 0.0)), DVec3::new(0.2889, -0.7389, -0.5)));
+    }
+
+    #[test]
+    fn repeated_black_holes_match_povray_samples() {
+        // black_hole <0.5, 0.5, 0.5>, 0.4 repeat <1, 1, 1>, read back from POV-Ray.
+        let b = BlackHole {
+            center: DVec3::splat(0.5),
+            radius: 0.4,
+            strength: 1.0,
+            falloff: 2.0,
+            inverse: false,
+            repeat: DVec3::ONE,
+            turbulence: DVec3::ZERO,
+        };
+        assert!(close(b.apply(DVec3::new(0.5778, 0.4889, 0.3)), DVec3::new(0.5944, 0.4865, 0.2572)));
+        assert!(close(b.apply(DVec3::new(-0.2889, 0.7333, 0.3)), DVec3::new(-0.2879, 0.7343, 0.2992)));
     }
 
     #[test]
@@ -351,5 +366,7 @@ mod tests {
         let m = Mapping { kind: MappingKind::Toroidal, orientation: DVec3::ZERO, dist_exp: 0.0, major_radius: 0.0 };
         assert_eq!(m.apply(DVec3::ZERO), DVec3::ZERO);
         assert_eq!(planar(DVec3::ONE, DVec3::ZERO, 1.0), DVec3::ONE);
+        assert_eq!(planar(DVec3::new(2.0, 3.0, 4.0), DVec3::Y, 0.5), DVec3::new(2.0, -0.5, 3.0));
+        assert!(close(planar(DVec3::new(2.0, 3.0, 4.0), DVec3::X, 0.0), DVec3::new(0.0, 3.0, -2.0)));
     }
 }
