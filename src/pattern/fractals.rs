@@ -8,11 +8,18 @@
 //!
 //! Bailout is `|z|^2 > 4`. The exterior value of the default type 1 is the number of completed
 //! iterations over `max_iteration`; the interior default type 0 gives 1 (both times the factor
-//! except for exterior types 1, 7 and 8, as the manual says). Mandel and julia match POV-Ray
-//! exactly (exponents 2, 3 and 5 and several colourings measured); magnet does not yet: POV-Ray
-//! escapes at points where these published magnet maps converge, for reasons not found.
+//! except for exterior types 1, 7 and 8, as the manual says). All four match POV-Ray exactly
+//! (mandel exponents 2 and 3, julia 2 and 5, magnet 1 mandel, magnet 2 julia, several
+//! colourings). Magnet stops either on `|z|^2 > 10^4` or on reaching its fixed point 1
+//! (`|z - 1|^2 < 10^-4`), both tested after the step: those thresholds were fitted to
+//! POV-Ray's renders (16384 pixels each, all equal).
 
 use glam::{DVec2, DVec3};
+
+/// How close to the fixed point 1 a magnet orbit must come to count as escaped.
+const MAGNET_TOLERANCE: f64 = 1e-4;
+/// The magnet maps' bailout on `|z|^2`, far beyond mandel's 4.
+const MAGNET_BAILOUT: f64 = 1e4;
 
 /// Which set to iterate.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,33 +67,52 @@ impl Fractal {
     /// The pattern value at `p` (only x and y are used).
     pub fn value(&self, p: DVec3) -> f64 {
         let point = DVec2::new(p.x, p.y);
+        match self.kind {
+            FractalKind::Mandel => self.escape(point, point),
+            FractalKind::Julia(c) => self.escape(point, c),
+            FractalKind::MagnetMandel(_) => self.converge(DVec2::ZERO, point),
+            FractalKind::MagnetJulia(_, c) => self.converge(point, c),
+        }
+    }
+
+    /// Mandel and julia: iterate until `|z|^2 > 4`.
+    fn escape(&self, mut z: DVec2, c: DVec2) -> f64 {
         let max = self.max_iteration.max(1);
-        let (mut z, c) = match self.kind {
-            FractalKind::Mandel => (point, point),
-            FractalKind::Julia(c) => (point, c),
-            FractalKind::MagnetMandel(_) => (DVec2::ZERO, point),
-            FractalKind::MagnetJulia(_, c) => (point, c),
-        };
         // Measured: with exponent 2 POV-Ray tests each new point after the step (counting one
         // fewer completed iteration); its generic higher exponents test before the step.
-        let test_after_step = self.exponent == 2 && matches!(self.kind, FractalKind::Mandel | FractalKind::Julia(_));
+        let after_step = self.exponent == 2;
         let mut smallest = f64::INFINITY;
         for n in 0..max {
-            if test_after_step {
+            if after_step {
                 z = self.step(z, c);
             }
             if z.length_squared() > 4.0 {
                 return self.exterior_value(n, max, z);
             }
             smallest = smallest.min(z.length());
-            if !test_after_step {
+            if !after_step {
                 z = self.step(z, c);
             }
         }
-        if !test_after_step && z.length_squared() > 4.0 {
+        if !after_step && z.length_squared() > 4.0 {
             return self.exterior_value(max, max, z);
         }
         self.interior_value(z, smallest.min(z.length()))
+    }
+
+    /// Magnet: stops after a step that leaves `|z|^2 <= MAGNET_BAILOUT` or comes within
+    /// `MAGNET_TOLERANCE` of the fixed point 1; bounded chaotic orbits are interior.
+    fn converge(&self, mut z: DVec2, c: DVec2) -> f64 {
+        let max = self.max_iteration.max(1);
+        let mut smallest = f64::INFINITY;
+        for n in 0..max {
+            z = self.step(z, c);
+            if z.length_squared() > MAGNET_BAILOUT || (z - DVec2::X).length_squared() < MAGNET_TOLERANCE {
+                return self.exterior_value(n, max, z);
+            }
+            smallest = smallest.min(z.length());
+        }
+        self.interior_value(z, smallest)
     }
 
     fn step(&self, z: DVec2, c: DVec2) -> DVec2 {
@@ -193,5 +219,9 @@ mod tests {
             let m = Fractal::new(FractalKind::MagnetMandel(t), 20);
             assert!(m.value(DVec3::new(1.0, 0.0, 0.0)).is_finite());
         }
+        // Measured in POV-Ray 3.7 (`magnet 1 mandel 30`): -0.5 + 0.6i gives 6/30, 1.2 + 1i 30/30.
+        let m = Fractal::new(FractalKind::MagnetMandel(MagnetType::One), 30);
+        assert!((m.value(DVec3::new(-0.5, 0.6, 0.0)) - 6.0 / 30.0).abs() < 1e-12);
+        assert_eq!(m.value(DVec3::new(1.2, 1.0, 0.0)), 1.0);
     }
 }

@@ -75,7 +75,7 @@ pub enum Pattern {
     Spherical,
     /// `spiral1 N`: `z + r + N phi / 2 pi`, phi about z; any arm count.
     Spiral1(f64),
-    /// `spiral2 N`: two spirals winding in opposite directions (not verified against POV-Ray).
+    /// `spiral2 N`: a spiral combined with rings, `tri(z + r + N phi / 2 pi) + tri(r)`.
     Spiral2(f64),
     /// `spotted`: noise, like bozo.
     Spotted,
@@ -286,12 +286,14 @@ fn spiral1(p: DVec3, arms: f64) -> f64 {
     p.z + rad + arms * spiral_angle(p, rad) / TAU
 }
 
-/// `spiral2`: the mean of two opposite spirals' triangle waves (our own, not POV-Ray's).
+/// `spiral2`: measured as `tri(z + r + arms phi / 2 pi) + tri(r)` with `tri` the triangle
+/// wave of period 1: a spiral over rings, whose sum has flat stretches where one rises as the
+/// other falls (e.g. 0.5 for r in [0.25, 0.5] along +x with one arm).
 fn spiral2(p: DVec3, arms: f64) -> f64 {
     let rad = (p.x * p.x + p.y * p.y).sqrt();
     let turn = arms * spiral_angle(p, rad) / TAU;
     let tri = |v: f64| super::wave::Wave::Triangle.apply(fract(v));
-    0.5 * (tri(p.z + rad + turn) + tri(p.z + rad - turn))
+    tri(p.z + rad + turn) + tri(rad)
 }
 
 /// `quilted`: with `v = fract(p) - 0.5` and `t = |v|`, the Bezier
@@ -401,6 +403,9 @@ mod tests {
         let wrapped = |v: f64| super::super::wave::frequency_phase(v, 1.0, 0.0);
         assert!(close(wrapped(Pattern::Spiral1(3.0).value(at(0.3, 0.2, 0.0))), 0.39130));
         assert!(close(wrapped(Pattern::Spiral1(3.0).value(at(-0.7, 0.4, 0.0))), 0.80833));
+        assert!(close(wrapped(Pattern::Spiral2(3.0).value(at(0.3, 0.2, 0.0))), 0.50372));
+        assert!(close(wrapped(Pattern::Spiral2(1.0).value(at(0.02, 0.0, 0.1))), 0.78));
+        assert!(close(wrapped(Pattern::Spiral2(1.0).value(at(0.0, 0.3, 0.0))), 1.0));
         assert!(close(Pattern::Gradient(DVec3::X * 2.0).value(at(0.0625, 0.0, 0.0)), 0.0625));
         assert!(close(Pattern::Gradient(DVec3::new(1.0, 1.0, 0.0)).value(at(0.125, 0.5, 0.0)), 0.44194));
         assert!(Pattern::Gradient(DVec3::X).value(at(1.0000025, 0.0, 0.0)) < 1e-5);

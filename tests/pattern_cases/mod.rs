@@ -187,6 +187,18 @@ pub fn exact_cases() -> Vec<Case> {
             w2,
         )
         .depth(0.1),
+        Case::new("spiral2", "spiral2 3", spec(Pattern::Spiral2(3.0)), Xy, w2).depth(0.2),
+        Case::new(
+            "spiral2_ramp",
+            "spiral2 1 ramp_wave frequency 2",
+            with(spec(Pattern::Spiral2(1.0)), |s| {
+                s.wave = Some(Wave::Ramp);
+                s.frequency = 2.0;
+            }),
+            Xy,
+            w2,
+        )
+        .depth(-0.3),
         Case::new("spiral1", "spiral1 3", spec(Pattern::Spiral1(3.0)), Xy, w2).depth(0.2),
         Case::new(
             "waves_shapes",
@@ -507,7 +519,6 @@ pub fn stats_cases() -> Vec<Case> {
         Case::new("cells", "cells", spec(Pattern::Cells), Xy, [0.37, 40.37, 0.21, 40.21]).depth(0.37).stats(),
         Case::new("ripples", "ripples", spec(Pattern::Ripples), Xy, [-8.0, 8.0, -8.0, 8.0]).depth(0.37).stats(),
         Case::new("waves", "waves", spec(Pattern::Waves), Xy, [-8.0, 8.0, -8.0, 8.0]).depth(0.37).stats(),
-        Case::new("spiral2", "spiral2 3", spec(Pattern::Spiral2(3.0)), Xy, [-2.1, 2.3, -1.9, 2.2]).depth(0.2).stats(),
     ]
 }
 
