@@ -258,6 +258,18 @@ mod tests {
     }
 
     #[test]
+    fn block_patterns_take_the_slope_of_their_index() {
+        // `normal { hexagon 0.5 }` on the plane y = 0 seen from +y, measured in POV-Ray.
+        let spec = PatternSpec::new(Pattern::Hexagon);
+        let got = perturb(&spec, DVec3::new(0.74, 0.0, 0.427), DVec3::Y, 0.5, 0.02, None);
+        assert!(close(got, DVec3::new(-0.87039, 0.49236, 0.0), 5e-5), "{got}");
+        let got = perturb(&spec, DVec3::new(0.0, 0.0, 0.86), DVec3::Y, 0.5, 0.02, None);
+        assert!(close(got, DVec3::new(0.39466, 0.61396, -0.6836), 5e-5), "{got}");
+        let got = perturb(&spec, DVec3::new(-0.74, 0.0, 0.427), DVec3::Y, 0.5, 0.02, None);
+        assert!(close(got, DVec3::new(0.43519, 0.49236, -0.75377), 5e-5), "{got}");
+    }
+
+    #[test]
     fn quilted_matches_povray() {
         // `normal { quilted 0.5 }` on the plane z = 0.3 facing -z.
         let got = quilted(DVec3::new(0.1, 0.9, 0.3), DVec3::NEG_Z, 0.5, 1.0, 1.0);

@@ -114,7 +114,8 @@ pub enum ClassicTurbulence {
     /// agate and the spirals: the point moves as for [`ClassicTurbulence::Displace`], and the
     /// pattern then also reads the turbulence at the moved point: agate its octaves, omega and
     /// lambda (the amount being `agate_turb`), the spirals `T.x Turbulence(p)` (spiral1 with a
-    /// y-only amount equals the warp exactly; with an x amount not verified).
+    /// y-only amount equals the warp exactly; with `<0.01, 0, 0>` the displacement plus the
+    /// built-in term matches POV-Ray to 6e-5).
     DisplaceAndBuiltIn,
 }
 
