@@ -155,9 +155,8 @@ fn block_jitter(block: DVec3) -> DVec3 {
 pub struct Mapping {
     /// Which surface to map from.
     pub kind: MappingKind,
-    /// The axis of the mapping (default z). Measured for z, x and y; other directions use the
-    /// rotation about `z x orientation`, which does NOT match POV-Ray (it also turns the point
-    /// before mapping, in a way not yet found).
+    /// The axis of the mapping (default z); any non-zero vector (zero acts as z). See `orient`
+    /// for the measured (and odd) way it acts.
     pub orientation: DVec3,
     /// Scales u (and v for spherical and toroidal) by `distance^dist_exp` (default 0).
     pub dist_exp: f64,
@@ -253,22 +252,17 @@ fn cubic_uv(p: DVec3) -> DVec3 {
     DVec3::new((col + 0.5 * (1.0 + s)) / 4.0, (row + 0.5 * (1.0 + t)) / 3.0, depth)
 }
 
-/// Turn a mapped point from the default z orientation to `o`.
+/// Carry a mapped point from the default z orientation to `o` (normalised). Fitted to POV-Ray
+/// over five orientations (x, y, z, <1, 1, 0>, <1, -2, 3>), each exact to 1e-4: the map is
+/// linear but not a rotation, `(u, v, w) -> ((c + b) u + a w, (c + a) v - b w, -a u + b v + c w)`
+/// for `o = (a, b, c)`.
 fn orient(v: DVec3, o: DVec3) -> DVec3 {
     let o = o.normalize_or_zero();
-    if o == DVec3::ZERO || o == DVec3::Z {
+    if o == DVec3::ZERO {
         return v;
     }
-    if o == DVec3::Y {
-        // Measured: (u, v, w) -> (u, -w, v).
-        return DVec3::new(v.x, -v.z, v.y);
-    }
-    let axis = DVec3::Z.cross(o);
-    let angle = o.z.clamp(-1.0, 1.0).acos();
-    if axis.length_squared() < 1e-24 {
-        return DVec3::new(v.x, -v.y, -v.z);
-    }
-    glam::DQuat::from_axis_angle(axis.normalize(), angle) * v
+    let (a, b, c) = (o.x, o.y, o.z);
+    DVec3::new((c + b) * v.x + a * v.z, (c + a) * v.y - b * v.z, -a * v.x + b * v.y + c * v.z)
 }
 
 /// `warp { planar N, D }`: measured as `(x, y, D)` turned like the mapping warps' result, so
@@ -347,6 +341,13 @@ mod tests {
         assert!(close(m(MappingKind::Cubic, 0.0, z).apply(p), DVec3::new(0.1574, 0.641, 1.1556)));
         assert!(close(m(MappingKind::Cylindrical, 0.0, DVec3::Y).apply(p), DVec3::new(0.4595, -1.1938, 0.9778)));
         assert!(close(m(MappingKind::Cylindrical, 0.0, DVec3::X).apply(p), DVec3::new(1.1938, 0.9778, -0.4595)));
+        assert!(close(
+            m(MappingKind::Cylindrical, 0.0, DVec3::new(1.0, 1.0, 0.0)).apply(p),
+            DVec3::new(1.1692, -0.1528, 0.3664)
+        ));
+        let q = DVec3::new(-1.1556, 0.9778, 0.3);
+        let got = m(MappingKind::Spherical, 0.0, DVec3::new(1.0, -2.0, 3.0)).apply(q);
+        assert!(close(got, DVec3::new(0.5352, 1.593, 0.7304)), "{got}");
     }
 
     #[test]

@@ -393,6 +393,52 @@ pub fn exact_cases() -> Vec<Case> {
         )
         .depth(0.3),
         Case::new(
+            "oriented_warp",
+            "gradient <1, 1, 1> scale 0.3 warp { spherical orientation <1, -2, 3> dist_exp 0.5 }",
+            with(spec(Pattern::Gradient(DVec3::ONE)), |s| {
+                s.warps = vec![
+                    inv_scale(0.3),
+                    Warp::Mapping(Mapping {
+                        kind: MappingKind::Spherical,
+                        orientation: DVec3::new(1.0, -2.0, 3.0),
+                        dist_exp: 0.5,
+                        major_radius: 1.0,
+                    }),
+                ];
+            }),
+            Xy,
+            w2,
+        )
+        .depth(0.3),
+        Case::new(
+            "planar_warp",
+            "gradient <1, 1, 1> scale 0.3 warp { planar <0, 1, 1>, 0.4 }",
+            with(spec(Pattern::Gradient(DVec3::ONE)), |s| {
+                s.warps = vec![inv_scale(0.3), Warp::Planar { normal: DVec3::new(0.0, 1.0, 1.0), distance: 0.4 }];
+            }),
+            Xy,
+            w2,
+        )
+        .depth(0.3),
+        Case::new(
+            "toroidal_dist",
+            "gradient <1, 1, 1> scale 0.3 warp { toroidal dist_exp 1 orientation y }",
+            with(spec(Pattern::Gradient(DVec3::ONE)), |s| {
+                s.warps = vec![
+                    inv_scale(0.3),
+                    Warp::Mapping(Mapping {
+                        kind: MappingKind::Toroidal,
+                        orientation: DVec3::Y,
+                        dist_exp: 1.0,
+                        major_radius: 1.0,
+                    }),
+                ];
+            }),
+            Xy,
+            w2,
+        )
+        .depth(0.3),
+        Case::new(
             "wood_zturb",
             "wood turbulence <0, 0, 1>",
             with(spec(Pattern::Wood), |s| s.turbulence = Some(Turbulence::with_amount(DVec3::Z))),
