@@ -22,7 +22,13 @@ fn odd_vectors() -> Vec<DVec3> {
 }
 
 fn patterns(a: f64, v: DVec3) -> Vec<Pattern> {
-    let fractal = |kind| Fractal { kind, max_iteration: a.abs().min(50.0) as u32, exponent: a as u32, exterior: (a as u8, a), interior: (a as u8, a) };
+    let fractal = |kind| Fractal {
+        kind,
+        max_iteration: a.abs().min(50.0) as u32,
+        exponent: a as u32,
+        exterior: (a as u8, a),
+        interior: (a as u8, a),
+    };
     vec![
         Pattern::Agate { turb: a },
         Pattern::Aoi,
@@ -70,7 +76,15 @@ fn warps(a: f64, v: DVec3) -> Vec<Warp> {
         Warp::Transform(DAffine3::from_scale(v)),
         Warp::Turbulence(turbulence),
         Warp::Repeat(Repeat { direction: v, offset: v, flip: v }),
-        Warp::BlackHole(BlackHole { center: v, radius: a, strength: a, falloff: a, inverse: a < 0.0, repeat: v, turbulence: v }),
+        Warp::BlackHole(BlackHole {
+            center: v,
+            radius: a,
+            strength: a,
+            falloff: a,
+            inverse: a < 0.0,
+            repeat: v,
+            turbulence: v,
+        }),
         Warp::Mapping(Mapping { kind: MappingKind::Toroidal, orientation: v, dist_exp: a, major_radius: a }),
         Warp::Mapping(Mapping { kind: MappingKind::Cubic, orientation: v, dist_exp: a, major_radius: a }),
         Warp::Planar { normal: v, distance: a },

@@ -146,20 +146,33 @@ fn lerp(t: f64, a: f64, b: f64) -> f64 {
     a + t * (b - a)
 }
 
-/// Dot product of the offset with one of the twelve cube-edge gradients (four repeated).
+/// Dot product of the offset with one of the twelve cube-edge gradients (four repeated), as
+/// a table lookup: Perlin's bit tests as branches mispredict on every call.
 #[inline]
 fn grad(hash: u8, x: f64, y: f64, z: f64) -> f64 {
-    let h = hash & 15;
-    let u = if h < 8 { x } else { y };
-    let v = if h < 4 {
-        y
-    } else if h == 12 || h == 14 {
-        x
-    } else {
-        z
-    };
-    (if h & 1 == 0 { u } else { -u }) + (if h & 2 == 0 { v } else { -v })
+    let [gx, gy, gz] = GRADIENTS[(hash & 15) as usize];
+    gx * x + gy * y + gz * z
 }
+
+/// Perlin's sixteen gradients, indexed by the low four bits of the hash.
+const GRADIENTS: [[f64; 3]; 16] = [
+    [1.0, 1.0, 0.0],
+    [-1.0, 1.0, 0.0],
+    [1.0, -1.0, 0.0],
+    [-1.0, -1.0, 0.0],
+    [1.0, 0.0, 1.0],
+    [-1.0, 0.0, 1.0],
+    [1.0, 0.0, -1.0],
+    [-1.0, 0.0, -1.0],
+    [0.0, 1.0, 1.0],
+    [0.0, -1.0, 1.0],
+    [0.0, 1.0, -1.0],
+    [0.0, -1.0, -1.0],
+    [1.0, 1.0, 0.0],
+    [0.0, -1.0, 1.0],
+    [-1.0, 1.0, 0.0],
+    [0.0, -1.0, -1.0],
+];
 
 /// The permutation of 0..256, repeated so that `PERM[i + 1]` and `PERM[PERM[i] + j + 1]` never
 /// need a wrap.
@@ -255,6 +268,23 @@ mod tests {
                 let v = noise(p, g);
                 assert!(v.is_nan() || (0.0..=1.0).contains(&v));
             }
+        }
+    }
+
+    #[test]
+    fn the_gradient_table_is_perlins_bit_rule() {
+        for h in 0..16u8 {
+            let (x, y, z) = (0.3, -0.7, 0.11);
+            let u = if h < 8 { x } else { y };
+            let v = if h < 4 {
+                y
+            } else if h == 12 || h == 14 {
+                x
+            } else {
+                z
+            };
+            let expected = (if h & 1 == 0 { u } else { -u }) + (if h & 2 == 0 { v } else { -v });
+            assert!((grad(h, x, y, z) - expected).abs() < 1e-15, "{h}");
         }
     }
 

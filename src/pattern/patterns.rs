@@ -15,7 +15,7 @@ use glam::DVec3;
 use super::blocks::{self, fract};
 use super::cellular::{self, Crackle};
 use super::fractals::Fractal;
-use super::noise::{NoiseGenerator, dnoise, noise};
+use super::noise::{NoiseGenerator, noise};
 use super::turbulence::Turbulence;
 
 /// A pattern and its own parameters (the modifiers shared by all patterns live in
@@ -364,11 +364,6 @@ fn wrinkles(p: DVec3, g: NoiseGenerator) -> f64 {
         omega *= 0.5;
     }
     v / 2.0
-}
-
-/// The vector noise, for callers that build their own perturbations.
-pub fn vector_noise(p: DVec3) -> DVec3 {
-    dnoise(p)
 }
 
 #[cfg(test)]
