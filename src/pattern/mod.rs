@@ -9,6 +9,27 @@
 //! statistically (solid noise is our own) and what not at all is listed with the measured
 //! numbers in `tools/pattern-probe/README.md`. The deterministic patterns are checked against
 //! POV-Ray's own output in `tests/pattern_reference.rs`.
+//!
+//! Wiring a pattern block into a [`spec::PatternSpec`]:
+//!
+//! * each `translate`/`rotate`/`scale`/`matrix`/`transform` becomes
+//!   [`warp::Warp::Transform`] holding the inverse (pattern-from-parent) map, and each
+//!   `warp { }` its own [`warp::Warp`], all in the order written;
+//! * a `turbulence` outside any warp, with its `octaves`/`omega`/`lambda`, goes to
+//!   `PatternSpec::turbulence`: the spec applies it as POV-Ray does for each pattern (see
+//!   [`patterns::ClassicTurbulence`]);
+//! * `frequency`, `phase`, the wave type and `noise_generator` (pattern or global) are fields;
+//!   block patterns keep frequency 0 and pick a list entry with [`spec::PatternSpec::block`];
+//! * a map looks up [`spec::PatternSpec::evaluate`] (clamping below its first and above its
+//!   last entry);
+//! * `normal { P amount }` is [`normals::perturb`] with the normal turned to face the ray,
+//!   `amount` defaulting to [`normals::DEFAULT_AMOUNT`] and `accuracy` to
+//!   [`normals::DEFAULT_ACCURACY`]; a `slope_map` is passed as the shaping function. A block
+//!   pattern with a list of normals picks the entry with `block` and perturbs with that entry.
+//!
+//! Not here: the built-in default colour maps of agate, bozo, brick, checker, hexagon, mandel,
+//! marble, radial, square, triangular and wood; `tiling` and `pavement`; `average`, `object`,
+//! `pigment_pattern`, `image_pattern`, `density_file`, `function` and `slope`.
 
 pub mod blocks;
 pub mod cellular;
