@@ -17,6 +17,7 @@ pub mod function;
 pub mod geometry;
 pub mod image;
 pub mod load;
+pub mod pattern;
 pub mod render;
 pub mod report;
 pub mod scene;
