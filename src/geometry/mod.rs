@@ -8,12 +8,15 @@
 mod aabb;
 pub mod bvh;
 mod cone;
+pub mod crossing;
 mod cube;
 mod cylinder;
 mod interval;
 mod plane;
 mod ray;
+pub mod solve;
 mod sphere;
+pub mod testkit;
 
 pub use aabb::Aabb;
 pub use interval::Interval;

@@ -1,0 +1,75 @@
+//! The contract between a primitive and whoever combines primitives (CSG, the tracer):
+//! every crossing of a ray with a surface, and the errors a shape's parameters can have.
+//!
+//! A shape reports each crossing once, in object space, with an outward normal; whether
+//! the ray enters or leaves follows from the sign of `normal · dir`. A tangent touch of
+//! a surface that has an inside is reported as two crossings at the same `t` (or not at
+//! all), never one, so the parity of the crossings before a point always says whether
+//! the point is inside.
+
+use std::fmt;
+
+use glam::DVec3;
+
+/// Where a ray crosses a surface, in object space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Crossing {
+    pub t: f64,
+    /// Outward surface normal at the crossing, object space, not necessarily unit length
+    /// (for shapes without an inside, e.g. a triangle, any consistent side).
+    pub normal: DVec3,
+}
+
+/// Which written parameter of a shape is wrong. Points, normals and coefficients are
+/// numbered from 0 in the data and from 1 when displayed, as the POV-Ray manual numbers
+/// them (`P1`, `A1`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Param {
+    /// A parameter with a name, such as "major radius".
+    Named(&'static str),
+    /// The point with this index (a triangle corner, a polygon point).
+    Point(usize),
+    /// The normal with this index (a smooth triangle's vertex normal).
+    Normal(usize),
+    /// The polynomial coefficient with this index, in POV-Ray's term order.
+    Coefficient(usize),
+}
+
+impl fmt::Display for Param {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Param::Named(name) => f.write_str(name),
+            Param::Point(i) => write!(f, "point {}", i + 1),
+            Param::Normal(i) => write!(f, "normal {}", i + 1),
+            Param::Coefficient(i) => write!(f, "coefficient {}", i + 1),
+        }
+    }
+}
+
+/// Why a shape refused its parameters. The evaluator attaches the location of the
+/// parameter named in the error.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum ShapeParamError {
+    #[error("{param} is not a finite number")]
+    NotFinite { param: Param },
+    #[error("{param} is {value}, but it must not be negative")]
+    Negative { param: Param, value: f64 },
+    #[error("{param} is {value}, but it must be greater than zero")]
+    NotPositive { param: Param, value: f64 },
+    #[error("{param} is the zero vector, so it gives no direction")]
+    ZeroVector { param: Param },
+    #[error("the hole radius {hole} is not smaller than the radius {radius}, so the disc is empty")]
+    HoleTooLarge { hole: f64, radius: f64 },
+    #[error("the triangle is degenerate: its corners lie on one line or coincide")]
+    DegenerateTriangle,
+    #[error("a polygon needs at least 3 points, but it has {found}")]
+    TooFewPoints { found: usize },
+    #[error("all points of the polygon lie on one line")]
+    CollinearPolygon,
+    #[error("{param} lies {distance} off the plane of the polygon's other points")]
+    PointOffPlane { param: Param, distance: f64 },
+    #[error("a poly's order must be 2 to {max}, but it is {order}")]
+    PolyOrder { order: usize, max: usize },
+    #[error("a poly of order {order} has {expected} coefficients, but {found} were given")]
+    CoefficientCount { order: usize, expected: usize, found: usize },
+}
