@@ -11,6 +11,8 @@ use std::fmt;
 
 use glam::DVec3;
 
+use super::{Aabb, Interval, Ray};
+
 /// Where a ray crosses a surface, in object space.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Crossing {
@@ -72,4 +74,38 @@ pub enum ShapeParamError {
     PolyOrder { order: usize, max: usize },
     #[error("a poly of order {order} has {expected} coefficients, but {found} were given")]
     CoefficientCount { order: usize, expected: usize, found: usize },
+}
+
+/// Sorts the crossings a shape appended to `out` from index `start` on by `t`.
+pub(crate) fn sort_from(out: &mut [Crossing], start: usize) {
+    out[start..].sort_unstable_by(|a, b| a.t.total_cmp(&b.t));
+}
+
+/// Checks that every listed value is finite, naming the first that is not.
+pub(crate) fn check_finite(values: &[(Param, f64)]) -> Result<(), ShapeParamError> {
+    match values.iter().find(|(_, v)| !v.is_finite()) {
+        Some(&(param, _)) => Err(ShapeParamError::NotFinite { param }),
+        None => Ok(()),
+    }
+}
+
+/// The part of `range` where the ray is inside the box `b`, padded by a relative 1e-9
+/// so that a surface touching its bounding box keeps its roots; `None` if empty.
+pub(crate) fn clip_to_box(ray: &Ray, b: &Aabb, range: Interval) -> Option<(f64, f64)> {
+    let pad = 1e-9 * (b.max - b.min).max_element();
+    let (mut t0, mut t1) = (range.min, range.max);
+    for axis in 0..3 {
+        let (o, d) = (ray.origin[axis], ray.dir[axis]);
+        let (lo, hi) = (b.min[axis] - pad, b.max[axis] + pad);
+        if d == 0.0 {
+            if o < lo || o > hi {
+                return None;
+            }
+            continue;
+        }
+        let (a, c) = ((lo - o) / d, (hi - o) / d);
+        t0 = t0.max(a.min(c));
+        t1 = t1.min(a.max(c));
+    }
+    (t0 <= t1).then_some((t0, t1))
 }

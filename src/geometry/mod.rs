@@ -17,6 +17,7 @@ mod ray;
 pub mod solve;
 mod sphere;
 pub mod testkit;
+pub mod torus;
 
 pub use aabb::Aabb;
 pub use interval::Interval;
