@@ -109,3 +109,12 @@ pub(crate) fn clip_to_box(ray: &Ray, b: &Aabb, range: Interval) -> Option<(f64, 
     }
     (t0 <= t1).then_some((t0, t1))
 }
+
+/// Checks that every component of every listed vector is finite, naming the first
+/// vector that is not.
+pub(crate) fn check_finite_vecs(values: &[(Param, DVec3)]) -> Result<(), ShapeParamError> {
+    match values.iter().find(|(_, v)| !v.is_finite()) {
+        Some(&(param, _)) => Err(ShapeParamError::NotFinite { param }),
+        None => Ok(()),
+    }
+}

@@ -11,6 +11,7 @@ mod cone;
 pub mod crossing;
 mod cube;
 mod cylinder;
+pub mod disc;
 mod interval;
 mod plane;
 mod ray;
