@@ -15,10 +15,12 @@ pub mod disc;
 mod interval;
 mod plane;
 mod ray;
+pub mod smooth_triangle;
 pub mod solve;
 mod sphere;
 pub mod testkit;
 pub mod torus;
+pub mod triangle;
 
 pub use aabb::Aabb;
 pub use interval::Interval;
