@@ -14,6 +14,7 @@ mod cylinder;
 pub mod disc;
 mod interval;
 mod plane;
+pub mod polygon;
 mod ray;
 pub mod smooth_triangle;
 pub mod solve;
