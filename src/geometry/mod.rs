@@ -15,6 +15,7 @@ pub mod disc;
 mod interval;
 mod plane;
 pub mod polygon;
+pub mod quadric;
 mod ray;
 pub mod smooth_triangle;
 pub mod solve;

@@ -70,7 +70,16 @@ pub trait Solid {
     fn surface_error(&self, p: DVec3) -> f64;
     /// The shape's size, for steps along normals.
     fn scale(&self) -> f64 {
-        self.bounds().map_or(1.0, |b| (b.max - b.min).length())
+        self.test_box().max.distance(self.test_box().min)
+    }
+    /// Where the random rays aim: the bounding box, unless the shape has none.
+    fn test_box(&self) -> Aabb {
+        self.bounds().expect("an unbounded solid must say where to test")
+    }
+    /// Points nearer the surface than this (by `surface_error`) are not judged for
+    /// parity: rounding, or a tolerance in the inside test, decides them.
+    fn margin(&self) -> f64 {
+        1e-9
     }
 }
 
@@ -132,13 +141,16 @@ fn neighbour_gap(hits: &[Crossing], i: usize) -> f64 {
 }
 
 /// Between crossings, and before the first and after the last, a point is inside
-/// exactly when an odd number of crossings lie before it (the ray starts outside).
-/// Points within `margin` of the surface (by `surface_error`) are not judged.
+/// exactly when it is on the other side of an odd number of crossings from the start
+/// of the line (which is outside a bounded shape). Points within `margin` of the
+/// surface (by `surface_error`) are not judged.
 pub fn check_parity(shape: &dyn Solid, ray: &Ray, margin: f64) -> usize {
     let hits = all_crossings(shape, ray);
     let ts: Vec<f64> = hits.iter().map(|c| c.t).collect();
-    let mut samples = vec![ts.first().map_or(0.0, |t| t - 1.0), ts.last().map_or(0.0, |t| t + 1.0)];
+    let first = ts.first().map_or(0.0, |t| t - 1.0);
+    let mut samples = vec![first, ts.last().map_or(0.0, |t| t + 1.0)];
     samples.extend(ts.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+    let start_inside = if shape.bounds().is_some() { false } else { shape.inside(ray.at(first)) };
     let mut judged = 0;
     for t in samples {
         let p = ray.at(t);
@@ -146,7 +158,8 @@ pub fn check_parity(shape: &dyn Solid, ray: &Ray, margin: f64) -> usize {
             continue;
         }
         let before = ts.iter().filter(|&&c| c < t).count();
-        assert_eq!(shape.inside(p), before % 2 == 1, "parity at t = {t} ({p:?}), crossings {ts:?}, ray {ray:?}");
+        let expected = start_inside != (before % 2 == 1);
+        assert_eq!(shape.inside(p), expected, "parity at t = {t} ({p:?}), crossings {ts:?}, ray {ray:?}");
         judged += 1;
     }
     judged
@@ -164,8 +177,8 @@ pub fn check_from_inside(shape: &dyn Solid, origin: DVec3, dir: DVec3) {
 /// and grazing the surface; returns how many crossings were found, to show the rays
 /// actually hit something.
 pub fn check_solid(shape: &dyn Solid, rng: &mut Rng, n: usize, tol: f64, skip: &dyn Fn(DVec3) -> bool) -> usize {
-    let b = shape.bounds().expect("checked solids are bounded");
-    let margin = 1e-9;
+    let b = shape.test_box();
+    let margin = shape.margin();
     let mut hits = 0;
     for _ in 0..n {
         let ray = rng.ray_at_box(&b);
@@ -178,8 +191,9 @@ pub fn check_solid(shape: &dyn Solid, rng: &mut Rng, n: usize, tol: f64, skip: &
         if let Some(c) = found.first() {
             check_grazing(shape, rng, ray.at(c.t), c.normal, tol, margin);
         }
+        // From inside an unbounded solid a ray may never leave.
         let p = rng.in_box(&b);
-        if shape.inside(p) && shape.surface_error(p) > margin {
+        if shape.bounds().is_some() && shape.inside(p) && shape.surface_error(p) > margin {
             check_from_inside(shape, p, rng.direction() * rng.range(0.5, 2.0));
         }
     }
