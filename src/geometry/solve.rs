@@ -96,7 +96,7 @@ fn push_in(out: &mut SmallRoots, t: f64, lo: f64, hi: f64) {
 /// gives the roots q/c2 and c0/q. A zero discriminant is a double root, listed twice.
 fn quadratic(p: &Poly, lo: f64, hi: f64, out: &mut SmallRoots) {
     let [c0, c1, c2] = [p.c[0], p.c[1], p.c[2]];
-    let disc = diff_of_products(c1, c1, 4.0 * c2, c0);
+    let disc = discriminant(c0, c1, c2);
     if disc < 0.0 {
         return;
     }
@@ -111,8 +111,18 @@ fn quadratic(p: &Poly, lo: f64, hi: f64, out: &mut SmallRoots) {
     push_in(out, c0 / q, lo, hi);
 }
 
+/// b^2 - 4ac for `c2 t^2 + c1 t + c0`, to within about a rounding of its exact value
+/// (exactly zero when that is): plainly, unless it cancels, where a near-tangent ray
+/// needs the extra precision.
+pub(crate) fn discriminant(c0: f64, c1: f64, c2: f64) -> f64 {
+    let (bb, ac4) = (c1 * c1, 4.0 * c2 * c0);
+    let plain = bb - ac4;
+    if plain.abs() > 1e-6 * (bb + ac4.abs()) { plain } else { diff_of_products(c1, c1, 4.0 * c2, c0) }
+}
+
 /// `a * b - c * d` to within about one rounding (Kahan's algorithm with a fused
-/// multiply-add); exactly zero when the exact value is.
+/// multiply-add); exactly zero when the exact value is. Without a hardware FMA in the
+/// target this calls a slow exact software one, so hot paths use it only as a fallback.
 pub(crate) fn diff_of_products(a: f64, b: f64, c: f64, d: f64) -> f64 {
     let cd = c * d;
     let err = (-c).mul_add(d, cd);
@@ -174,18 +184,21 @@ impl Poly {
     }
 
     fn eval(&self, t: f64) -> f64 {
-        self.c[..=self.deg].iter().rev().fold(0.0, |acc, &c| acc.mul_add(t, c))
+        self.c[..=self.deg].iter().rev().fold(0.0, |acc, &c| acc * t + c)
     }
 
-    /// The value and the derivative at `t`, by Horner's scheme.
-    fn eval_with_slope(&self, t: f64) -> (f64, f64) {
+    /// The value and the slope at `t`, and a bound on the value's rounding error.
+    fn eval_with_slope_and_error(&self, t: f64) -> (f64, f64, f64) {
+        let a = t.abs();
         let mut v = self.c[self.deg];
         let mut d: f64 = 0.0;
+        let mut sum = v.abs();
         for &c in self.c[..self.deg].iter().rev() {
-            d = d.mul_add(t, v);
-            v = v.mul_add(t, c);
+            d = d * t + v;
+            v = v * t + c;
+            sum = sum * a + c.abs();
         }
-        (v, d)
+        (v, d, 4.0 * (self.deg as f64 + 1.0) * f64::EPSILON * sum)
     }
 
     /// A bound on the rounding error of [`Poly::eval`] at `t`.

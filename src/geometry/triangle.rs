@@ -7,8 +7,8 @@
 //! along +z from the origin, and the three 2D edge functions decide the hit. A corner's
 //! coordinates in that frame depend only on the corner and the ray, so triangles that
 //! share an edge compute the same edge function for it, and a ray can't slip between
-//! them. The edge functions are computed with a fused multiply-add to within a rounding
-//! of exact, so their signs are right (the paper's double-precision fallback).
+//! them. An edge function that comes out exactly zero is recomputed to within a
+//! rounding of exact, so its sign is right (the paper's double-precision fallback).
 //! [`WatertightRay`] does the per-ray set-up once, for meshes.
 
 use glam::DVec3;
@@ -55,9 +55,9 @@ impl WatertightRay {
     /// caller checks its range). Edges and corners are hits.
     pub fn hit(&self, p0: DVec3, p1: DVec3, p2: DVec3) -> Option<TriangleHit> {
         let [a, b, c] = [p0, p1, p2].map(|p| self.project(p));
-        let u = diff_of_products(c.x, b.y, c.y, b.x);
-        let v = diff_of_products(a.x, c.y, a.y, c.x);
-        let w = diff_of_products(b.x, a.y, b.y, a.x);
+        let u = edge_function(c, b);
+        let v = edge_function(a, c);
+        let w = edge_function(b, a);
         if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
             return None;
         }
@@ -76,6 +76,14 @@ impl WatertightRay {
         let q = p - self.origin;
         DVec3::new(q[kx] - self.shear.x * q[kz], q[ky] - self.shear.y * q[kz], self.shear.z * q[kz])
     }
+}
+
+/// `p.x q.y - p.y q.x`. Plain arithmetic is exactly antisymmetric (swapping p and q
+/// negates it bit for bit), so triangles sharing an edge agree on its sign; only an
+/// exact zero, where rounding may have hidden the sign, is recomputed nearly exactly.
+fn edge_function(p: DVec3, q: DVec3) -> f64 {
+    let plain = p.x * q.y - p.y * q.x;
+    if plain != 0.0 { plain } else { diff_of_products(p.x, q.y, p.y, q.x) }
 }
 
 /// The watertight hit of one ray with one triangle, at any `t`; for a single triangle

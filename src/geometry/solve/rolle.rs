@@ -47,7 +47,7 @@ fn low_degree_places(p: &Poly, a: f64, b: f64, out: &mut SmallRoots) {
         1 => push(-p.c[0] / p.c[1]),
         2 => {
             let [c0, c1, c2] = [p.c[0], p.c[1], p.c[2]];
-            let disc = super::diff_of_products(c1, c1, 4.0 * c2, c0);
+            let disc = super::discriminant(c0, c1, c2);
             let vertex = -c1 / (2.0 * c2);
             if disc > 0.0 {
                 let q = -0.5 * (c1 + c1.signum() * disc.sqrt());

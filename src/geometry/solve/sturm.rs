@@ -286,9 +286,12 @@ pub(super) fn newton_bisect(p: &Poly, mut a: f64, mut b: f64, fa: f64) -> f64 {
     let mut x = 0.5 * (a + b);
     let mut step_before = b - a;
     for _ in 0..100 {
-        let (f, slope) = p.eval_with_slope(x);
-        if f == 0.0 {
-            return x;
+        let (f, slope, noise) = p.eval_with_slope_and_error(x);
+        // Below its rounding the value says little more: one last Newton step polishes
+        // x, and further ones would only wander.
+        if f.abs() <= noise {
+            let polished = x - f / slope;
+            return if polished >= a && polished <= b { polished } else { x };
         }
         if (f > 0.0) == (fa > 0.0) {
             a = x;
