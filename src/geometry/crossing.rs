@@ -118,3 +118,10 @@ pub(crate) fn check_finite_vecs(values: &[(Param, DVec3)]) -> Result<(), ShapePa
         None => Ok(()),
     }
 }
+
+/// The ray parameter nearest the origin: expanding a polynomial there, its coefficients
+/// lose no digits to a far-away ray origin.
+pub(crate) fn nearest_origin(ray: &Ray) -> f64 {
+    let len2 = ray.dir.length_squared();
+    if len2 > 0.0 { -ray.origin.dot(ray.dir) / len2 } else { 0.0 }
+}

@@ -14,6 +14,7 @@ mod cylinder;
 pub mod disc;
 mod interval;
 mod plane;
+pub mod poly;
 pub mod polygon;
 pub mod quadric;
 mod ray;

@@ -7,7 +7,7 @@
 
 use glam::{DMat3, DVec3};
 
-use super::crossing::{Crossing, Param, ShapeParamError, check_finite_vecs, clip_to_box, sort_from};
+use super::crossing::{Crossing, Param, ShapeParamError, check_finite_vecs, clip_to_box, nearest_origin, sort_from};
 use super::solve::{SmallRoots, roots_in};
 use super::{Aabb, Interval, Ray};
 
@@ -113,13 +113,6 @@ impl Quadric {
             None => (false, Some((range.min, range.max))),
         }
     }
-}
-
-/// The ray parameter nearest the origin: expanding there, the coefficients lose no
-/// digits to a far-away ray origin.
-pub(crate) fn nearest_origin(ray: &Ray) -> f64 {
-    let len2 = ray.dir.length_squared();
-    if len2 > 0.0 { -ray.origin.dot(ray.dir) / len2 } else { 0.0 }
 }
 
 #[cfg(test)]
