@@ -21,6 +21,7 @@ mod ray;
 pub mod smooth_triangle;
 pub mod solve;
 mod sphere;
+pub mod superellipsoid;
 pub mod testkit;
 pub mod torus;
 pub mod triangle;
