@@ -13,6 +13,7 @@ mod cube;
 mod cylinder;
 pub mod disc;
 mod interval;
+pub mod ovus;
 mod plane;
 pub mod poly;
 pub mod polygon;

@@ -111,6 +111,38 @@ fn quadratic(p: &Poly, lo: f64, hi: f64, out: &mut SmallRoots) {
     push_in(out, c0 / q, lo, hi);
 }
 
+/// The first zero of a convex function on the way from `from` (where it is >= 0) to
+/// `towards`, by Newton steps: each tangent lies below a convex function, so the steps
+/// creep up on the zero without passing it. `g` returns the value and the slope (any
+/// subgradient at a kink). `None` when the function turns back up, or the steps leave
+/// the span, before reaching zero: there is no zero that way. Values below `noise` count
+/// as zero.
+pub(crate) fn convex_newton(g: impl Fn(f64) -> (f64, f64), from: f64, towards: f64, noise: f64) -> Option<f64> {
+    let forward = towards > from;
+    let mut t = from;
+    for _ in 0..100 {
+        let (value, slope) = g(t);
+        if value <= noise {
+            return Some(t);
+        }
+        let step = -value / slope;
+        let advancing = if forward { step > 0.0 } else { step < 0.0 };
+        if !advancing || !step.is_finite() {
+            return None;
+        }
+        let next = t + step;
+        if next != towards && (next > towards) == forward {
+            return None;
+        }
+        if (next - t).abs() <= 2.0 * f64::EPSILON * t.abs() {
+            return Some(next);
+        }
+        t = next;
+    }
+    // Only a tangent ray converges this slowly (linearly): it touches.
+    (g(t).0 <= 1e3 * noise.max(f64::EPSILON)).then_some(t)
+}
+
 /// b^2 - 4ac for `c2 t^2 + c1 t + c0`, to within about a rounding of its exact value
 /// (exactly zero when that is): plainly, unless it cancels, where a near-tangent ray
 /// needs the extra precision.

@@ -18,6 +18,7 @@
 use glam::DVec3;
 
 use super::crossing::{Crossing, Param, ShapeParamError, check_finite, clip_to_box, sort_from};
+use super::solve::convex_newton;
 use super::{Aabb, Interval, Ray};
 
 /// POV-Ray's inside tolerance on q.
@@ -168,31 +169,9 @@ impl Superellipsoid {
         }
     }
 
-    /// Newton's method on the convex g from `from` towards `towards`; `None` when g
-    /// turns back up (or leaves the span) before reaching zero: the ray misses.
+    /// Newton's method on the convex g = q - 1 from `from` towards `towards`.
     fn newton(&self, ray: &Ray, from: f64, towards: f64) -> Option<f64> {
-        let forward = towards > from;
-        let mut t = from;
-        for _ in 0..100 {
-            let (g, slope) = self.along(ray, t);
-            if g <= 4.0 * f64::EPSILON {
-                return Some(t);
-            }
-            let step = -g / slope;
-            let advancing = if forward { step > 0.0 } else { step < 0.0 };
-            if !advancing || !step.is_finite() {
-                return None;
-            }
-            let next = t + step;
-            if (next > towards) == forward && next != towards {
-                return None;
-            }
-            if (next - t).abs() <= 2.0 * f64::EPSILON * t.abs().max(f64::MIN_POSITIVE) {
-                return Some(next);
-            }
-            t = next;
-        }
-        (self.along(ray, t).0 <= 1e-12).then_some(t)
+        convex_newton(|t| self.along(ray, t), from, towards, 4.0 * f64::EPSILON)
     }
 
     /// Non-convex shape: the span is cut where the ray crosses a coordinate plane, so
