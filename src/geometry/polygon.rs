@@ -103,6 +103,7 @@ impl Polygon {
         false
     }
 
+    /// The box around the points (of zero thickness across a polygon square to an axis).
     pub fn bounds(&self) -> Option<Aabb> {
         Some(self.bounds)
     }

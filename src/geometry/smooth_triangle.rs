@@ -66,6 +66,7 @@ impl SmoothTriangle {
         false
     }
 
+    /// The box around the corners (of zero thickness across a triangle square to an axis).
     pub fn bounds(&self) -> Option<Aabb> {
         Some(corner_bounds(&self.corners))
     }

@@ -37,14 +37,17 @@ impl SmallRoots {
         &self.roots[..self.len]
     }
 
+    /// How many roots there are.
     pub fn len(&self) -> usize {
         self.len
     }
 
+    /// Whether there are none.
     pub fn is_empty(&self) -> bool {
         self.len == 0
     }
 
+    /// Forgets the roots.
     pub fn clear(&mut self) {
         self.len = 0;
     }

@@ -121,6 +121,7 @@ impl Triangle {
         false
     }
 
+    /// The box around the corners (of zero thickness across a triangle square to an axis).
     pub fn bounds(&self) -> Option<Aabb> {
         Some(corner_bounds(&self.corners))
     }
