@@ -102,7 +102,10 @@ impl Poly {
     /// polynomial is expanded about its point nearest the origin.
     pub fn crossings(&self, ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
         let start = out.len();
-        let mid = nearest_origin(ray).clamp(range.min, range.max);
+        if range.min.partial_cmp(&range.max) != Some(std::cmp::Ordering::Less) {
+            return;
+        }
+        let mid = nearest_origin(ray).max(range.min).min(range.max);
         let origin = ray.at(mid);
         let along = self.along(origin, ray.dir);
         let mut high_first = [0.0; MAX_ORDER + 1];

@@ -62,7 +62,10 @@ impl Quadric {
     pub fn crossings(&self, ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
         let start = out.len();
         let (bounded, Some((t0, t1))) = self.span(ray, range) else { return };
-        let mid = if bounded { 0.5 * (t0 + t1) } else { nearest_origin(ray).clamp(t0, t1) };
+        if t0.partial_cmp(&t1) != Some(std::cmp::Ordering::Less) {
+            return;
+        }
+        let mid = if bounded { 0.5 * (t0 + t1) } else { nearest_origin(ray).max(t0).min(t1) };
         let o = ray.at(mid);
         let d = ray.dir;
         let quadratic = self.value(d) - self.linear.dot(d) - self.constant;

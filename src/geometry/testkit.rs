@@ -215,3 +215,58 @@ fn check_grazing(shape: &dyn Solid, rng: &mut Rng, p: DVec3, normal: DVec3, tol:
         check_parity(shape, &ray, margin);
     }
 }
+
+/// Rays no shape should choke on: zero, tiny, huge and non-finite directions and
+/// origins, and empty or inverted ranges.
+#[test]
+fn no_kernel_panics_on_degenerate_rays() {
+    use super::disc::Disc;
+    use super::ovus::Ovus;
+    use super::poly::Poly;
+    use super::polygon::Polygon;
+    use super::quadric::Quadric;
+    use super::smooth_triangle::SmoothTriangle;
+    use super::superellipsoid::Superellipsoid;
+    use super::torus::Torus;
+    use super::triangle::Triangle;
+
+    let mut quartic = vec![0.0; 35];
+    quartic[0] = 1.0;
+    quartic[34] = -1.0;
+    let (x, y, z) = (DVec3::X, DVec3::Y, DVec3::Z);
+    let polygon = Polygon::new(&[DVec3::ZERO, x, x + y, y]).unwrap();
+    type Kernel = Box<dyn Fn(&Ray, Interval, &mut Vec<Crossing>)>;
+    let shapes: Vec<Kernel> = vec![
+        Box::new(move |r, i, o| Torus::new(1.0, 0.3, true).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| Torus::new(0.2, 1.0, false).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| Disc::new(DVec3::ZERO, y, 1.0, 0.2).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| Triangle::new(DVec3::ZERO, x, y).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| SmoothTriangle::new(DVec3::ZERO, z, x, z, y, x).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| polygon.crossings(r, i, o)),
+        Box::new(move |r, i, o| Quadric::new(x, -y, z, -0.1).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| Poly::quartic(&quartic, false).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| Superellipsoid::new(0.3, 3.0).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| Superellipsoid::new(1e-6, 1e-6).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| Ovus::new(1.0, 0.5).unwrap().crossings(r, i, o)),
+    ];
+    let values = [0.0, 1e-300, -1e-300, 1e-8, 1.0, -3.0, 1e150, -1e300, f64::INFINITY, f64::NAN];
+    let ranges = [Interval::RAY, Interval::new(f64::NEG_INFINITY, f64::INFINITY), Interval::new(1.0, 0.0)];
+    let mut out = Vec::new();
+    for shape in &shapes {
+        for &a in &values {
+            for &b in &values {
+                for ray in [
+                    Ray::new(DVec3::new(a, 0.2, -2.0), DVec3::new(0.1, b, 1.0)),
+                    Ray::new(DVec3::new(0.3, a, b), DVec3::new(b, 0.0, a)),
+                    Ray::new(DVec3::splat(a), DVec3::splat(b)),
+                ] {
+                    for range in ranges {
+                        out.clear();
+                        shape(&ray, range, &mut out);
+                        assert!(out.iter().all(|c| range.surrounds(c.t)));
+                    }
+                }
+            }
+        }
+    }
+}
