@@ -5,16 +5,24 @@
 //! Sturm sequence: the variable is first scaled by a power of two so that every root
 //! lies in [-1, 1] and the polynomial is monic, the sequence counts the distinct roots
 //! in an interval, bisection isolates them one per interval, and a bracketed Newton
-//! iteration (bisection whenever Newton would leave the bracket) polishes each.
+//! iteration (bisection whenever Newton would leave the bracket) polishes each, stopping
+//! once the value is below its rounding error. A Sturm sequence in floating point is
+//! unreliable exactly where roots (nearly) coincide, so when a remainder cancels by more
+//! than six digits the sequence is dropped for isolation between the roots of the
+//! derivative (Rolle's theorem, recursively down to the quadratic), which needs no count.
 //!
 //! Multiplicity is reported by parity, which is what a ray tracer needs: a root where
 //! the polynomial changes sign (odd multiplicity, a real crossing) is reported once; a
-//! root where it only touches zero (even multiplicity, a tangent ray) twice. So the
-//! number of roots before any `t` always has the parity of the sign changes before it,
-//! and an inside test based on it never flips at a graze.
+//! root where it only touches zero (even multiplicity, a tangent ray) twice. The signs
+//! are sampled between the roots found, where they can be trusted, so the number of
+//! roots before any `t` always has the parity of the sign change before it, and an
+//! inside test based on it never flips at a graze.
 //!
-//! Nearly multiple roots (a ray grazing within about 1e-7 of the surface) may be seen as
-//! one touching root, or as none when rounding makes them complex: both are tangent rays.
+//! Accuracy: a simple root is exact for coefficients perturbed by a few roundings (the
+//! tests check 8 to 16), so its error is about eps times its condition number. A
+//! double root is only located to about the square root of the rounding (1e-8 to 1e-6
+//! in the tests), and may come out as two close crossings or as none when rounding
+//! splits it: all three are tangent rays.
 
 /// The highest degree [`roots_in`] solves.
 pub const MAX_DEGREE: usize = 7;
