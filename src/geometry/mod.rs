@@ -15,16 +15,27 @@
 mod aabb;
 pub mod bvh;
 mod cone;
-mod crossing;
+pub mod crossing;
 pub mod csg;
 mod cube;
 mod cylinder;
+pub mod disc;
 pub mod instance;
 mod interval;
+pub mod ovus;
 mod plane;
+pub mod poly;
+pub mod polygon;
+pub mod quadric;
 mod ray;
 mod shape;
+pub mod smooth_triangle;
+pub mod solve;
 mod sphere;
+pub mod superellipsoid;
+pub mod testkit;
+pub mod torus;
+pub mod triangle;
 mod xform;
 
 pub use aabb::Aabb;
