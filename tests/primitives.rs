@@ -71,6 +71,7 @@ fn residual(shape: &Shape, q: DVec3) -> f64 {
             let bottom = if cut > 0.0 { (q.y - cut).abs() + (radial - cut).max(0.0) } else { f64::INFINITY };
             if open { side } else { side.min(top).min(bottom) }
         }
+        other => panic!("{other:?} has property tests of its own, next to its kernel"),
     }
 }
 

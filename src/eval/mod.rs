@@ -16,6 +16,7 @@ mod expr;
 mod flow;
 mod functions;
 mod include;
+mod kernels;
 mod materials;
 mod modifiers;
 mod objects;

@@ -76,6 +76,9 @@ impl Evaluator<'_> {
         if b.kw == Kw::LightSource {
             return Ok(self.light_node(&args, b.span));
         }
+        if let Some(prim) = super::kernels::primitive(self, b.kw, &args)? {
+            return Ok(ObjectNode::new(ObjectKind::Primitive(prim), b.span));
+        }
         match primitive(b.kw, &args) {
             Some(Ok(prim)) => Ok(ObjectNode::new(ObjectKind::Primitive(prim), b.span)),
             Some(Err((e, span))) => Err(shape_error(b.kw, e, span)),
@@ -134,6 +137,11 @@ impl Evaluator<'_> {
     }
 }
 
+/// The shapes that take `sturm`.
+fn takes_sturm(kw: Kw) -> bool {
+    matches!(kw, Kw::Torus | Kw::Cubic | Kw::Quartic | Kw::Poly | Kw::Blob | Kw::Lathe | Kw::Prism | Kw::Sor)
+}
+
 /// The empty group an object block of `kw` starts as, if it is a group.
 fn group_kind(kw: Kw) -> Option<ObjectKind> {
     Some(match kw {
@@ -188,7 +196,7 @@ fn rebase(p: &mut Pigment, world_from_local: DAffine3, local_from_texture: &Tran
 
 /// What an object body needs to know about its block.
 #[derive(Clone, Copy)]
-struct BlockHead {
+pub(crate) struct BlockHead {
     kw: Kw,
     keyword: Span,
     span: Span,
@@ -264,7 +272,8 @@ impl ObjectBody {
 
 impl Sink for ObjectBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
-        let max_params = self.head.kw.info().params.map_or(0, |p| p.list.len());
+        let max_params =
+            self.head.kw.info().params.map_or(0, |p| if p.rest.is_some() { usize::MAX } else { p.list.len() });
         if self.node.is_none()
             && self.params.len() < max_params
             && let ItemKind::Value(e) = &item.kind
@@ -282,6 +291,12 @@ impl Sink for ObjectBody {
                 let child = ev.object(b)?;
                 self.children.push(child);
                 Ok(())
+            }
+            // The root solver is robust whatever is written: `sturm` is accepted where POV-Ray
+            // has it, and changes nothing.
+            ItemKind::Setting(s) if s.kw == Kw::Sturm && takes_sturm(self.head.kw) => {
+                self.node(ev)?;
+                ev.flag(s).map(|_| ())
             }
             ItemKind::Setting(s) if s.kw == Kw::SplitUnion && self.head.kw == Kw::Union => {
                 self.merged_union = !ev.flag(s)?;

@@ -49,6 +49,21 @@ impl Args {
         }
     }
 
+    pub fn coefficients(&self, i: usize) -> &[f64] {
+        match &self.values[i].0 {
+            Arg::Coefficients(c) => c,
+            _ => &[],
+        }
+    }
+
+    pub fn has(&self, i: usize) -> bool {
+        self.values.get(i).is_some_and(|(a, _)| !matches!(a, Arg::Missing))
+    }
+
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
     pub fn span(&self, i: usize) -> Span {
         self.values[i].1
     }
@@ -59,7 +74,7 @@ impl Evaluator<'_> {
     /// missing parameter would have been written.
     pub(crate) fn positional(&self, kw: Kw, values: &[(Value, Span)], end: Span) -> EvalResult<Args> {
         let spec = kw.info().params.expect("positional: an object with parameters");
-        if let Some((_, span)) = values.get(spec.list.len()) {
+        if let Some((_, span)) = values.get(spec.list.len()).filter(|_| spec.rest.is_none()) {
             return Err(Diagnostic::error(
                 "rayscene::parameters",
                 format!("`{}` takes {}, found one value more", kw.text(), describe_params(spec.list)),
@@ -75,6 +90,11 @@ impl Evaluator<'_> {
                 Some((v, span)) => out.push((convert(self, v, *span, param)?, *span)),
                 None if param.optional => out.push((Arg::Missing, end)),
                 None => return Err(missing(kw, param, spec.usage, values.last().map_or(end, |(_, s)| s.after()))),
+            }
+        }
+        if let Some(rest) = &spec.rest {
+            for (v, span) in &values[spec.list.len().min(values.len())..] {
+                out.push((convert(self, v, *span, rest)?, *span));
             }
         }
         Ok(Args { values: out })
@@ -111,7 +131,7 @@ fn coefficients(v: &Value, n: usize, span: Span, param: &Param) -> EvalResult<Ve
             );
         }
     };
-    if list.len() != n {
+    if n != 0 && list.len() != n {
         return super::error(format!("expected {n} {}, found {}", param.name, list.len()), span, "wrong count");
     }
     Ok(list)

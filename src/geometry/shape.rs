@@ -1,7 +1,21 @@
 //! The closed set of canonical shapes, and dispatch to each one's maths.
+//!
+//! Shapes with data of their own keep it behind an `Arc`, so a shape stays two words
+//! and copies of a declared object share their data.
+
+use std::sync::Arc;
 
 use glam::DVec3;
 
+use super::disc::Disc;
+use super::ovus::Ovus;
+use super::poly::Poly;
+use super::polygon::Polygon;
+use super::quadric::Quadric;
+use super::smooth_triangle::SmoothTriangle;
+use super::superellipsoid::Superellipsoid;
+use super::torus::Torus;
+use super::triangle::Triangle;
 use super::{Aabb, Crossing, Interval, LocalHit, Ray, cone, cube, cylinder, plane, sphere};
 
 /// The canonical primitives. Sizes are fixed where they can be; everything else is in
@@ -15,10 +29,27 @@ pub enum Shape {
     /// The cube [-1, 1]^3.
     Cube,
     /// Radius 1 around the y axis, y in [0, 1]; `open` drops the end caps.
-    Cylinder { open: bool },
+    Cylinder {
+        open: bool,
+    },
     /// The cone x^2 + z^2 = y^2 for y in [cut, 1] (apex at the origin, radius 1 at
     /// y = 1); `cut` > 0 makes a frustum. `open` drops the end caps.
-    Cone { open: bool, cut: f64 },
+    Cone {
+        open: bool,
+        cut: f64,
+    },
+    /// A torus around +y in the xz plane.
+    Torus(Arc<Torus>),
+    /// The unit disc in y = 0 with a hole; its inside is y < 0.
+    Disc(Disc),
+    Triangle(Arc<Triangle>),
+    SmoothTriangle(Arc<SmoothTriangle>),
+    Polygon(Arc<Polygon>),
+    Quadric(Arc<Quadric>),
+    /// `poly`, `cubic` and `quartic`.
+    Poly(Arc<Poly>),
+    Superellipsoid(Arc<Superellipsoid>),
+    Ovus(Arc<Ovus>),
 }
 
 impl Shape {
@@ -29,6 +60,15 @@ impl Shape {
             Shape::Cube => "box",
             Shape::Cylinder { .. } => "cylinder",
             Shape::Cone { .. } => "cone",
+            Shape::Torus(_) => "torus",
+            Shape::Disc(_) => "disc",
+            Shape::Triangle(_) => "triangle",
+            Shape::SmoothTriangle(_) => "smooth_triangle",
+            Shape::Polygon(_) => "polygon",
+            Shape::Quadric(_) => "quadric",
+            Shape::Poly(_) => "poly",
+            Shape::Superellipsoid(_) => "superellipsoid",
+            Shape::Ovus(_) => "ovus",
         }
     }
 
@@ -39,6 +79,15 @@ impl Shape {
             Shape::Sphere | Shape::Cube => Some(Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0))),
             Shape::Cylinder { .. } => Some(Aabb::new(DVec3::new(-1.0, 0.0, -1.0), DVec3::ONE)),
             Shape::Cone { cut, .. } => Some(Aabb::new(DVec3::new(-1.0, *cut, -1.0), DVec3::ONE)),
+            Shape::Torus(s) => s.bounds(),
+            Shape::Disc(s) => s.bounds(),
+            Shape::Triangle(s) => s.bounds(),
+            Shape::SmoothTriangle(s) => s.bounds(),
+            Shape::Polygon(s) => s.bounds(),
+            Shape::Quadric(s) => s.bounds(),
+            Shape::Poly(s) => s.bounds(),
+            Shape::Superellipsoid(s) => s.bounds(),
+            Shape::Ovus(s) => s.bounds(),
         }
     }
 
@@ -50,35 +99,57 @@ impl Shape {
             Shape::Cube => cube::intersect(ray, range),
             Shape::Cylinder { open } => cylinder::intersect(ray, range, open),
             Shape::Cone { open, cut } => cone::intersect(ray, range, open, cut),
+            _ => super::instance::with_scratch(|xs| {
+                self.crossings(ray, range, xs);
+                xs.first().map(|c| LocalHit { t: c.t, normal: c.normal })
+            }),
         }
     }
 
     /// Every crossing of `ray` (in object space) inside `range`, appended to `out` in
     /// ascending order.
     pub fn crossings(&self, ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
-        match *self {
+        match self {
             Shape::Sphere => sphere::crossings(ray, range, out),
             Shape::Plane => plane::crossings(ray, range, out),
             Shape::Cube => cube::crossings(ray, range, out),
-            Shape::Cylinder { open } => cylinder::crossings(ray, range, open, out),
-            Shape::Cone { open, cut } => cone::crossings(ray, range, open, cut, out),
+            &Shape::Cylinder { open } => cylinder::crossings(ray, range, open, out),
+            &Shape::Cone { open, cut } => cone::crossings(ray, range, open, cut, out),
+            Shape::Torus(s) => s.crossings(ray, range, out),
+            Shape::Disc(s) => s.crossings(ray, range, out),
+            Shape::Triangle(s) => s.crossings(ray, range, out),
+            Shape::SmoothTriangle(s) => s.crossings(ray, range, out),
+            Shape::Polygon(s) => s.crossings(ray, range, out),
+            Shape::Quadric(s) => s.crossings(ray, range, out),
+            Shape::Poly(s) => s.crossings(ray, range, out),
+            Shape::Superellipsoid(s) => s.crossings(ray, range, out),
+            Shape::Ovus(s) => s.crossings(ray, range, out),
         }
     }
 
     /// POV-Ray's inside test for an object-space point.
     pub fn inside(&self, p: DVec3) -> bool {
-        match *self {
+        match self {
             Shape::Sphere => sphere::inside(p),
             Shape::Plane => plane::inside(p),
             Shape::Cube => cube::inside(p),
             Shape::Cylinder { .. } => cylinder::inside(p),
-            Shape::Cone { cut, .. } => cone::inside(p, cut),
+            &Shape::Cone { cut, .. } => cone::inside(p, cut),
+            Shape::Torus(s) => s.inside(p),
+            Shape::Disc(s) => s.inside(p),
+            Shape::Triangle(s) => s.inside(p),
+            Shape::SmoothTriangle(s) => s.inside(p),
+            Shape::Polygon(s) => s.inside(p),
+            Shape::Quadric(s) => s.inside(p),
+            Shape::Poly(s) => s.inside(p),
+            Shape::Superellipsoid(s) => s.inside(p),
+            Shape::Ovus(s) => s.inside(p),
         }
     }
 
     /// Whether the shape has an inside at all (a triangle has none), for `inverse` and
     /// CSG.
     pub fn is_solid(&self) -> bool {
-        true
+        !matches!(self, Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_))
     }
 }

@@ -46,6 +46,8 @@ pub struct Info {
 #[derive(Debug, PartialEq, Eq)]
 pub struct Params {
     pub list: &'static [Param],
+    /// Any number of further values of this kind (`polygon`'s points).
+    pub rest: Option<Param>,
     /// How the object is written, for help lines: "`sphere { <x, y, z>, r }`".
     pub usage: &'static str,
 }
@@ -65,7 +67,8 @@ pub enum ParamType {
     Float,
     Vector,
     Colour,
-    /// `n` numbers in one `<...>`: the coefficients of `cubic` (20) or `quartic` (35).
+    /// `n` numbers in one `<...>`: the coefficients of `cubic` (20) or `quartic` (35);
+    /// 0 for any number (`poly`, whose order sets it).
     Coefficients(usize),
 }
 
@@ -79,37 +82,63 @@ const fn opt(name: &'static str, ty: ParamType) -> Param {
 
 use ParamType::{Coefficients, Colour as C, Float as F, Vector as V};
 
-const SPHERE: Params = Params { list: &[p("centre", V), p("radius", F)], usage: "`sphere { <x, y, z>, r }`" };
-const BOX: Params = Params { list: &[p("corner", V), p("corner", V)], usage: "`box { <x1, y1, z1>, <x2, y2, z2> }`" };
-const CYLINDER: Params =
-    Params { list: &[p("base point", V), p("cap point", V), p("radius", F)], usage: "`cylinder { <base>, <cap>, r }`" };
+const SPHERE: Params =
+    Params { list: &[p("centre", V), p("radius", F)], rest: None, usage: "`sphere { <x, y, z>, r }`" };
+const BOX: Params =
+    Params { list: &[p("corner", V), p("corner", V)], rest: None, usage: "`box { <x1, y1, z1>, <x2, y2, z2> }`" };
+const CYLINDER: Params = Params {
+    list: &[p("base point", V), p("cap point", V), p("radius", F)],
+    rest: None,
+    usage: "`cylinder { <base>, <cap>, r }`",
+};
 const CONE: Params = Params {
     list: &[p("base point", V), p("base radius", F), p("cap point", V), p("cap radius", F)],
+    rest: None,
     usage: "`cone { <base>, r1, <cap>, r2 }`",
 };
-const PLANE: Params = Params { list: &[p("normal", V), p("offset", F)], usage: "`plane { <nx, ny, nz>, d }`" };
+const PLANE: Params =
+    Params { list: &[p("normal", V), p("offset", F)], rest: None, usage: "`plane { <nx, ny, nz>, d }`" };
 const LIGHT_SOURCE: Params =
-    Params { list: &[p("location", V), opt("colour", C)], usage: "`light_source { <x, y, z>, rgb 1 }`" };
-const TORUS: Params = Params { list: &[p("major radius", F), p("minor radius", F)], usage: "`torus { R, r }`" };
+    Params { list: &[p("location", V), opt("colour", C)], rest: None, usage: "`light_source { <x, y, z>, rgb 1 }`" };
+const TORUS: Params =
+    Params { list: &[p("major radius", F), p("minor radius", F)], rest: None, usage: "`torus { R, r }`" };
 const DISC: Params = Params {
     list: &[p("centre", V), p("normal", V), p("radius", F), opt("hole radius", F)],
+    rest: None,
     usage: "`disc { <centre>, <normal>, r [, hole_r] }`",
 };
-const TRIANGLE: Params =
-    Params { list: &[p("corner", V), p("corner", V), p("corner", V)], usage: "`triangle { <a>, <b>, <c> }`" };
+const TRIANGLE: Params = Params {
+    list: &[p("corner", V), p("corner", V), p("corner", V)],
+    rest: None,
+    usage: "`triangle { <a>, <b>, <c> }`",
+};
 const SMOOTH_TRIANGLE: Params = Params {
     list: &[p("corner", V), p("normal", V), p("corner", V), p("normal", V), p("corner", V), p("normal", V)],
+    rest: None,
     usage: "`smooth_triangle { <a>, <na>, <b>, <nb>, <c>, <nc> }`",
 };
 const QUADRIC: Params = Params {
     list: &[p("squared terms", V), p("mixed terms", V), p("linear terms", V), p("constant term", F)],
+    rest: None,
     usage: "`quadric { <A, B, C>, <D, E, F>, <G, H, I>, J }`",
 };
-const CUBIC: Params = Params { list: &[p("coefficients", Coefficients(20))], usage: "`cubic { <a1, a2, ..., a20> }`" };
+const CUBIC: Params =
+    Params { list: &[p("coefficients", Coefficients(20))], rest: None, usage: "`cubic { <a1, a2, ..., a20> }`" };
 const QUARTIC: Params =
-    Params { list: &[p("coefficients", Coefficients(35))], usage: "`quartic { <a1, a2, ..., a35> }`" };
-const SUPERELLIPSOID: Params = Params { list: &[p("exponents", V)], usage: "`superellipsoid { <e, n> }`" };
-const OVUS: Params = Params { list: &[p("bottom radius", F), p("top radius", F)], usage: "`ovus { bottom_r, top_r }`" };
+    Params { list: &[p("coefficients", Coefficients(35))], rest: None, usage: "`quartic { <a1, a2, ..., a35> }`" };
+const SUPERELLIPSOID: Params = Params { list: &[p("exponents", V)], rest: None, usage: "`superellipsoid { <e, n> }`" };
+const POLYGON: Params = Params {
+    list: &[p("number of points", F)],
+    rest: Some(p("point", V)),
+    usage: "`polygon { N, <x1, y1>, ..., <xN, yN> }`",
+};
+const POLY: Params = Params {
+    list: &[p("order", F), p("coefficients", Coefficients(0))],
+    rest: None,
+    usage: "`poly { order, <a1, a2, ...> }`",
+};
+const OVUS: Params =
+    Params { list: &[p("bottom radius", F), p("top radius", F)], rest: None, usage: "`ovus { bottom_r, top_r }`" };
 
 /// What kind of block a keyword opens.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -562,9 +591,9 @@ kw_table! {
     Plane "plane" Info::shape(&PLANE);
     Png "png" Info::set(1, 1, IMAGE);
     PointAt "point_at" Info::set(1, 1, LIGHT);
-    Poly "poly" Info::object();
+    Poly "poly" Info::shape(&POLY);
     PolyWave "poly_wave" Info::set(0, 1, PATTERN);
-    Polygon "polygon" Info::object();
+    Polygon "polygon" Info::shape(&POLYGON);
     Polynomial "polynomial" Info::unsupported();
     Pot "pot" Info::unsupported();
     Pow "pow" Info::expr();
