@@ -64,7 +64,8 @@ fn load(input: &Input, options: &Options) -> Result<Loaded<Scene>, Failure> {
     let flatten_start = Instant::now();
     let flatten_during_eval = builder.flatten_time;
     let out = ev.out;
-    let scene = builder.finish(out.camera.as_ref(), out.background, out.settings, options.image);
+    let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
+    let scene = builder.finish(out.camera.as_ref(), out.background, out.settings, options.image, dialect);
     let stats = LoadStats {
         flatten: flatten_during_eval + flatten_start.elapsed(),
         // Flattening happened in batches during evaluation; count it only once.
@@ -89,7 +90,8 @@ pub fn dump_scene(path: &Path, options: &Options) -> Result<Loaded<String>, Fail
         let mut dump = SceneDump::default();
         let ev = parse_and_evaluate(&Input::File(path), &options, &mut dump)?;
         let out = ev.out;
-        let text = dump.finish(out.camera.as_ref(), out.background, &out.settings, options.image);
+        let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
+        let text = dump.finish(out.camera.as_ref(), out.background, &out.settings, options.image, dialect);
         finish(ev.sources, out.warnings, out.debug, ev.stats, text)
     })
 }

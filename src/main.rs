@@ -60,6 +60,10 @@ struct SceneArgs {
     /// Stop with an error after this many macro calls in total.
     #[arg(long, value_name = "N", default_value_t = Limits::default().max_macro_calls)]
     max_macro_calls: u64,
+    /// Read the scene with POV-Ray's rules (pov) or rayscene's (scn); default: from the
+    /// file's extension (.pov and .inc are pov, anything else scn).
+    #[arg(long, value_enum)]
+    dialect: Option<DialectArg>,
 }
 
 #[derive(Args)]
@@ -170,8 +174,21 @@ impl SceneArgs {
                 ..Limits::default()
             },
             threads: None,
+            dialect: self.dialect.map(|d| match d {
+                DialectArg::Pov => rayscene::eval::Dialect::Pov,
+                DialectArg::Scn => rayscene::eval::Dialect::Scn,
+            }),
         }
     }
+}
+
+/// `--dialect`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum DialectArg {
+    /// POV-Ray's own rules, as for a .pov file.
+    Pov,
+    /// rayscene's rules, as for a .scn file.
+    Scn,
 }
 
 fn render_command(a: RenderArgs) -> Result<(), ExitCode> {

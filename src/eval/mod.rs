@@ -74,6 +74,31 @@ pub enum Define {
     Str(String),
 }
 
+/// Which rules a scene follows (SPEC §2): POV-Ray's own, for `.pov` and `.inc` files,
+/// or rayscene's, for `.scn` and anything else.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dialect {
+    Pov,
+    Scn,
+}
+
+impl Dialect {
+    /// The dialect a scene file's name gives it.
+    pub fn of_path(path: &std::path::Path) -> Dialect {
+        match path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase).as_deref() {
+            Some("pov" | "inc") => Dialect::Pov,
+            _ => Dialect::Scn,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Dialect::Pov => "pov",
+            Dialect::Scn => "scn",
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Options {
     /// `image_width`, `image_height`.
@@ -86,6 +111,8 @@ pub struct Options {
     /// At most this many threads read a large scene or include file (default: the
     /// number of cores).
     pub threads: Option<usize>,
+    /// `--dialect`; `None` takes it from the scene file's extension.
+    pub dialect: Option<Dialect>,
 }
 
 impl Default for Options {
@@ -97,6 +124,7 @@ impl Default for Options {
             defines: Vec::new(),
             limits: Limits::default(),
             threads: None,
+            dialect: None,
         }
     }
 }
@@ -113,6 +141,8 @@ pub struct Output {
     /// Time spent parsing included files (the rest of evaluation is "evaluate").
     pub include_parse_time: Duration,
     pub loop_iterations: u64,
+    /// The rules the scene was read with.
+    pub dialect: Option<Dialect>,
 }
 
 /// Why evaluation of an item stopped early.
@@ -212,6 +242,9 @@ impl<'a> Evaluator<'a> {
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
             fragments: Vec::new(),
         };
+        let from_name =
+            (!ev.sources.is_empty()).then(|| ev.sources.get(FileId(0)).path.as_deref().map(Dialect::of_path)).flatten();
+        ev.out.dialect = Some(options.dialect.or(from_name).unwrap_or(Dialect::Scn));
         ev.define_command_line();
         ev
     }

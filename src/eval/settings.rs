@@ -7,8 +7,8 @@ use super::params::Args;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
-use crate::scene::graph::{CameraSpec, LightSpec, ObjectKind, ObjectNode};
-use crate::syntax::ast::{Block, Item, ItemKind};
+use crate::scene::graph::{CameraKind, CameraSpec, LightSpec, ObjectKind, ObjectNode};
+use crate::syntax::ast::{Block, Item, ItemKind, Setting};
 use crate::syntax::keywords::Kw;
 
 impl Evaluator<'_> {
@@ -96,23 +96,93 @@ impl Sink for CameraBody {
                 }
                 other => error(format!("expected a camera, found {}", other.type_name()), e.span, "not a camera"),
             },
-            ItemKind::Setting(s) => {
-                match s.kw {
-                    Kw::Location => spec.location = Some(ev.setting_vec3(s)?),
-                    Kw::LookAt => spec.look_at = Some((ev.setting_vec3(s)?, s.args[0].span)),
-                    Kw::Right => spec.right = Some(ev.setting_vec3(s)?),
-                    Kw::Up => spec.up = Some(ev.setting_vec3(s)?),
-                    Kw::Direction => spec.direction = Some(ev.setting_vec3(s)?),
-                    Kw::Sky => spec.sky = Some(ev.setting_vec3(s)?),
-                    // The range is checked with the rest of the camera in `scene::camera`.
-                    Kw::Angle => spec.angle = Some((ev.setting_float(s)?, s.args[0].span)),
-                    Kw::Perspective => ev.no_args(s)?,
-                    _ => return misplaced(item, &describe(item), "a camera"),
-                }
-                Ok(())
-            }
+            ItemKind::Setting(s) => camera_setting(ev, spec, s, item),
             _ => misplaced(item, &describe(item), "a camera"),
         }
+    }
+}
+
+fn camera_setting(ev: &mut Evaluator<'_>, spec: &mut CameraSpec, s: &Setting, item: &Item) -> EvalResult<()> {
+    match s.kw {
+        Kw::Location => spec.location = Some(ev.setting_vec3(s)?),
+        Kw::LookAt => spec.look_at = Some((ev.setting_vec3(s)?, s.args[0].span)),
+        Kw::Right => spec.right = Some(ev.setting_vec3(s)?),
+        Kw::Up => spec.up = Some(ev.setting_vec3(s)?),
+        Kw::Direction => spec.direction = Some(ev.setting_vec3(s)?),
+        Kw::Sky => spec.sky = Some(ev.setting_vec3(s)?),
+        // The ranges are checked with the rest of the camera in `scene::camera`.
+        Kw::Angle => camera_angle(ev, spec, s)?,
+        Kw::Perspective => kind(ev, spec, s, CameraKind::Perspective)?,
+        Kw::Orthographic => kind(ev, spec, s, CameraKind::Orthographic)?,
+        Kw::Fisheye => kind(ev, spec, s, CameraKind::Fisheye)?,
+        Kw::UltraWideAngle => kind(ev, spec, s, CameraKind::UltraWideAngle)?,
+        Kw::Omnimax => kind(ev, spec, s, CameraKind::Omnimax)?,
+        Kw::Panoramic => kind(ev, spec, s, CameraKind::Panoramic)?,
+        Kw::Spherical => kind(ev, spec, s, CameraKind::Spherical)?,
+        Kw::Cylinder => {
+            let Some(e) = s.args.first() else {
+                return error("`cylinder` needs its type, 1 to 4", s.keyword_span.after(), "type missing")
+                    .map_err(|e| e.with_help("write `cylinder 1`: 1 and 3 are vertical, 2 and 4 horizontal"));
+            };
+            let t = ev.eval_float(e)?;
+            if ![1.0, 2.0, 3.0, 4.0].contains(&t) {
+                return error(format!("camera `cylinder` type {t} does not exist"), e.span, "must be 1, 2, 3 or 4");
+            }
+            spec.kind = CameraKind::Cylinder(t as u8);
+        }
+        Kw::Aperture => {
+            spec.blur.aperture = ev.setting_float(s)?;
+            spec.blur.span = s.keyword_span;
+        }
+        Kw::FocalPoint => spec.blur.focal_point = Some(ev.setting_vec3(s)?),
+        Kw::BlurSamples => spec.blur.samples = Some(blur_samples(ev, s)?),
+        Kw::Confidence => spec.blur.confidence = Some(ev.setting_float(s)?),
+        Kw::Variance => spec.blur.variance = Some(ev.setting_float(s)?),
+        _ => return misplaced(item, &describe(item), "a camera"),
+    }
+    Ok(())
+}
+
+/// The projection keyword; it takes no value.
+fn kind(ev: &mut Evaluator<'_>, spec: &mut CameraSpec, s: &Setting, k: CameraKind) -> EvalResult<()> {
+    ev.no_args(s)?;
+    spec.kind = k;
+    Ok(())
+}
+
+/// `angle H [V]`; an orthographic camera's `angle` alone takes the angle of the
+/// perspective camera with the same vectors.
+fn camera_angle(ev: &mut Evaluator<'_>, spec: &mut CameraSpec, s: &Setting) -> EvalResult<()> {
+    match s.args.as_slice() {
+        [] => {
+            let right = spec.right.map_or(1.33, |r| r.length());
+            let d = spec.direction.map_or(1.0, |d| d.length());
+            spec.angle = Some((2.0 * (0.5 * right / d).atan().to_degrees(), s.keyword_span));
+        }
+        [h, rest @ ..] => {
+            spec.angle = Some((ev.eval_float_named(h, "angle")?, h.span));
+            if let Some(v) = rest.first() {
+                spec.angle_v = Some(ev.eval_float_named(v, "vertical angle")?);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `blur_samples [min,] max`.
+fn blur_samples(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<(u32, u32)> {
+    let mut values = Vec::new();
+    for e in &s.args {
+        let n = ev.eval_float_named(e, "sample count")?;
+        if !(1.0..=4096.0).contains(&n) {
+            return error(format!("blur_samples {n} is out of range"), e.span, "must be 1 to 4096");
+        }
+        values.push(n as u32);
+    }
+    match values.as_slice() {
+        [max] => Ok((1.min(*max), *max)),
+        [min, max] => Ok((*min.min(max), *max)),
+        _ => error("`blur_samples` takes one or two counts", s.keyword_span, "expected `blur_samples [min,] max`"),
     }
 }
 

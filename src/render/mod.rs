@@ -16,8 +16,10 @@ use rayon::prelude::*;
 pub use sampler::Antialias;
 pub use trace::Tracer;
 
+use crate::geometry::Ray;
 use crate::image::Image;
 use crate::scene::Scene;
+use crate::scene::flat::FocalBlur;
 use trace::RayState;
 
 /// Tiles are this many pixels on a side.
@@ -210,10 +212,51 @@ struct View<'a> {
 /// pixel (x, y).
 fn trace_at(view: &View<'_>, x: u32, y: u32, (dx, dy): (f64, f64), counts: &mut RayCounts) -> DVec3 {
     let (tracer, w, h) = (view.tracer, view.width, view.height);
-    let ray = camera::primary_ray(&tracer.camera, f64::from(x) + dx, f64::from(y) + dy, w, h);
-    counts.primary += 1;
-    counts.pixel_rays = 0;
-    tracer.trace(&ray, RayState::primary(), counts)
+    // A pixel the projection sends no ray through is black, as in POV-Ray.
+    let Some(ray) = camera::primary_ray(&tracer.camera, f64::from(x) + dx, f64::from(y) + dy, w, h) else {
+        return DVec3::ZERO;
+    };
+    match &tracer.camera.blur {
+        None => {
+            counts.primary += 1;
+            counts.pixel_rays = 0;
+            tracer.trace(&ray, RayState::primary(), counts)
+        }
+        Some(blur) => blurred(tracer, &ray, blur, (x, y), counts),
+    }
+}
+
+/// Focal blur: rays from points of the aperture through the point of the focal plane
+/// that the pinhole ray reaches, averaged until POV-Ray's statistical test says the
+/// mean is within the variance with the given confidence (or the maximum is reached).
+/// The lens points are a hash of the pixel and the sample, so the image is the same on
+/// every run.
+fn blurred(tracer: &Tracer, ray: &Ray, blur: &FocalBlur, pixel: (u32, u32), counts: &mut RayCounts) -> DVec3 {
+    let cam = &tracer.camera;
+    let d = cam.direction.normalize();
+    let focus = ray.at(blur.focal_distance / ray.dir.dot(d));
+    let (r, u) = (cam.right.normalize_or_zero(), cam.up.normalize_or_zero());
+    // The two-sided normal quantile for the confidence (0.9 gives about 1.645).
+    let z = sampler::normal_quantile(0.5 + blur.confidence.clamp(0.0, 0.9999) / 2.0);
+    let (mut sum, mut sum_sq, mut n) = (DVec3::ZERO, 0.0, 0u32);
+    while n < blur.max_samples {
+        let (a, b) = sampler::disc_sample(pixel.0, pixel.1, n);
+        let origin = ray.origin + 0.5 * blur.aperture * (a * r + b * u);
+        let sample = Ray::new(origin, (focus - origin).normalize());
+        counts.primary += 1;
+        counts.pixel_rays = 0;
+        let c = tracer.trace(&sample, RayState::primary(), counts);
+        let g = crate::colour::grey(c);
+        (sum, sum_sq, n) = (sum + c, sum_sq + g * g, n + 1);
+        if n >= blur.min_samples.max(2) {
+            let mean = crate::colour::grey(sum) / f64::from(n);
+            let var = (sum_sq / f64::from(n) - mean * mean).max(0.0);
+            if z * z * var / f64::from(n) <= blur.variance {
+                break;
+            }
+        }
+    }
+    sum / f64::from(n.max(1))
 }
 
 fn to_f32(c: DVec3) -> [f32; 3] {

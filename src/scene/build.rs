@@ -76,9 +76,10 @@ impl SceneBuilder {
         background: Colour,
         settings: GlobalSettings,
         image: (u32, u32),
+        dialect: crate::eval::Dialect,
     ) -> Result<Scene, Diagnostic> {
         self.flush()?;
-        let camera: Camera = camera::resolve(camera.unwrap_or(&CameraSpec::default()), image)?;
+        let camera: Camera = camera::resolve(camera.unwrap_or(&CameraSpec::default()), image, dialect)?;
         let Materials { list, finishes, patterns, .. } = self.materials;
         Ok(Scene {
             camera,

@@ -80,8 +80,9 @@ impl SceneDump {
         background: Colour,
         settings: &GlobalSettings,
         image: (u32, u32),
+        dialect: crate::eval::Dialect,
     ) -> Result<String, Diagnostic> {
-        let c = camera::resolve(camera.unwrap_or(&CameraSpec::default()), image)?;
+        let c = camera::resolve(camera.unwrap_or(&CameraSpec::default()), image, dialect)?;
         let mut out = String::new();
         let _ = writeln!(out, "image {}x{}", image.0, image.1);
         let _ = writeln!(out, "camera");
@@ -89,6 +90,21 @@ impl SceneDump {
         let _ = writeln!(out, "  direction {}", vec3(c.direction));
         let _ = writeln!(out, "  right {}", vec3(c.right));
         let _ = writeln!(out, "  up {}", vec3(c.up));
+        if c.kind != crate::scene::flat::CameraKind::Perspective {
+            let _ = writeln!(out, "  {:?} angle {} {}", c.kind, num(c.angle.to_degrees()), num(c.angle_v.to_degrees()));
+        }
+        if let Some(b) = c.blur {
+            let _ = writeln!(
+                out,
+                "  focal blur aperture {} focal distance {} samples {}..{} confidence {} variance {}",
+                num(b.aperture),
+                num(b.focal_distance),
+                b.min_samples,
+                b.max_samples,
+                num(b.confidence),
+                num(b.variance)
+            );
+        }
         let _ = writeln!(out, "background {}", colour_text(&background));
         let _ = writeln!(
             out,

@@ -39,14 +39,39 @@ pub struct Material {
     pub ior: f32,
 }
 
-/// The resolved camera: rays leave `location` towards
-/// `direction + x0 * right + y0 * up` for image-plane coordinates x0, y0 in [-0.5, 0.5].
+/// The resolved camera. For the perspective camera, rays leave `location` towards
+/// `direction + x0 * right + y0 * up` for image-plane coordinates x0, y0 in [-0.5, 0.5];
+/// the other projections are in `render::camera`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
+    pub kind: CameraKind,
     pub location: DVec3,
     pub direction: DVec3,
     pub right: DVec3,
     pub up: DVec3,
+    /// The field angle of the angle-driven projections, in radians (the horizontal one
+    /// for the spherical camera).
+    pub angle: f64,
+    /// The spherical camera's vertical field, in radians.
+    pub angle_v: f64,
+    pub blur: Option<FocalBlur>,
+}
+
+pub use super::graph::CameraKind;
+
+/// Focal blur: rays start on a disc of diameter `aperture` around the location and
+/// meet at the focal plane, `focal_distance` along the view direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FocalBlur {
+    pub aperture: f64,
+    pub focal_distance: f64,
+    /// At least and at most this many rays per pixel.
+    pub min_samples: u32,
+    pub max_samples: u32,
+    /// POV-Ray's adaptive stop: sampling ends once the mean colour is within
+    /// `variance` with this confidence.
+    pub confidence: f64,
+    pub variance: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]

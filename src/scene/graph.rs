@@ -311,15 +311,47 @@ pub struct LightSpec {
 /// they are written in (`scene::camera` does that), so this only records them.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct CameraSpec {
+    pub kind: CameraKind,
     pub location: Option<DVec3>,
     pub look_at: Option<(DVec3, Span)>,
     pub angle: Option<(f64, Span)>,
+    /// The second value of `angle H V` (spherical camera).
+    pub angle_v: Option<f64>,
+    /// `aperture`, `focal_point`, `blur_samples`, `confidence`, `variance`.
+    pub blur: BlurSpec,
     pub right: Option<DVec3>,
     pub up: Option<DVec3>,
     pub direction: Option<DVec3>,
     pub sky: Option<DVec3>,
     /// Applied after everything else.
     pub transform: Option<DAffine3>,
+    pub span: Span,
+}
+
+/// The projection a camera makes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum CameraKind {
+    #[default]
+    Perspective,
+    Orthographic,
+    Fisheye,
+    UltraWideAngle,
+    Omnimax,
+    Panoramic,
+    /// `cylinder 1` to `cylinder 4`.
+    Cylinder(u8),
+    Spherical,
+}
+
+/// Focal blur as written; `aperture` 0 (the default) means none.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct BlurSpec {
+    pub aperture: f64,
+    pub focal_point: Option<DVec3>,
+    /// `blur_samples [min,] max`.
+    pub samples: Option<(u32, u32)>,
+    pub confidence: Option<f64>,
+    pub variance: Option<f64>,
     pub span: Span,
 }
 

@@ -289,7 +289,7 @@ kw_table! {
     AlwaysSample "always_sample" Info::unsupported();
     Ambient "ambient" Info::set(1, 1, FINISH);
     AmbientLight "ambient_light" Info::set(1, 1, GLOBAL);
-    Angle "angle" Info::set(1, 2, "`camera { }` or `rainbow { }`").absorbing();
+    Angle "angle" Info::set(0, 2, "`camera { }` or `rainbow { }`").absorbing();
     Aoi "aoi" Info::set(0, 0, PATTERN);
     Aperture "aperture" Info::set(1, 1, CAMERA);
     Append "append" Info::set(0, 0, "`#fopen`");
