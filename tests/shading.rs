@@ -5,22 +5,13 @@
 
 mod common;
 
-use rayscene::eval::Options;
-use rayscene::render::{RenderOptions, render};
-
 /// Renders `body` after a standard header and returns the centre pixel (linear rgb).
 fn centre(body: &str) -> [f64; 3] {
-    centre_with_camera("camera { location <0, 0, -10> look_at <0, 0, 0> }", body)
+    common::centre_pixel("camera { location <0, 0, -10> look_at <0, 0, 0> }", body)
 }
 
 fn centre_with_camera(camera: &str, body: &str) -> [f64; 3] {
-    let text = format!("#version 3.7;\nglobal_settings {{ assumed_gamma 1.0 }}\n{camera}\n{body}\n");
-    let loaded = rayscene::load::load_scene_text("case.scn", &text, &Options { image: (3, 3), ..Options::default() })
-        .unwrap_or_else(|f| panic!("{}", common::render_reports(&f.diagnostics, &f.sources)));
-    let (image, _) =
-        render(loaded.value, &RenderOptions { width: 3, height: 3, threads: Some(1), antialias: None }, &|_| {})
-            .unwrap();
-    image.pixels[4].map(f64::from)
+    common::centre_pixel(camera, body)
 }
 
 #[track_caller]

@@ -22,14 +22,34 @@ impl Evaluator<'_> {
             return Ok(());
         }
         match &item.kind {
-            ItemKind::Block(b) if matches!(node.kind, ObjectKind::Light(_)) => {
-                misplaced(item, &format!("`{}`", b.kw.text()), "a light source")
-            }
+            ItemKind::Block(b) if matches!(node.kind, ObjectKind::Light(_)) => self.light_block(node, b, item),
             ItemKind::Block(b) => self.object_block(node, b, item),
             ItemKind::Setting(s) => self.object_setting(node, s, item),
             ItemKind::Value(e) => Err(self.not_a_modifier(e)?),
             _ => misplaced(item, &describe(item), "an object"),
         }
+    }
+
+    /// `looks_like { object }` and `projected_through { object }` in a light.
+    fn light_block(&mut self, node: &mut ObjectNode, b: &Block, item: &Item) -> EvalResult<()> {
+        if !matches!(b.kw, Kw::LooksLike | Kw::ProjectedThrough) {
+            return misplaced(item, &format!("`{}`", b.kw.text()), "a light source");
+        }
+        let mut objects = self.bounding_objects_of(b)?;
+        let object = if objects.len() == 1 {
+            objects.remove(0)
+        } else {
+            let mut u = ObjectNode::new(ObjectKind::Union(objects.into()), b.span);
+            u.span = b.span;
+            u
+        };
+        let ObjectKind::Light(light) = &mut node.kind else { unreachable!("checked by the caller") };
+        if b.kw == Kw::LooksLike {
+            light.looks_like = Some(Rc::new(object));
+        } else {
+            light.projected_through = Some(Rc::new(object));
+        }
+        Ok(())
     }
 
     fn object_block(&mut self, node: &mut ObjectNode, b: &Block, item: &Item) -> EvalResult<()> {
@@ -190,9 +210,10 @@ impl Evaluator<'_> {
     /// stands now. `clipped_by { bounded_by }` takes the bound as the clip, and the
     /// other way round.
     fn bounding_objects(&mut self, node: &ObjectNode, b: &Block) -> EvalResult<Vec<ObjectNode>> {
+        let mut objects = Vec::new();
         let mut sink = ObjectList::default();
         self.run(&b.items, &mut sink)?;
-        let mut objects = sink.objects;
+        objects.append(&mut sink.objects);
         if let Some(other) = sink.other {
             let extra = node.extra.as_deref();
             let taken = match (b.kw, extra) {
@@ -221,6 +242,19 @@ impl Evaluator<'_> {
             o.transform = local_from_world * o.transform;
         }
         Ok(objects)
+    }
+}
+
+impl Evaluator<'_> {
+    /// The objects of a block that lists objects (`looks_like { }`), at least one.
+    fn bounding_objects_of(&mut self, b: &Block) -> EvalResult<Vec<ObjectNode>> {
+        let mut sink = ObjectList::default();
+        self.run(&b.items, &mut sink)?;
+        if sink.objects.is_empty() {
+            return error(format!("`{}` needs an object", b.kw.text()), b.span, "empty")
+                .map_err(|e| e.with_help(&format!("write e.g. `{} {{ sphere {{ 0, 0.1 }} }}`", b.kw.text())));
+        }
+        Ok(sink.objects)
     }
 }
 

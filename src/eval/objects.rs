@@ -266,7 +266,9 @@ impl ObjectBody {
                 return error("`open` only applies to a cylinder or a cone", span, "not a cylinder or cone");
             }
         }
-        Ok(self.node.take().expect("built above"))
+        let node = self.node.take().expect("built above");
+        super::settings::check_light(ev, &node);
+        Ok(node)
     }
 }
 

@@ -7,7 +7,7 @@ use super::params::Args;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
-use crate::scene::graph::{CameraKind, CameraSpec, LightSpec, ObjectKind, ObjectNode};
+use crate::scene::graph::{AreaSpec, CameraKind, CameraSpec, LightKind, LightSpec, ObjectKind, ObjectNode};
 use crate::syntax::ast::{Block, Item, ItemKind, Setting};
 use crate::syntax::keywords::Kw;
 
@@ -37,7 +37,23 @@ impl Evaluator<'_> {
                 glam::DVec3::ZERO
             }
         };
-        let spec = LightSpec { location, colour, shadowless: false, fade_distance: 0.0, fade_power: 0.0 };
+        let spec = LightSpec {
+            location,
+            colour,
+            shadowless: false,
+            fade_distance: 0.0,
+            fade_power: 0.0,
+            kind: LightKind::Point,
+            parallel: false,
+            point_at: glam::DVec3::Z,
+            radius: None,
+            falloff: None,
+            tightness: None,
+            area: None,
+            looks_like: None,
+            projected_through: None,
+            span,
+        };
         ObjectNode::new(ObjectKind::Light(spec), span)
     }
 
@@ -70,9 +86,109 @@ pub(crate) fn light_setting(ev: &mut Evaluator<'_>, node: &mut ObjectNode, item:
         }
         Kw::FadeDistance => light.fade_distance = ev.setting_float(s)?,
         Kw::FadePower => light.fade_power = ev.setting_float(s)?,
+        Kw::Spotlight => {
+            ev.no_args(s)?;
+            light.kind = LightKind::Spot;
+        }
+        Kw::Cylinder => {
+            ev.no_args(s)?;
+            light.kind = LightKind::Cylinder;
+        }
+        Kw::Parallel => {
+            ev.no_args(s)?;
+            light.parallel = true;
+        }
+        Kw::PointAt => {
+            let p = ev.setting_vec3(s)?;
+            if (p - light.location).length_squared() < 1e-20 {
+                return error("`point_at` is the light's own location", s.args[0].span, "no direction")
+                    .map_err(|e| e.with_help("point the light at another point, e.g. the scene's centre"));
+            }
+            light.point_at = p;
+        }
+        Kw::Radius => light.radius = Some(ev.setting_float(s)?),
+        Kw::Falloff => light.falloff = Some(ev.setting_float(s)?),
+        Kw::Tightness => light.tightness = Some(ev.setting_float(s)?),
+        Kw::AreaLight => light.area = Some(area_light(ev, s)?),
+        Kw::Adaptive | Kw::Jitter | Kw::Circular | Kw::Orient | Kw::AreaIllumination => area_modifier(ev, light, s)?,
+        // Lights interact with media, which rayscene does not render; the flags change
+        // nothing here.
+        Kw::MediaInteraction | Kw::MediaAttenuation => {
+            ev.flag(s)?;
+        }
         _ => return Ok(false),
     }
     Ok(true)
+}
+
+/// `area_light <axis1>, <axis2>, n1, n2`.
+fn area_light(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<AreaSpec> {
+    let [a1, a2, n1, n2] = s.args.as_slice() else {
+        return error("`area_light` takes two axes and two sizes", s.keyword_span, "expected 4 values")
+            .map_err(|e| e.with_help("write `area_light <1, 0, 0>, <0, 0, 1>, 4, 4`"));
+    };
+    let axis1 = ev.eval_vec3(a1, "first axis")?;
+    let axis2 = ev.eval_vec3(a2, "second axis")?;
+    let mut size = |e: &crate::syntax::ast::Expr| -> EvalResult<u32> {
+        let n = ev.eval_float_named(e, "number of lights")?;
+        if !(1.0..=1024.0).contains(&n) {
+            return error(format!("an area light needs 1 to 1024 lights in a row, found {n}"), e.span, "out of range")
+                .map_err(|e| e.with_help("rows and columns count the point lights of the grid, e.g. 4, 4"));
+        }
+        Ok(n as u32)
+    };
+    let (size1, size2) = (size(n1)?, size(n2)?);
+    Ok(AreaSpec {
+        axis1,
+        axis2,
+        size1,
+        size2,
+        adaptive: 0,
+        jitter: false,
+        circular: false,
+        orient: false,
+        illumination: false,
+    })
+}
+
+fn area_modifier(ev: &mut Evaluator<'_>, light: &mut LightSpec, s: &Setting) -> EvalResult<()> {
+    let Some(area) = &mut light.area else {
+        return error(
+            format!("`{}` only applies to an area light", s.kw.text()),
+            s.keyword_span,
+            "no `area_light` before it",
+        )
+        .map_err(|e| e.with_help("write `area_light <1, 0, 0>, <0, 0, 1>, 4, 4` first"));
+    };
+    match s.kw {
+        Kw::Adaptive => {
+            let a = ev.setting_float(s)?;
+            if !(0.0..=16.0).contains(&a) {
+                return error(format!("`adaptive {a}` is out of range"), s.args[0].span, "must be 0 to 16");
+            }
+            area.adaptive = a as u32;
+        }
+        Kw::Jitter => area.jitter = ev.flag(s)?,
+        Kw::Circular => area.circular = ev.flag(s)?,
+        Kw::Orient => area.orient = ev.flag(s)?,
+        _ => area.illumination = ev.flag(s)?,
+    }
+    Ok(())
+}
+
+/// Checks a finished light: a spotlight whose falloff is inside its radius ends
+/// sharply at the radius, as in POV-Ray, which is worth saying.
+pub(crate) fn check_light(ev: &mut Evaluator<'_>, node: &ObjectNode) {
+    let ObjectKind::Light(l) = &node.kind else { return };
+    if l.kind == LightKind::Spot && l.falloff.unwrap_or(45.0) < l.radius.unwrap_or(30.0) {
+        ev.warn(
+            Diagnostic::warning("rayscene::spotlight", "this spotlight's falloff is smaller than its radius", l.span)
+                .with_label("the light ends sharply at the radius")
+                .with_help(
+                    "`falloff` is where the light ends and `radius` where it starts to fade; make falloff the larger",
+                ),
+        );
+    }
 }
 
 struct CameraBody {

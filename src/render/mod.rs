@@ -3,6 +3,7 @@
 //! number of threads.
 
 pub mod camera;
+pub mod lights;
 pub mod pigment;
 pub mod sampler;
 pub mod shading;

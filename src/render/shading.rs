@@ -16,6 +16,7 @@
 
 use glam::DVec3;
 
+use super::lights::{self, Incidence};
 use super::pigment::Sample;
 use crate::scene::flat::Light;
 use crate::scene::flat::{Finish, GlobalSettings, Reflection};
@@ -31,71 +32,88 @@ pub struct Surface<'a> {
 }
 
 /// Ambient, emission, and the diffuse and highlight terms of every light.
-/// `shadow(l, dist)` returns the fraction of a light that reaches the point.
+/// `visible(i, incidence)` returns the fraction of light `i` that reaches the point
+/// (its shadow, sampled over the light's area when `incidence.area` says so).
 pub fn local_light(
     s: &Surface<'_>,
     settings: &GlobalSettings,
     lights: &[Light],
-    mut shadow: impl FnMut(DVec3, f64) -> DVec3,
+    mut visible: impl FnMut(usize, &Incidence) -> DVec3,
 ) -> DVec3 {
     let f = s.finish;
     let c = s.pigment.rgb;
     let opacity = 1.0 - s.pigment.filter - s.pigment.transmit;
     let mut colour = opacity * c * (f.ambient * settings.ambient_light) + opacity * c * f.emission;
-    for light in lights {
-        let to_light = light.location - s.point;
-        let dist = to_light.length();
-        if dist == 0.0 {
-            continue;
-        }
-        let l = to_light / dist;
-        let n_dot_l = s.normal.dot(l);
-        // The side facing away from a light gets none of it (unless the finish has a
-        // backside diffuse value), not even highlights.
-        let back = n_dot_l < 1e-10;
-        if back && f.diffuse_back == 0.0 {
-            continue;
-        }
-        let mut lc = light.colour * fade(light, dist);
-        if !light.shadowless {
-            lc *= shadow(l, dist);
-        }
-        if lc == DVec3::ZERO {
-            continue;
-        }
-        let (k, cos) = if back { (f.diffuse_back, -n_dot_l) } else { (f.diffuse, n_dot_l) };
-        let shaded = if f.brilliance == 1.0 { cos } else { cos.powf(f.brilliance) };
-        colour += opacity * k * shaded * c * lc;
-        if light.shadowless || back {
-            continue;
-        }
-        let hc = metallic_tint(lc, c, f.metallic, n_dot_l);
-        if f.phong > 0.0 {
-            let r = s.dir - 2.0 * s.dir.dot(s.normal) * s.normal;
-            let r_dot_l = r.dot(l);
-            if r_dot_l > 0.0 {
-                colour += f.phong * r_dot_l.powf(f.phong_size) * hc;
+    for (i, light) in lights.iter().enumerate() {
+        match light.area {
+            Some(area) if area.illumination => {
+                let Some((l, dist)) = lights::direction(light, light.location, s.point) else { continue };
+                let centre = Incidence { l, dist, colour: light.colour, area: true };
+                // As in POV-Ray: every grid point shades as a point light of its share
+                // of the colour, all of them dimmed by the shadow sampled as usual.
+                let share = 1.0 / f64::from(area.size1 * area.size2);
+                let mut shadow = None;
+                for v in 0..area.size2 {
+                    for u in 0..area.size1 {
+                        let from = lights::area_point(light, &area, s.point, u, v, lights::jitter(s.point, i, u, v));
+                        if let Some(mut inc) = lights::incidence_from(light, from, s.point) {
+                            inc.colour *= share;
+                            colour += lit_by(s, light, &inc, || *shadow.get_or_insert_with(|| visible(i, &centre)));
+                        }
+                    }
+                }
             }
-        }
-        if f.specular > 0.0 {
-            let h = (l - s.dir).normalize();
-            let n_dot_h = s.normal.dot(h);
-            if n_dot_h > 0.0 {
-                colour += f.specular * n_dot_h.powf(1.0 / f.roughness) * hc;
+            _ => {
+                if let Some(inc) = lights::incidence(light, s.point) {
+                    colour += lit_by(s, light, &inc, || visible(i, &inc));
+                }
             }
         }
     }
     colour
 }
 
-/// POV-Ray's light fading: none unless both `fade_distance` and `fade_power` are set;
-/// then 1 at `fade_distance`, up to 2 nearer, falling off beyond.
-pub fn fade(light: &Light, dist: f64) -> f64 {
-    if light.fade_power > 0.0 && light.fade_distance.abs() > 1e-10 {
-        2.0 / (1.0 + (dist / light.fade_distance).powf(light.fade_power))
-    } else {
-        1.0
+/// The diffuse and highlight terms of one light arriving as `inc`, `shadow()` giving
+/// how much of it gets through.
+fn lit_by(s: &Surface<'_>, light: &Light, inc: &Incidence, shadow: impl FnOnce() -> DVec3) -> DVec3 {
+    let (f, c, l) = (s.finish, s.pigment.rgb, inc.l);
+    let opacity = 1.0 - s.pigment.filter - s.pigment.transmit;
+    let n_dot_l = s.normal.dot(l);
+    // The side facing away from a light gets none of it (unless the finish has a
+    // backside diffuse value), not even highlights.
+    let back = n_dot_l < 1e-10;
+    if back && f.diffuse_back == 0.0 {
+        return DVec3::ZERO;
     }
+    let mut lc = inc.colour;
+    if !light.shadowless {
+        lc *= shadow();
+    }
+    if lc == DVec3::ZERO {
+        return DVec3::ZERO;
+    }
+    let (k, cos) = if back { (f.diffuse_back, -n_dot_l) } else { (f.diffuse, n_dot_l) };
+    let shaded = if f.brilliance == 1.0 { cos } else { cos.powf(f.brilliance) };
+    let mut colour = opacity * k * shaded * c * lc;
+    if light.shadowless || back {
+        return colour;
+    }
+    let hc = metallic_tint(lc, c, f.metallic, n_dot_l);
+    if f.phong > 0.0 {
+        let r = s.dir - 2.0 * s.dir.dot(s.normal) * s.normal;
+        let r_dot_l = r.dot(l);
+        if r_dot_l > 0.0 {
+            colour += f.phong * r_dot_l.powf(f.phong_size) * hc;
+        }
+    }
+    if f.specular > 0.0 {
+        let h = (l - s.dir).normalize();
+        let n_dot_h = s.normal.dot(h);
+        if n_dot_h > 0.0 {
+            colour += f.specular * n_dot_h.powf(1.0 / f.roughness) * hc;
+        }
+    }
+    colour
 }
 
 /// The approximate metal Fresnel term POV-Ray uses to tint highlights and reflections:

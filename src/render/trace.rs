@@ -8,6 +8,7 @@
 use glam::DVec3;
 
 use super::RayCounts;
+use super::lights::{self, AreaSampler, Incidence};
 use super::pigment;
 use super::shading::{self, Surface};
 use crate::geometry::bvh::Bvh;
@@ -43,6 +44,8 @@ pub struct Tracer {
     objects: Vec<Instance>,
     bvh: Bvh,
     planes: Vec<Instance>,
+    /// The objects of lights' `projected_through`, which are not drawn.
+    projectors: Vec<Vec<Instance>>,
     store: ShapeStore,
     materials: Vec<Material>,
     /// `opaque[m]`: material m never lets light through, so a shadow ray can stop at it.
@@ -121,6 +124,7 @@ impl Tracer {
             objects,
             bvh,
             planes: scene.unbounded,
+            projectors: scene.projectors,
             store: scene.store,
             materials: scene.materials,
             opaque,
@@ -201,6 +205,38 @@ impl Tracer {
         if blocked { DVec3::ZERO } else { filter }
     }
 
+    /// How much of light `i`, arriving at `p` as `inc`, gets there: its shadow, sampled
+    /// over the light's grid for an area light.
+    fn visibility(&self, i: usize, p: DVec3, inc: &Incidence, counts: &mut RayCounts) -> DVec3 {
+        let light = &self.lights[i];
+        match light.area {
+            Some(area) if inc.area => AreaSampler::new(&area, |u, v| {
+                let q = lights::area_point(light, &area, p, u, v, lights::jitter(p, i, u, v));
+                // A parallel light's grid is centred where the point's own ray meets the
+                // light's plane, as in POV-Ray, so its shadows look alike everywhere.
+                let to = if light.parallel { inc.l * inc.dist + (q - light.location) } else { q - p };
+                self.ray_to_light(light, p, to.normalize_or_zero(), to.length(), counts)
+            })
+            .visibility(),
+            _ => self.ray_to_light(light, p, inc.l, inc.dist, counts),
+        }
+    }
+
+    /// The light let through along one shadow ray: none unless the ray passes through
+    /// the light's `projected_through` object, then whatever the objects between leave.
+    fn ray_to_light(&self, light: &Light, p: DVec3, dir: DVec3, dist: f64, counts: &mut RayCounts) -> DVec3 {
+        counts.shadow += 1;
+        counts.pixel_rays = counts.pixel_rays.saturating_add(1);
+        if let Some(k) = light.projected_through {
+            let ray = Ray::new(p, dir);
+            let range = Interval::new(Interval::EPSILON, dist - Interval::EPSILON);
+            if !self.projectors[k as usize].iter().any(|inst| self.store.nearest(inst, &ray, range).is_some()) {
+                return DVec3::ZERO;
+            }
+        }
+        self.shadow(p, dir, dist)
+    }
+
     /// The colour seen along `ray`. Passing straight through surfaces of ior 1 is a loop
     /// rather than a recursion, so those passes cost no stack; only reflection and
     /// refraction recurse, at most `max_trace_level` deep.
@@ -249,11 +285,8 @@ impl Tracer {
         let n = if entering { n } else { -n };
         let pig = pigment::sample(material.pigment, p, &self.patterns);
         let surface = Surface { point: p, dir: d, normal: n, pigment: pig, finish };
-        let mut colour = shading::local_light(&surface, &self.settings, &self.lights, |l, dist| {
-            counts.shadow += 1;
-            counts.pixel_rays = counts.pixel_rays.saturating_add(1);
-            self.shadow(p, l, dist)
-        });
+        let mut colour =
+            shading::local_light(&surface, &self.settings, &self.lights, |i, inc| self.visibility(i, p, inc, counts));
 
         let (ior_from, ior_to, media_after) = if entering {
             (state.media.current(), f64::from(material.ior), state.media.entered(hit.medium, material.ior.into()))

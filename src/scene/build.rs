@@ -38,6 +38,9 @@ pub struct SceneBuilder {
     /// The next medium id: one per top-level object, and one per other interior inside
     /// a CSG tree.
     next_medium: u32,
+    /// Lights' `projected_through` objects, and which one is being flattened.
+    projectors: Vec<Vec<Instance>>,
+    projecting: Option<usize>,
     lights: Vec<Light>,
     materials: Materials,
     pending: Vec<ObjectNode>,
@@ -91,6 +94,7 @@ impl SceneBuilder {
             bounds: self.bounds,
             unbounded: self.unbounded,
             store: self.store,
+            projectors: self.projectors,
             materials: list,
             finishes,
             patterns,
@@ -119,18 +123,29 @@ impl FlatSink for SceneBuilder {
                 (Instance { geom, material: 0, medium, no_shadow: false }, bounds)
             }
         };
-        match bounds {
-            Some(b) => {
+        match (self.projecting, bounds) {
+            (Some(p), _) => self.projectors[p].push(instance),
+            (None, Some(b)) => {
                 self.objects.push(instance);
                 self.bounds.push(Box32::from_aabb(&b));
             }
-            None => self.unbounded.push(instance),
+            (None, None) => self.unbounded.push(instance),
         }
         Ok(())
     }
 
     fn light(&mut self, light: Light) {
         self.lights.push(light);
+    }
+
+    fn begin_projector(&mut self) -> u32 {
+        self.projectors.push(Vec::new());
+        self.projecting = Some(self.projectors.len() - 1);
+        (self.projectors.len() - 1) as u32
+    }
+
+    fn end_projector(&mut self) {
+        self.projecting = None;
     }
 
     fn count(&self) -> usize {

@@ -8,7 +8,7 @@ use glam::{DAffine3, DVec3};
 
 use super::build::GraphSink;
 use super::camera;
-use super::flat::Light;
+use super::flat::{Light, LightKind};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, flatten};
 use super::graph::{CameraSpec, Colour, Finish, GlobalSettings, ObjectNode, Pattern, Pigment};
 use crate::diag::Diagnostic;
@@ -20,6 +20,7 @@ pub struct SceneDump {
     lights: String,
     object_count: usize,
     light_count: usize,
+    projector_count: u32,
 }
 
 impl GraphSink for SceneDump {
@@ -56,6 +57,16 @@ impl FlatSink for SceneDump {
         Ok(())
     }
 
+    fn begin_projector(&mut self) -> u32 {
+        let _ = writeln!(self.objects, "projected_through {} (not drawn):", self.projector_count);
+        self.projector_count += 1;
+        self.projector_count - 1
+    }
+
+    fn end_projector(&mut self) {
+        let _ = writeln!(self.objects, "end of projected_through");
+    }
+
     fn count(&self) -> usize {
         self.object_count
     }
@@ -69,7 +80,49 @@ impl FlatSink for SceneDump {
         if l.fade_power > 0.0 {
             let _ = write!(self.lights, " fade_distance {} fade_power {}", num(l.fade_distance), num(l.fade_power));
         }
+        self.lights.push_str(&light_kind(&l));
+        if let Some(a) = l.area {
+            let _ = write!(self.lights, " area {} x {} {}, {}", a.size1, a.size2, vec3(a.axis1), vec3(a.axis2));
+            let flags = [
+                (a.adaptive > 0, format!(" adaptive {}", a.adaptive)),
+                (a.jitter, " jitter".into()),
+                (a.circular, " circular".into()),
+                (a.orient, " orient".into()),
+                (a.illumination, " area_illumination".into()),
+            ];
+            for (on, text) in flags {
+                if on {
+                    self.lights.push_str(&text);
+                }
+            }
+        }
+        if let Some(p) = l.projected_through {
+            let _ = write!(self.lights, " projected_through {p}");
+        }
         self.lights.push('\n');
+    }
+}
+
+/// A light's kind and beam, as the tracer sees them (a spotlight's angles in degrees).
+fn light_kind(l: &Light) -> String {
+    let parallel = if l.parallel { " parallel" } else { "" };
+    match l.kind {
+        LightKind::Point if l.parallel => format!(" parallel along {}", vec3(l.axis)),
+        LightKind::Point => String::new(),
+        LightKind::Spot => format!(
+            " spotlight{parallel} along {} radius {} falloff {} tightness {}",
+            vec3(l.axis),
+            num(l.radius.acos().to_degrees()),
+            num(l.falloff.acos().to_degrees()),
+            num(l.tightness)
+        ),
+        LightKind::Cylinder => format!(
+            " cylinder along {} radius {} falloff {} tightness {}",
+            vec3(l.axis),
+            num(l.radius),
+            num(l.falloff),
+            num(l.tightness)
+        ),
     }
 }
 

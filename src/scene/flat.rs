@@ -81,6 +81,34 @@ pub struct Light {
     pub shadowless: bool,
     pub fade_distance: f64,
     pub fade_power: f64,
+    pub kind: LightKind,
+    /// The unit vector from the light towards `point_at`.
+    pub axis: DVec3,
+    pub parallel: bool,
+    /// A spotlight's cosines of its radius and falloff angles; a cylinder light's
+    /// radius and falloff distances.
+    pub radius: f64,
+    pub falloff: f64,
+    pub tightness: f64,
+    pub area: Option<AreaLight>,
+    /// `projected_through`: the index of the object the light must pass through.
+    pub projected_through: Option<u32>,
+}
+
+pub use super::graph::LightKind;
+
+/// An area light's grid: `size1` x `size2` points spread over `axis1` and `axis2`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AreaLight {
+    pub axis1: DVec3,
+    pub axis2: DVec3,
+    pub size1: u32,
+    pub size2: u32,
+    pub adaptive: u32,
+    pub jitter: bool,
+    pub circular: bool,
+    pub orient: bool,
+    pub illumination: bool,
 }
 
 /// Everything the tracer needs, and nothing it does not.
@@ -98,6 +126,8 @@ pub struct Scene {
     pub unbounded: Vec<Instance>,
     /// The matrices and CSG trees instances refer to.
     pub store: ShapeStore,
+    /// The objects of lights' `projected_through`, by index.
+    pub projectors: Vec<Vec<Instance>>,
     pub materials: Vec<Material>,
     pub finishes: Vec<Finish>,
     pub patterns: Vec<PatternNode>,

@@ -15,10 +15,10 @@
 
 use std::rc::Rc;
 
-use glam::{DAffine3, DMat3};
+use glam::{DAffine3, DMat3, DVec3};
 
-use super::flat::Light;
-use super::graph::{AttachedTexture, CsgOp, Interior, LightSpec, ObjectKind, ObjectNode, Texture};
+use super::flat::{AreaLight, Light};
+use super::graph::{AttachedTexture, CsgOp, Interior, LightKind, LightSpec, ObjectKind, ObjectNode, Texture};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
 
@@ -71,6 +71,10 @@ pub enum FlatObject<'a> {
 pub trait FlatSink {
     fn object(&mut self, object: &FlatObject<'_>) -> Result<(), Diagnostic>;
     fn light(&mut self, light: Light);
+    /// The objects flattened until [`FlatSink::end_projector`] shape a light's
+    /// `projected_through` instead of being drawn; returns the projector's index.
+    fn begin_projector(&mut self) -> u32;
+    fn end_projector(&mut self);
     /// How many primitives have been received so far.
     fn count(&self) -> usize;
 }
@@ -141,10 +145,7 @@ fn flatten_node<'a>(node: &'a ObjectNode, parent: Inherited<'a>, sink: &mut impl
             }
             Ok(())
         }
-        ObjectKind::Light(spec) => {
-            sink.light(place_light(spec, &here.world_from_parent));
-            Ok(())
-        }
+        ObjectKind::Light(spec) => light(spec, &here.world_from_parent, sink),
         _ => {
             let mut tree = Tree { nodes: Vec::new() };
             tree.node(node, parent, false, sink)?;
@@ -216,7 +217,7 @@ impl<'a> Tree<'a> {
             ObjectKind::Union(children) => self.op(CsgOp::Union, children, here, invert, sink)?,
             ObjectKind::Csg(op, children) => self.op(*op, children, here, invert, sink)?,
             ObjectKind::Light(spec) => {
-                sink.light(place_light(spec, &here.world_from_parent));
+                light(spec, &here.world_from_parent, sink)?;
                 // A light adds no surface: an empty union.
                 self.push(FlatNode::Op { op: SetOp::Union, children: Vec::new(), clip: Vec::new() })
             }
@@ -271,13 +272,72 @@ fn texture_frame(world_from_local: DAffine3, t: &AttachedTexture) -> DAffine3 {
     if t.local_from_texture.is_identity() { world_from_local } else { world_from_local * t.local_from_texture.matrix() }
 }
 
+/// A light source, with its `looks_like` object drawn at it and its
+/// `projected_through` object.
+fn light(spec: &LightSpec, world_from_local: &DAffine3, sink: &mut impl FlatSink) -> Result<(), Diagnostic> {
+    let mut light = place_light(spec, world_from_local);
+    if let Some(p) = &spec.projected_through {
+        let id = sink.begin_projector();
+        let result = flatten_node(p, root_with(*world_from_local), sink);
+        sink.end_projector();
+        result?;
+        light.projected_through = Some(id);
+    }
+    if let Some(o) = &spec.looks_like {
+        // The object stands at the light, moves with it, and casts no shadow.
+        let at = *world_from_local * DAffine3::from_translation(spec.location);
+        flatten_node(o, Inherited { no_shadow: true, ..root_with(at) }, sink)?;
+    }
+    sink.light(light);
+    Ok(())
+}
+
+fn root_with(world_from_parent: DAffine3) -> Inherited<'static> {
+    Inherited { world_from_parent, texture: None, texture_inherited: false, interior: None, no_shadow: false }
+}
+
 pub fn place_light(spec: &LightSpec, world_from_local: &DAffine3) -> Light {
+    let location = world_from_local.transform_point3(spec.location);
+    let point_at = world_from_local.transform_point3(spec.point_at);
+    let axis = (point_at - location).try_normalize().unwrap_or(DVec3::NEG_Y);
+    let (radius, falloff, tightness) = match spec.kind {
+        // Spotlights keep cosines; the defaults are radius 30, falloff 45, tightness 0.
+        LightKind::Spot => (
+            spec.radius.unwrap_or(30.0).to_radians().cos(),
+            spec.falloff.unwrap_or(45.0).to_radians().cos(),
+            spec.tightness.unwrap_or(0.0),
+        ),
+        LightKind::Cylinder => {
+            (spec.radius.unwrap_or(0.75), spec.falloff.unwrap_or(1.0), spec.tightness.unwrap_or(0.0))
+        }
+        LightKind::Point => (1.0, 1.0, 0.0),
+    };
+    let area = spec.area.map(|a| AreaLight {
+        axis1: world_from_local.transform_vector3(a.axis1),
+        axis2: world_from_local.transform_vector3(a.axis2),
+        size1: a.size1,
+        size2: a.size2,
+        adaptive: a.adaptive,
+        jitter: a.jitter,
+        circular: a.circular,
+        orient: a.orient,
+        illumination: a.illumination,
+    });
     Light {
-        location: world_from_local.transform_point3(spec.location),
+        location,
         colour: spec.colour,
         shadowless: spec.shadowless,
         fade_distance: spec.fade_distance,
         fade_power: spec.fade_power,
+        kind: spec.kind,
+        axis,
+        // A cylinder light is parallel too.
+        parallel: spec.parallel || spec.kind == LightKind::Cylinder,
+        radius,
+        falloff,
+        tightness,
+        area,
+        projected_through: None,
     }
 }
 

@@ -298,13 +298,50 @@ impl ObjectNode {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct LightSpec {
     pub location: DVec3,
     pub colour: DVec3,
     pub shadowless: bool,
     pub fade_distance: f64,
     pub fade_power: f64,
+    pub kind: LightKind,
+    /// `parallel`: every point gets the light from the direction `point_at - location`.
+    pub parallel: bool,
+    pub point_at: DVec3,
+    /// `radius`, `falloff` and `tightness` as written (degrees for a spotlight, units
+    /// for a cylinder light); `None` takes the kind's default.
+    pub radius: Option<f64>,
+    pub falloff: Option<f64>,
+    pub tightness: Option<f64>,
+    pub area: Option<AreaSpec>,
+    /// `looks_like { object }`: drawn at the light, casting no shadow.
+    pub looks_like: Option<Rc<ObjectNode>>,
+    /// `projected_through { object }`: the light only reaches points it reaches through it.
+    pub projected_through: Option<Rc<ObjectNode>>,
+    pub span: Span,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightKind {
+    Point,
+    Spot,
+    Cylinder,
+}
+
+/// `area_light <axis1>, <axis2>, n1, n2` and its modifiers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AreaSpec {
+    pub axis1: DVec3,
+    pub axis2: DVec3,
+    pub size1: u32,
+    pub size2: u32,
+    pub adaptive: u32,
+    pub jitter: bool,
+    pub circular: bool,
+    pub orient: bool,
+    /// `area_illumination`: light every sample, not only its shadow.
+    pub illumination: bool,
 }
 
 /// A camera as written. POV-Ray applies the modifiers in a fixed order whatever order

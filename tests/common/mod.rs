@@ -34,3 +34,17 @@ pub fn psnr(a: &[u8], b: &[u8]) -> f64 {
     let mse = se / a.len() as f64;
     if mse == 0.0 { f64::INFINITY } else { 10.0 * (255.0 * 255.0 / mse).log10() }
 }
+
+/// Renders `body` as a 3x3 image after `#version 3.7`, linear gamma and `camera`, and
+/// returns the centre pixel (linear rgb).
+pub fn centre_pixel(camera: &str, body: &str) -> [f64; 3] {
+    use rayscene::render::{RenderOptions, render};
+    let text = format!("#version 3.7;\nglobal_settings {{ assumed_gamma 1.0 }}\n{camera}\n{body}\n");
+    let options = rayscene::eval::Options { image: (3, 3), ..rayscene::eval::Options::default() };
+    let loaded = rayscene::load::load_scene_text("case.scn", &text, &options)
+        .unwrap_or_else(|f| panic!("{}", render_reports(&f.diagnostics, &f.sources)));
+    let (image, _) =
+        render(loaded.value, &RenderOptions { width: 3, height: 3, threads: Some(1), antialias: None }, &|_| {})
+            .unwrap();
+    image.pixels[4].map(f64::from)
+}
