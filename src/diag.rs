@@ -4,9 +4,14 @@
 //! operation came from attaches the span. Only `main.rs` turns a [`Diagnostic`] into a
 //! rendered report; the library just returns them.
 
+use std::borrow::Cow;
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+
+/// Reading and evaluation stop after this many errors; only the first few are shown
+/// (`report::MAX_SHOWN_ERRORS`), the rest are counted.
+pub const MAX_COUNTED_ERRORS: usize = 100;
 
 /// Identifies one loaded source file in a [`SourceMap`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
@@ -78,6 +83,11 @@ impl SourceMap {
     /// The folder of the file, for resolving includes relative to it.
     pub fn dir_of(&self, id: FileId) -> Option<&Path> {
         self.get(id).path.as_deref().and_then(Path::parent)
+    }
+
+    /// Every file, in the order they were read.
+    pub fn files(&self) -> impl Iterator<Item = &SourceFile> {
+        self.files.iter().map(|f| &**f)
     }
 
     pub fn len(&self) -> usize {
@@ -171,6 +181,23 @@ impl fmt::Display for Diagnostic {
     }
 }
 
+/// Names longer than this many characters are cut short in messages.
+pub const MAX_NAME_CHARS: usize = 64;
+
+/// At most `max` characters of `s`, with `…` in place of the rest: for names and other
+/// user text quoted in a message, which may be megabytes long.
+pub fn shorten(s: &str, max: usize) -> Cow<'_, str> {
+    match s.char_indices().nth(max) {
+        None => Cow::Borrowed(s),
+        Some((cut, _)) => Cow::Owned(format!("{}…", &s[..cut])),
+    }
+}
+
+/// A name as a message quotes it: cut to [`MAX_NAME_CHARS`].
+pub fn shown_name(name: &str) -> Cow<'_, str> {
+    shorten(name, MAX_NAME_CHARS)
+}
+
 /// Finds the candidate closest to `word` by edit distance, for "did you mean" hints.
 /// Candidates further than a third of the word's length are not offered.
 pub fn did_you_mean<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
@@ -228,6 +255,14 @@ mod tests {
         assert_eq!(did_you_mean("cilinder", kws), Some("cylinder"));
         assert_eq!(did_you_mean("teapot", kws), None);
         assert_eq!(did_you_mean("Redish", ["Reddish", "Blue"]), Some("Reddish"));
+    }
+
+    #[test]
+    fn long_text_is_cut_with_an_ellipsis() {
+        assert_eq!(shorten("abcdef", 3), "abc…");
+        assert_eq!(shorten("abc", 3), "abc");
+        assert_eq!(shorten("ééééé", 2), "éé…");
+        assert_eq!(shown_name(&"A".repeat(10_000_000)).chars().count(), MAX_NAME_CHARS + 1);
     }
 
     #[test]

@@ -10,10 +10,12 @@
 // everywhere would add noise at every construction site for no measurable gain.
 #![allow(clippy::result_large_err)]
 
+pub mod budget;
 pub mod colour;
 pub mod diag;
 pub mod eval;
 pub mod function;
+pub mod fuzzing;
 pub mod geometry;
 pub mod image;
 pub mod load;

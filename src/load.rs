@@ -8,6 +8,7 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
+use crate::budget::Memory;
 use crate::diag::{Diagnostic, FileId, SourceMap};
 use crate::eval::{self, Options};
 use crate::scene::dump::SceneDump;
@@ -27,6 +28,8 @@ pub struct LoadStats {
     /// Flattening into instances (the acceleration structure is built by the tracer).
     pub flatten: Duration,
     pub loop_iterations: u64,
+    /// Bytes the flattened scene's tables take, as the memory budget counts them.
+    pub table_bytes: u64,
 }
 
 /// A successfully loaded scene and what was said on the way.
@@ -59,14 +62,16 @@ pub fn load_scene(path: &Path, options: &Options) -> Result<Loaded<Scene>, Failu
 }
 
 fn load(input: &Input, options: &Options) -> Result<Loaded<Scene>, Failure> {
-    let mut builder = SceneBuilder::default();
+    let mut builder = SceneBuilder::new(Memory::new(options.limits.max_memory));
     let ev = parse_and_evaluate(input, options, &mut builder)?;
     let flatten_start = Instant::now();
     let flatten_during_eval = builder.flatten_time;
+    let memory = builder.memory();
     let out = ev.out;
     let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
     let scene = builder.finish(out.camera.as_ref(), out.background, out.settings, options.image, dialect);
     let stats = LoadStats {
+        table_bytes: memory.tables(),
         flatten: flatten_during_eval + flatten_start.elapsed(),
         // Flattening happened in batches during evaluation; count it only once.
         evaluate: ev.stats.evaluate.saturating_sub(flatten_during_eval),
@@ -87,7 +92,7 @@ pub fn load_scene_text(name: &str, text: &str, options: &Options) -> Result<Load
 pub fn dump_scene(path: &Path, options: &Options) -> Result<Loaded<String>, Failure> {
     let (path, options) = (path.to_path_buf(), options.clone());
     on_big_stack(move || {
-        let mut dump = SceneDump::default();
+        let mut dump = SceneDump::new(Memory::new(options.limits.max_memory));
         let ev = parse_and_evaluate(&Input::File(path), &options, &mut dump)?;
         let out = ev.out;
         let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
@@ -144,9 +149,9 @@ enum Input {
 }
 
 /// Parses and evaluates one top-level item at a time, so that the syntax tree of a
-/// large flat scene is never held whole. A syntax error anywhere wins: evaluation stops
-/// at the first one, the rest of the file is still read for more, and only the syntax
-/// errors are reported, as if the whole file had been parsed first.
+/// large flat scene is never held whole. Evaluation stops at the first syntax error;
+/// the rest of the file is still read for more. The report then holds the evaluation
+/// errors of the items before that first syntax error, and every syntax error.
 fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink) -> Result<Evaluated, Failure> {
     let mut sources = SourceMap::default();
     let mut names = Interner::default();
@@ -169,13 +174,14 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
     });
     // Reading and evaluation interleave: the reading is what is left.
     let parse = start.elapsed().saturating_sub(evaluate);
-    let (out, errors) = match read {
+    let ((out, errors), syntax_errors) = match read {
         Ok(results) => results,
         Err(diagnostics) => return Err(Failure { sources, diagnostics, debug: String::new() }),
     };
-    if !errors.is_empty() {
+    if !errors.is_empty() || !syntax_errors.is_empty() {
         let mut diagnostics = out.warnings;
         diagnostics.extend(errors);
+        diagnostics.extend(syntax_errors);
         return Err(Failure { sources, diagnostics, debug: out.debug });
     }
     let stats = LoadStats {
@@ -183,6 +189,7 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
         evaluate: evaluate.saturating_sub(out.include_parse_time),
         flatten: Duration::ZERO,
         loop_iterations: out.loop_iterations,
+        table_bytes: 0,
     };
     Ok(Evaluated { out, stats, sources })
 }
@@ -196,7 +203,7 @@ fn read_input(input: &Input, sources: &mut SourceMap) -> Result<FileId, Failure>
         debug: String::new(),
     };
     match input {
-        Input::Text { name, text } => Ok(sources.add(name.clone(), None, text.as_str().into())),
+        Input::Text { name, text } => Ok(sources.add(name.clone(), None, crate::source::normalise_text(text).into())),
         Input::File(path) => {
             let display = path.display().to_string();
             match read_source(path) {

@@ -3,7 +3,7 @@
 //! Exit status: 0 success; 1 the scene or its files are at fault (a diagnostic is
 //! printed); 2 the command line is wrong.
 
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::{Duration, Instant};
@@ -11,12 +11,14 @@ use std::time::{Duration, Instant};
 use clap::{Args, Parser, Subcommand};
 use miette::{GraphicalReportHandler, GraphicalTheme};
 
+use rayscene::budget;
 use rayscene::diag::{Diagnostic, SourceMap};
 use rayscene::eval::{Define, Limits, Options};
 use rayscene::image::{self, Format};
 use rayscene::load::{self, Failure, LoadStats, Loaded};
 use rayscene::render::{self, Antialias, RenderOptions, RenderStats};
-use rayscene::report::Report;
+use rayscene::report::{self, printable};
+use rayscene::scene::Scene;
 
 /// Images larger than this many pixels are refused before anything is allocated.
 const MAX_PIXELS: u64 = 1 << 28;
@@ -64,6 +66,10 @@ struct SceneArgs {
     /// file's extension (.pov and .inc are pov, anything else scn).
     #[arg(long, value_enum)]
     dialect: Option<DialectArg>,
+    /// Memory for the image, the scene's tables and the scene's strings, such as 2G or
+    /// 512M (default: half the machine's memory). What cannot fit is refused up front.
+    #[arg(long, value_name = "SIZE", value_parser = parse_memory)]
+    max_memory: Option<u64>,
 }
 
 #[derive(Args)]
@@ -117,7 +123,10 @@ struct DumpArgs {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return command_line_error(&e),
+    };
     let result = match cli.command {
         Command::Render(a) => render_command(a),
         Command::Check(a) => check_command(a),
@@ -134,6 +143,21 @@ fn parse_threshold(s: &str) -> Result<f64, String> {
         Ok(t) if t >= 0.0 && t.is_finite() => Ok(t),
         _ => Err(format!("`{s}` is not a threshold (a number of at least 0, such as 0.3)")),
     }
+}
+
+/// Prints clap's help, version or error, and exits as clap would, unless the printing
+/// failed for another reason than a reader that went away: then with status 1.
+fn command_line_error(e: &clap::Error) -> ExitCode {
+    let code = u8::try_from(e.exit_code()).unwrap_or(2);
+    match e.print() {
+        Err(err) if err.kind() != std::io::ErrorKind::BrokenPipe => ExitCode::from(code.max(1)),
+        _ => ExitCode::from(code),
+    }
+}
+
+fn parse_memory(s: &str) -> Result<u64, String> {
+    budget::parse_size(s)
+        .ok_or_else(|| format!("`{s}` is not a size (bytes, or a number with K, M, G or T, such as 2G)"))
 }
 
 fn parse_define(s: &str) -> Result<(String, Define), String> {
@@ -171,6 +195,7 @@ impl SceneArgs {
             limits: Limits {
                 max_loop_iterations: self.max_loop_iterations,
                 max_macro_calls: self.max_macro_calls,
+                max_memory: self.max_memory.unwrap_or_else(budget::default_limit),
                 ..Limits::default()
             },
             threads: None,
@@ -191,12 +216,13 @@ enum DialectArg {
     Scn,
 }
 
-fn render_command(a: RenderArgs) -> Result<(), ExitCode> {
+/// How a command ends early: with this exit status, after saying why where it could.
+type Outcome = Result<(), ExitCode>;
+
+fn render_command(a: RenderArgs) -> Outcome {
     let (w, h) = (a.scene.width, a.scene.height);
-    if u64::from(w) * u64::from(h) > MAX_PIXELS {
-        eprintln!("error: an image of {w}x{h} pixels is too large (the limit is {MAX_PIXELS} pixels)");
-        return Err(ExitCode::from(2));
-    }
+    let memory_limit = a.scene.max_memory.unwrap_or_else(budget::default_limit);
+    check_image_size(w, h, memory_limit)?;
     let output = a.output.clone().unwrap_or_else(|| default_output(&a.scene.scene));
     let Some(format) = Format::from_path(&output) else {
         return fail_plain(&format!(
@@ -204,16 +230,7 @@ fn render_command(a: RenderArgs) -> Result<(), ExitCode> {
             output.display()
         ));
     };
-    if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty() && !d.is_dir()) {
-        return fail_plain(&format!(
-            "cannot write `{}`: the folder `{}` does not exist",
-            output.display(),
-            dir.display()
-        ));
-    }
-    if let Err(e) = image::check_writable(&output) {
-        return fail_plain(&format!("cannot write `{}`: {}", output.display(), rayscene::source::io_reason(&e)));
-    }
+    check_output(&output, &a.scene.scene)?;
     // An interrupt while the image is written must not leave the temporary file behind.
     let _ = ctrlc::set_handler(|| {
         image::remove_partial_output();
@@ -221,7 +238,15 @@ fn render_command(a: RenderArgs) -> Result<(), ExitCode> {
     });
     let options = Options { threads: a.threads.map(|t| t as usize), ..a.scene.options() };
     let loaded = load::load_scene(&a.scene.scene, &options).map_err(report_failure)?;
-    print_debug_and_warnings(&loaded.debug, &loaded.warnings, &loaded.sources);
+    print_debug_and_warnings(&loaded.debug, &loaded.warnings, &loaded.sources)?;
+    refuse_overwriting_sources(&output, &loaded.sources)?;
+    check_render_memory(loaded.stats.table_bytes, w, h, memory_limit)?;
+    render_and_write(&a, loaded, &output, format)
+}
+
+/// Renders a loaded scene and writes the image.
+fn render_and_write(a: &RenderArgs, loaded: Loaded<Scene>, output: &Path, format: Format) -> Outcome {
+    let (w, h) = (a.scene.width, a.scene.height);
     let (objects, lights) = (loaded.value.object_count(), loaded.value.lights.len());
     let gamma = loaded.value.settings.assumed_gamma;
     let antialias = match (a.aa, a.aa_threshold) {
@@ -235,73 +260,152 @@ fn render_command(a: RenderArgs) -> Result<(), ExitCode> {
             b.inc(n)
         }
     };
-    let (image, stats) = render::render(loaded.value, &opts, &tick).map_err(|e| {
-        eprintln!("error: {e}");
-        ExitCode::from(1)
-    })?;
+    let rendered = render::render(loaded.value, &opts, &tick);
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    let (image, stats) = match rendered {
+        Ok(r) => r,
+        Err(e) => return fail_plain(&e.to_string()),
+    };
     if stats.rays.truncated_samples > 0 {
-        eprintln!(
-            "warning: {} samples stopped after {} rays each; transparent surfaces with reflections multiply rays",
+        err(&format!(
+            "warning: {} samples stopped after {} rays each; transparent surfaces with reflections multiply rays\n",
             stats.rays.truncated_samples,
             render::trace::MAX_RAYS_PER_SAMPLE
-        );
+        ))?;
     }
     let write_start = Instant::now();
     let bytes = image::encode(&image, gamma);
-    if let Err(e) = image::write(&output, format, w, h, &bytes) {
+    drop(image);
+    if let Err(e) = image::write(output, format, w, h, &bytes) {
         return fail_plain(&format!("cannot write `{}`: {}", output.display(), rayscene::source::io_reason(&e)));
     }
     if a.stats {
-        print_render_stats(&loaded.stats, &stats, write_start.elapsed(), objects, lights);
+        print_render_stats(&loaded.stats, &stats, write_start.elapsed(), objects, lights)?;
     }
     Ok(())
 }
 
-fn default_output(scene: &Path) -> PathBuf {
-    let stem = scene.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "scene".into());
-    PathBuf::from(format!("{stem}.ppm"))
+/// Refuses, before anything is read, an image too large to count or to fit the memory
+/// budget: a command-line error.
+fn check_image_size(w: u32, h: u32, memory_limit: u64) -> Outcome {
+    if u64::from(w) * u64::from(h) > MAX_PIXELS {
+        err(&format!("error: an image of {w}x{h} pixels is too large (the limit is {MAX_PIXELS} pixels)\n"))?;
+        return Err(ExitCode::from(2));
+    }
+    let needed = budget::image_bytes(w, h);
+    if needed > memory_limit {
+        err(&format!(
+            "error: an image of {w}x{h} pixels needs about {} to render, more than the memory budget of {}\n  \
+             help: render a smaller image, or raise the budget with `--max-memory`\n",
+            budget::size_text(needed),
+            budget::size_text(memory_limit)
+        ))?;
+        return Err(ExitCode::from(2));
+    }
+    Ok(())
 }
 
-fn check_command(a: CheckArgs) -> Result<(), ExitCode> {
+/// Refuses a scene whose tables and image together pass the memory budget, before the
+/// image is allocated.
+fn check_render_memory(table_bytes: u64, w: u32, h: u32, memory_limit: u64) -> Outcome {
+    let image = budget::image_bytes(w, h);
+    if table_bytes.saturating_add(image) <= memory_limit {
+        return Ok(());
+    }
+    fail_plain(&format!(
+        "the scene ({}) and a {w}x{h} image ({}) need more than the memory budget of {}; \
+         render a smaller image, or raise the budget with `--max-memory`",
+        budget::size_text(table_bytes),
+        budget::size_text(image),
+        budget::size_text(memory_limit)
+    ))
+}
+
+/// The scene's file name with `.ppm`, in the current folder. Built from the name's
+/// bytes, so a name that is not UTF-8 keeps them.
+fn default_output(scene: &Path) -> PathBuf {
+    let mut name = scene.file_stem().map(|s| s.to_os_string()).unwrap_or_else(|| "scene".into());
+    name.push(".ppm");
+    PathBuf::from(name)
+}
+
+/// The output's folder must exist, the output must be a file that can be written, and
+/// it must not be the scene itself.
+fn check_output(output: &Path, scene: &Path) -> Outcome {
+    if let Some(dir) = output.parent().filter(|d| !d.as_os_str().is_empty() && !d.is_dir()) {
+        return fail_plain(&format!(
+            "cannot write `{}`: the folder `{}` does not exist",
+            output.display(),
+            dir.display()
+        ));
+    }
+    if image::is_same_file(output, scene) {
+        return refuse_overwrite(output, "the scene file itself");
+    }
+    if let Err(e) = image::check_writable(output) {
+        return fail_plain(&format!("cannot write `{}`: {}", output.display(), rayscene::source::io_reason(&e)));
+    }
+    Ok(())
+}
+
+/// Refuses to write the image over a file the scene read: an include, or the scene.
+fn refuse_overwriting_sources(output: &Path, sources: &SourceMap) -> Outcome {
+    match sources.files().find(|f| f.path.as_deref().is_some_and(|p| image::is_same_file(output, p))) {
+        Some(f) => refuse_overwrite(output, &format!("`{}`, which the scene reads", printable(&f.name, false))),
+        None => Ok(()),
+    }
+}
+
+fn refuse_overwrite(output: &Path, what: &str) -> Outcome {
+    let d = Diagnostic::global(
+        "rayscene::output",
+        format!("refusing to write the image to `{}`: it is {what}", output.display()),
+    )
+    .with_help("name the image with `-o FILE.png` or `-o FILE.ppm`");
+    print_diagnostics(&[d], &SourceMap::default())?;
+    Err(ExitCode::from(2))
+}
+
+fn check_command(a: CheckArgs) -> Outcome {
     let loaded = load::load_scene(&a.scene.scene, &a.scene.options()).map_err(report_failure)?;
-    print_debug_and_warnings(&loaded.debug, &loaded.warnings, &loaded.sources);
+    print_debug_and_warnings(&loaded.debug, &loaded.warnings, &loaded.sources)?;
     let scene = &loaded.value;
     let warnings = loaded.warnings.len();
-    println!(
-        "{}: ok, {} object{}, {} light{}{}",
-        a.scene.scene.display(),
+    out(&format!(
+        "{}: ok, {} object{}, {} light{}{}\n",
+        printable(&a.scene.scene.display().to_string(), false),
         scene.object_count(),
         plural(scene.object_count()),
         scene.lights.len(),
         plural(scene.lights.len()),
         if warnings > 0 { format!(", {warnings} warning{}", plural(warnings)) } else { String::new() }
-    );
+    ))?;
     if a.stats {
         let s = &loaded.stats;
-        eprintln!("parse      {}", secs(s.parse));
-        eprintln!("evaluate   {}  ({} loop iterations)", secs(s.evaluate), s.loop_iterations);
-        eprintln!("flatten    {}", secs(s.flatten));
-        eprintln!(
-            "objects    {} ({} bounded, {} planes), {} lights",
+        err(&format!(
+            "parse      {}\nevaluate   {}  ({} loop iterations)\nflatten    {}\n\
+             objects    {} ({} bounded, {} planes), {} lights\n",
+            secs(s.parse),
+            secs(s.evaluate),
+            s.loop_iterations,
+            secs(s.flatten),
             scene.object_count(),
             scene.objects.len(),
             scene.unbounded.len(),
             scene.lights.len()
-        );
+        ))?;
     }
     Ok(())
 }
 
-fn dump_command(a: DumpArgs) -> Result<(), ExitCode> {
+fn dump_command(a: DumpArgs) -> Outcome {
     let result: Result<Loaded<String>, Failure> =
         if a.ast { load::dump_ast(&a.scene.scene) } else { load::dump_scene(&a.scene.scene, &a.scene.options()) };
     let loaded = result.map_err(report_failure)?;
-    print_debug_and_warnings(&loaded.debug, &loaded.warnings, &loaded.sources);
-    print!("{}", loaded.value);
-    Ok(())
+    print_debug_and_warnings(&loaded.debug, &loaded.warnings, &loaded.sources)?;
+    out(&loaded.value)
 }
 
 fn plural(n: usize) -> &'static str {
@@ -312,33 +416,36 @@ fn secs(d: Duration) -> String {
     format!("{:8.3} s", d.as_secs_f64())
 }
 
-fn print_render_stats(load: &LoadStats, r: &RenderStats, write: Duration, objects: usize, lights: usize) {
-    eprintln!("parse      {}", secs(load.parse));
-    eprintln!("evaluate   {}", secs(load.evaluate));
-    eprintln!(
-        "build      {}  (flatten {:.3} s, bvh {:.3} s)",
-        secs(load.flatten + r.build),
-        load.flatten.as_secs_f64(),
-        r.build.as_secs_f64()
-    );
-    eprintln!("render     {}  ({} threads)", secs(r.render), r.threads);
-    eprintln!("write      {}", secs(write));
-    eprintln!("objects    {objects}, lights {lights}");
+fn print_render_stats(load: &LoadStats, r: &RenderStats, write: Duration, objects: usize, lights: usize) -> Outcome {
     let rays = r.rays;
     let per_sec = rays.total() as f64 / r.render.as_secs_f64().max(1e-9);
-    eprintln!(
-        "rays       {} (primary {}, shadow {}, reflected {}, refracted {})",
-        rays.total(),
-        rays.primary,
-        rays.shadow,
-        rays.reflected,
-        rays.refracted
-    );
-    eprintln!(
-        "speed      {:.2} M rays/s ({:.2} M rays/s per thread)",
-        per_sec / 1e6,
-        per_sec / 1e6 / r.threads.max(1) as f64
-    );
+    let lines = [
+        format!("parse      {}", secs(load.parse)),
+        format!("evaluate   {}", secs(load.evaluate)),
+        format!(
+            "build      {}  (flatten {:.3} s, bvh {:.3} s)",
+            secs(load.flatten + r.build),
+            load.flatten.as_secs_f64(),
+            r.build.as_secs_f64()
+        ),
+        format!("render     {}  ({} threads)", secs(r.render), r.threads),
+        format!("write      {}", secs(write)),
+        format!("objects    {objects}, lights {lights}"),
+        format!(
+            "rays       {} (primary {}, shadow {}, reflected {}, refracted {})",
+            rays.total(),
+            rays.primary,
+            rays.shadow,
+            rays.reflected,
+            rays.refracted
+        ),
+        format!(
+            "speed      {:.2} M rays/s ({:.2} M rays/s per thread)",
+            per_sec / 1e6,
+            per_sec / 1e6 / r.threads.max(1) as f64
+        ),
+    ];
+    err(&(lines.join("\n") + "\n"))
 }
 
 fn progress_bar(total: u64, quiet: bool) -> Option<indicatif::ProgressBar> {
@@ -355,41 +462,63 @@ fn progress_bar(total: u64, quiet: bool) -> Option<indicatif::ProgressBar> {
     Some(bar)
 }
 
+/// Writes to standard output. A reader that went away (`| head`) ends the command
+/// quietly and successfully: it has what it wanted. Any other failure (a full disk) is
+/// an error, said on standard error.
+fn out(text: &str) -> Outcome {
+    let mut stdout = std::io::stdout().lock();
+    match stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(ExitCode::SUCCESS),
+        Err(e) => {
+            let _ = err(&format!("error: cannot write to standard output: {}\n", rayscene::source::io_reason(&e)));
+            Err(ExitCode::from(1))
+        }
+    }
+}
+
+/// Writes to standard error. When even that fails there is no one left to tell: the
+/// command ends with status 1.
+fn err(text: &str) -> Outcome {
+    let mut stderr = std::io::stderr().lock();
+    stderr.write_all(text.as_bytes()).and_then(|()| stderr.flush()).map_err(|_| ExitCode::from(1))
+}
+
 fn handler() -> GraphicalReportHandler {
     let terminal = std::io::stderr().is_terminal();
     let theme = if terminal { GraphicalTheme::unicode() } else { GraphicalTheme::unicode_nocolor() };
     GraphicalReportHandler::new_themed(theme).with_width(100)
 }
 
-fn print_diagnostics(diagnostics: &[Diagnostic], sources: &SourceMap) {
+/// Prints every warning and the first errors, then how many errors were left out.
+fn print_diagnostics(diagnostics: &[Diagnostic], sources: &SourceMap) -> Outcome {
     let handler = handler();
-    for d in diagnostics {
-        let mut out = String::new();
-        if handler.render_report(&mut out, &Report::new(d, sources)).is_ok() {
-            eprint!("{out}");
-        } else {
-            eprintln!("{}: {}", if d.is_error() { "error" } else { "warning" }, d.message);
-        }
+    let (shown, more) = report::selection(diagnostics);
+    for d in shown {
+        err(&report::render(&handler, d, sources))?;
     }
+    more.map_or(Ok(()), |line| err(&line))
 }
 
-fn print_debug_and_warnings(debug: &str, warnings: &[Diagnostic], sources: &SourceMap) {
+fn print_debug_and_warnings(debug: &str, warnings: &[Diagnostic], sources: &SourceMap) -> Outcome {
     if !debug.is_empty() {
-        eprint!("{debug}");
-        if !debug.ends_with('\n') {
-            eprintln!();
+        let mut text = printable(debug, true).into_owned();
+        if !text.ends_with('\n') {
+            text.push('\n');
         }
+        err(&text)?;
     }
-    print_diagnostics(warnings, sources);
+    print_diagnostics(warnings, sources)
 }
 
 fn report_failure(f: Failure) -> ExitCode {
-    print_debug_and_warnings(&f.debug, &[], &f.sources);
-    print_diagnostics(&f.diagnostics, &f.sources);
+    let _ = print_debug_and_warnings(&f.debug, &[], &f.sources)
+        .and_then(|()| print_diagnostics(&f.diagnostics, &f.sources));
     ExitCode::from(1)
 }
 
-fn fail_plain(message: &str) -> Result<(), ExitCode> {
-    print_diagnostics(&[Diagnostic::global("rayscene::output", message)], &SourceMap::default());
+/// Reports a problem with no place in a scene file; always ends the command with 1.
+fn fail_plain(message: &str) -> Outcome {
+    let _ = print_diagnostics(&[Diagnostic::global("rayscene::output", message)], &SourceMap::default());
     Err(ExitCode::from(1))
 }

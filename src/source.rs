@@ -1,6 +1,11 @@
 //! Reading scene and include files: a regular file of bounded size, decoded as UTF-8,
 //! with the diagnostic for text that is not. Shared by the loader and `#include`.
+//!
+//! A lone carriage return (the line break of old Mac files) is read as a line feed, as
+//! POV-Ray reads it: comments end there and diagnostics count lines the same way. The
+//! replacement keeps every byte offset, so spans stay valid.
 
+use std::io::Read;
 use std::path::Path;
 
 use crate::diag::{Diagnostic, FileId, Span};
@@ -18,27 +23,78 @@ pub enum ReadError {
 /// Scene and include files larger than this are refused rather than read.
 pub const MAX_SOURCE_BYTES: u64 = 256 << 20;
 
-/// Reads a scene or include file: a regular file of at most [`MAX_SOURCE_BYTES`], so
-/// that `/dev/zero` or a stray disk image fails at once instead of filling memory.
+/// Reads a scene or include file: a regular file of at most [`MAX_SOURCE_BYTES`]. A
+/// folder, a device (`/dev/zero`), a pipe or a socket is refused by its metadata before
+/// it is opened, so reading never blocks on a pipe or runs on without end; a file that
+/// grows while it is read is still cut at the limit.
 pub fn read_source(path: &Path) -> Result<String, ReadError> {
     let meta = std::fs::metadata(path).map_err(ReadError::Io)?;
     if !meta.is_file() {
-        let what = if meta.is_dir() { "it is a directory" } else { "it is not a regular file" };
-        return Err(ReadError::Io(std::io::Error::other(what)));
+        return Err(ReadError::Io(std::io::Error::other(not_a_file(&meta))));
     }
+    let too_large =
+        || ReadError::Io(std::io::Error::other(format!("it is larger than {} MiB", MAX_SOURCE_BYTES >> 20)));
     if meta.len() > MAX_SOURCE_BYTES {
-        let msg = format!("it is larger than {} MiB", MAX_SOURCE_BYTES >> 20);
-        return Err(ReadError::Io(std::io::Error::other(msg)));
+        return Err(too_large());
     }
-    let mut bytes = std::fs::read(path).map_err(ReadError::Io)?;
+    let mut bytes = Vec::new();
+    let file = std::fs::File::open(path).map_err(ReadError::Io)?;
+    file.take(MAX_SOURCE_BYTES + 1).read_to_end(&mut bytes).map_err(ReadError::Io)?;
+    if bytes.len() as u64 > MAX_SOURCE_BYTES {
+        return Err(too_large());
+    }
     // A byte-order mark says nothing the parser needs.
     if bytes.starts_with(b"\xEF\xBB\xBF") {
         bytes.drain(..3);
     }
+    lone_cr_to_lf(&mut bytes);
     String::from_utf8(bytes).map_err(|e| {
         let offset = e.utf8_error().valid_up_to();
         ReadError::Utf8 { text: String::from_utf8_lossy(e.as_bytes()).into_owned(), offset }
     })
+}
+
+/// What a path that is not a regular file is, for "cannot read `x`: it is a directory".
+fn not_a_file(meta: &std::fs::Metadata) -> &'static str {
+    let t = meta.file_type();
+    if t.is_dir() {
+        return "it is a directory";
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return "it is a named pipe, not a regular file";
+        }
+        if t.is_socket() {
+            return "it is a socket, not a regular file";
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return "it is a device, not a regular file";
+        }
+    }
+    "it is not a regular file"
+}
+
+/// Scene text given directly (not read from a file), with lone carriage returns read as
+/// line feeds, as for files.
+pub fn normalise_text(text: &str) -> String {
+    if !text.contains('\r') {
+        return text.to_string();
+    }
+    let mut bytes = text.as_bytes().to_vec();
+    lone_cr_to_lf(&mut bytes);
+    // Replacing one ASCII byte with another keeps the text UTF-8.
+    String::from_utf8(bytes).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
+}
+
+/// Turns each `\r` not followed by `\n` into `\n`, in place.
+fn lone_cr_to_lf(bytes: &mut [u8]) {
+    for i in 0..bytes.len() {
+        if bytes[i] == b'\r' && bytes.get(i + 1) != Some(&b'\n') {
+            bytes[i] = b'\n';
+        }
+    }
 }
 
 pub fn utf8_error(file: FileId, offset: usize) -> Diagnostic {
@@ -57,5 +113,16 @@ pub fn io_reason(e: &std::io::Error) -> String {
             let s = e.to_string();
             s.split(" (os error").next().unwrap_or(&s).to_string()
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lone_carriage_returns_become_line_feeds() {
+        assert_eq!(normalise_text("a\rb\r\nc\n\r"), "a\nb\r\nc\n\n");
+        assert_eq!(normalise_text("plain"), "plain");
     }
 }

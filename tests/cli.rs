@@ -224,3 +224,248 @@ fn a_device_or_folder_is_not_read_as_a_scene() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("it is a directory"), "{}", stderr(&o));
 }
+
+/// Issue 9, item 1: a label past column 65,535 once made the report renderer panic.
+#[test]
+fn a_label_far_along_a_line_is_reported_not_a_panic() {
+    let dir = temp_dir("long-line");
+    let text =
+        format!("#macro M()\n  #local Outer = 2;\n  #declare {} color rgb 1, color rgb 0 }} }}", "A".repeat(65_500));
+    let s = write(&dir, "long.scn", text.as_bytes());
+    let o = rayscene(&["check", &s], &dir);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(err.contains("unclosed `#macro`") && err.contains("`}` found here first"), "{err}");
+    assert!(err.len() < 4000, "the report printed {} bytes", err.len());
+}
+
+/// Issue 9, item 11: two labels thousands of lines apart printed every line between.
+#[test]
+fn labels_far_apart_print_only_their_own_lines() {
+    let dir = temp_dir("far-labels");
+    let mut text = "sphere { 0, 1 }\n".repeat(2100);
+    text.push_str("union {\n");
+    text.push_str(&"  sphere { 0, 1 }\n".repeat(2000));
+    text.push_str("#end\n");
+    let s = write(&dir, "far.scn", text.as_bytes());
+    let o = rayscene(&["check", &s], &dir);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(err.contains("2101 │ union {") && err.contains("4102 │ #end"), "{err}");
+    assert!(err.lines().count() < 30, "{} lines printed", err.lines().count());
+}
+
+/// Issue 9, item 3: a reader that stops reading ends the command quietly.
+#[test]
+fn a_closed_pipe_on_standard_output_ends_quietly() {
+    use std::io::{BufRead, BufReader};
+    let dir = temp_dir("pipe");
+    let text: String = (0..20_000).map(|i| format!("sphere {{ <{i}, 0, 0>, 0.5 }}\n")).collect();
+    let s = write(&dir, "big.scn", text.as_bytes());
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rayscene"))
+        .args(["dump", &s, "--scene"])
+        .current_dir(&dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().unwrap()).read_line(&mut first).unwrap();
+    assert_eq!(first, "image 800x600\n");
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(stderr(&o), "");
+}
+
+/// Issue 9, item 3: a full disk behind standard output or standard error is an error,
+/// not a panic.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_full_disk_on_standard_output_or_error_is_a_clean_failure() {
+    let dir = temp_dir("full");
+    let full = || std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let run = |args: &[&str], out: std::fs::File, err: std::process::Stdio| {
+        Command::new(env!("CARGO_BIN_EXE_rayscene"))
+            .args(args)
+            .current_dir(&dir)
+            .stdout(out)
+            .stderr(err)
+            .output()
+            .unwrap()
+    };
+    let o = run(&["check", &scene("whitted.scn")], full(), std::process::Stdio::piped());
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("cannot write to standard output"), "{}", stderr(&o));
+    let o = run(&["--help"], full(), std::process::Stdio::piped());
+    assert_eq!(o.status.code(), Some(1), "help on a full disk");
+    let s = write(&dir, "debug.scn", b"#debug \"hello\\n\"\nsphere { 0, 1 }\n");
+    let o = run(&["check", &s], std::fs::File::create(dir.join("out.txt")).unwrap(), full().into());
+    assert_eq!(o.status.code(), Some(1));
+}
+
+/// Issue 9, item 5: an image that cannot fit the memory budget is refused before the
+/// scene is read, not after seconds of rendering.
+#[test]
+fn an_image_too_large_for_the_memory_budget_is_refused_at_once() {
+    let dir = temp_dir("huge-image");
+    let s = write(&dir, "empty.scn", b"");
+    let start = std::time::Instant::now();
+    let o = rayscene(&["render", &s, "-W", "16384", "-H", "16384", "--max-memory", "4G", "--quiet"], &dir);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("more than the memory budget of 4.0 GiB"), "{}", stderr(&o));
+    assert!(start.elapsed().as_secs_f64() < 2.0, "took {:?}", start.elapsed());
+    assert!(!dir.join("empty.ppm").exists());
+    let o = rayscene(&["check", &s, "--max-memory", "lots"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+/// Issue 9, items 6 and the memory budget: pattern and object tables that outgrow the
+/// budget are an error at the object that did not fit.
+#[test]
+fn tables_that_outgrow_the_memory_budget_are_a_located_error() {
+    let dir = temp_dir("tables");
+    let s = write(
+        &dir,
+        "checkers.scn",
+        b"#for (I, 0, 20000)\n  sphere { <I, 0, 0>, 1 pigment { checker rgb 1, rgb 0 scale 0.1 } }\n#end\n",
+    );
+    let o = rayscene(&["check", &s, "--max-memory", "6M"], &dir);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(err.contains("the scene needs about") && err.contains("memory budget of 6.0 MiB"), "{err}");
+    assert!(err.contains("checkers.scn:2:3"), "{err}");
+    let o = rayscene(&["check", &s, "--max-memory", "64M"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// Issue 9, item 9: the image never replaces the scene or a file the scene includes.
+#[test]
+fn the_image_is_never_written_over_the_scene_or_its_includes() {
+    let dir = temp_dir("overwrite");
+    let text = b"sphere { 0, 1 pigment { rgb 1 } }\n";
+    let s = write(&dir, "s.png", text);
+    let o = rayscene(&["render", &s, "-o", "s.png", "-W", "4", "-H", "4", "--quiet"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("it is the scene file itself"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(dir.join("s.png")).unwrap(), text);
+    // The default output name is the scene's own when the scene is named `w.ppm`.
+    write(&dir, "w.ppm", text);
+    let o = rayscene(&["render", "w.ppm", "-W", "4", "-H", "4", "--quiet"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read(dir.join("w.ppm")).unwrap(), text);
+    write(&dir, "part.ppm", text);
+    let main = write(&dir, "main.scn", b"#include \"part.ppm\"\n");
+    let o = rayscene(&["render", &main, "-o", "part.ppm", "-W", "4", "-H", "4", "--quiet"], &dir);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("part.ppm`,") && stderr(&o).contains("which the scene reads"), "{}", stderr(&o));
+    assert_eq!(std::fs::read(dir.join("part.ppm")).unwrap(), text);
+}
+
+/// Issue 9, item 8: the temporary file is never opened through a planted link, and
+/// none is left behind.
+#[cfg(unix)]
+#[test]
+fn the_temporary_file_is_fresh_and_leaves_no_trace() {
+    let dir = temp_dir("tmp-file");
+    std::fs::write(dir.join("precious"), b"keep").unwrap();
+    // Links at every name the old scheme could have chosen for a nearby process id.
+    let me = std::process::id();
+    for pid in me.saturating_sub(50)..me + 200 {
+        std::os::unix::fs::symlink(dir.join("precious"), dir.join(format!(".out.ppm.{pid}.tmp"))).unwrap();
+    }
+    let o = rayscene(&["render", &scene("whitted.scn"), "-o", "out.ppm", "-W", "8", "-H", "6", "--quiet"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read(dir.join("precious")).unwrap(), b"keep");
+    assert_eq!(std::fs::read(dir.join("out.ppm")).unwrap().len(), 11 + 8 * 6 * 3);
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".tmp") && !n.starts_with(".out.ppm."))
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+}
+
+/// Issue 9, item 19: a scene name that is not UTF-8 keeps its bytes in the default
+/// output name.
+#[cfg(unix)]
+#[test]
+fn the_default_output_name_keeps_the_scene_names_bytes() {
+    use std::os::unix::ffi::OsStrExt;
+    let dir = temp_dir("bytes-name");
+    let name = std::ffi::OsStr::from_bytes(b"sc\xe9ne.scn");
+    std::fs::write(dir.join(name), b"sphere { 0, 1 }\n").unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_rayscene"))
+        .arg("render")
+        .arg(name)
+        .args(["-W", "4", "-H", "4", "--quiet"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(dir.join(std::ffi::OsStr::from_bytes(b"sc\xe9ne.ppm")).is_file());
+}
+
+/// Issue 9, item 7: strings held by a recursive macro's locals count against the memory
+/// budget together, though each one is within the per-string cap.
+#[test]
+fn strings_held_by_a_deep_macro_recursion_count_against_the_budget() {
+    let dir = temp_dir("strings");
+    let mut text = String::from(
+        "#declare S = \"0123456789abcdef\";\n#while (strlen(S) < 1048576) #declare S = concat(S, S); #end\n\
+         #macro Deep(N)\n",
+    );
+    for i in 1..=12 {
+        text.push_str(&format!("  #local A{i} = concat(S, \"\");\n"));
+    }
+    text.push_str("  #if (N > 0) Deep(N - 1) #end\n#end\nDeep(390)\n");
+    let s = write(&dir, "deep.scn", text.as_bytes());
+    let o = rayscene(&["check", &s, "--max-memory", "40M"], &dir);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(err.contains("the scene's strings take about") && err.contains("memory budget of 40.0 MiB"), "{err}");
+    assert!(err.contains("deep.scn:") && err.contains("while expanding macro `Deep`"), "{err}");
+}
+
+/// Issue 9, item 12: including a named pipe says what it is, and does not wait for a
+/// writer.
+#[cfg(unix)]
+#[test]
+fn including_a_named_pipe_is_refused_without_blocking() {
+    let dir = temp_dir("fifo");
+    let made = Command::new("mkfifo").arg(dir.join("pipe.inc")).status().expect("run mkfifo");
+    assert!(made.success());
+    let s = write(&dir, "s.scn", b"#include \"pipe.inc\"\n");
+    let o = rayscene(&["check", &s], &dir);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("cannot read `pipe.inc`: it is a named pipe"), "{}", stderr(&o));
+}
+
+/// Issue 9, item 13: a name of ten million characters is not repeated whole.
+#[test]
+fn a_huge_unknown_name_is_quoted_cut_short() {
+    let dir = temp_dir("huge-name");
+    let text = format!("sphere {{ 0, {} }}\n", "A".repeat(10_000_000));
+    let s = write(&dir, "name.scn", text.as_bytes());
+    let o = rayscene(&["check", &s], &dir);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(err.contains(&format!("unknown identifier `{}…`", "A".repeat(64))), "{err}");
+    assert!(err.len() < 3000, "{} bytes printed", err.len());
+}
+
+/// Issue 9, item 20: control characters from strings and from the file reach the
+/// terminal only as visible escapes.
+#[test]
+fn control_characters_never_reach_the_terminal_raw() {
+    let dir = temp_dir("escapes");
+    let text = b"#debug concat(\"a\", chr(27), \"[2J\\n\")\n#warning concat(chr(27), \"]0;title\", chr(7))\n\
+        sphere { 0, 1 } // \x1b[31m\nsphere { 0, Undefined } // \x1b[31m\xc2\x9b\n";
+    let s = write(&dir, "esc.scn", text);
+    let o = rayscene(&["check", &s], &dir);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(!err.bytes().any(|b| b == 0x1b || b == 0x07), "{err:?}");
+    assert!(!err.contains('\u{9b}'), "{err:?}");
+    assert!(err.contains("a\\x1b[2J") && err.contains("\\x1b]0;title\\x07"), "{err}");
+    assert!(err.contains("// \\x1b[31m\\u{9b}"), "{err}");
+}

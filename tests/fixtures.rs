@@ -11,11 +11,12 @@
 
 mod common;
 
-use rayscene::eval::Options;
+use rayscene::eval::{Limits, Options};
 use rayscene::load;
 
+/// A fixed memory budget, so that reports that name it are the same on every machine.
 fn options() -> Options {
-    Options { image: (320, 240), ..Options::default() }
+    Options { image: (320, 240), limits: Limits { max_memory: 1 << 30, ..Limits::default() }, ..Options::default() }
 }
 
 #[test]

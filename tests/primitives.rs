@@ -89,6 +89,36 @@ fn target(shape: &Shape, rng: &mut Rng) -> DVec3 {
     }
 }
 
+/// The first crossing of `local` after the hit at `t`, as seen from the hit point.
+enum Next {
+    Clear(f64),
+    None,
+    Ambiguous,
+}
+
+/// Where a ray leaving the hit at `t` should meet the surface again, from the shape's
+/// crossings (a separate computation from the nearest hit). `None` when the hit itself
+/// is not among the crossings (a grazing ray).
+fn next_crossing(shape: &Shape, local: &Ray, t: f64) -> Option<Next> {
+    let mut xs = Vec::new();
+    shape.crossings(local, Interval::new(0.0, f64::INFINITY), &mut xs);
+    let xs: Vec<f64> = xs.iter().map(|c| c.t).collect();
+    if !xs.iter().any(|&x| (x - t).abs() < 1e-9) {
+        return None;
+    }
+    // Crossings within the epsilon of the hit are the surface being left.
+    let later = xs.iter().map(|&x| x - t).find(|&d| d > 1e-9);
+    Some(match later {
+        None => Next::None,
+        Some(d) if (d - Interval::EPSILON).abs() < 1e-6 => Next::Ambiguous,
+        Some(d) if d < Interval::EPSILON => match xs.iter().map(|&x| x - t).find(|&d| d > Interval::EPSILON + 1e-6) {
+            Some(d) => Next::Clear(d),
+            None => Next::None,
+        },
+        Some(d) => Next::Clear(d),
+    })
+}
+
 /// Two directions tangent to the surface at `q`, given the object-space normal there.
 fn tangents(n: DVec3) -> (DVec3, DVec3) {
     let helper = if n.x.abs() < 0.9 { DVec3::X } else { DVec3::Z };
@@ -100,7 +130,7 @@ fn tangents(n: DVec3) -> (DVec3, DVec3) {
 fn hits_are_on_the_surface_and_reproducible() {
     let mut rng = Rng(0x5eed_1234_abcd_0001);
     for shape in SHAPES {
-        let mut hits = 0;
+        let (mut hits, mut onward_checked) = (0, 0);
         for _ in 0..400 {
             let world_from_object = rng.transform();
             let object_from_world = world_from_object.inverse();
@@ -119,14 +149,28 @@ fn hits_are_on_the_surface_and_reproducible() {
             let h2 = shape.intersect(&again, Interval::new(1e-9, f64::INFINITY)).expect("re-intersection");
             assert!((h2.t - back).abs() < 1e-7, "{shape:?}: re-hit at {} instead of {back}", h2.t);
 
-            // Leaving the hit point: anything found is further on, never the same point.
+            // Leaving the hit point: what is found is the ray's next crossing of the
+            // surface, never the point it leaves; with no crossing further on, nothing.
             let onward = Ray::new(ray.at(hit.t), ray.dir).transformed(&object_from_world);
-            if let Some(h3) = shape.intersect(&onward, Interval::RAY) {
-                assert!(h3.t > Interval::EPSILON);
-                assert!(residual(shape, onward.at(h3.t)) < 1e-9);
+            let found = shape.intersect(&onward, Interval::RAY).map(|h| h.t);
+            match next_crossing(shape, &local, hit.t) {
+                Some(Next::Clear(t)) => {
+                    onward_checked += 1;
+                    let t3 = found.unwrap_or_else(|| panic!("{shape:?}: the crossing at {t} was missed"));
+                    assert!((t3 - t).abs() < 1e-7, "{shape:?}: onward hit at {t3}, the next crossing is at {t}");
+                    assert!((onward.at(t3) - onward.origin).length() > Interval::EPSILON);
+                    assert!(residual(shape, onward.at(t3)) < 1e-9);
+                }
+                Some(Next::None) => {
+                    onward_checked += 1;
+                    assert_eq!(found, None, "{shape:?}: hit the point it left");
+                }
+                // A crossing just past the epsilon, which rounding may put on either side.
+                Some(Next::Ambiguous) | None => {}
             }
         }
         assert!(hits > 100, "{shape:?}: only {hits} rays hit");
+        assert!(onward_checked > hits * 9 / 10, "{shape:?}: only {onward_checked} of {hits} onward rays checked");
     }
 }
 

@@ -30,8 +30,60 @@ pub fn rotation_xyz(degrees: DVec3) -> glam::DMat3 {
     glam::DMat3::from_rotation_z(r.z) * glam::DMat3::from_rotation_y(r.y) * glam::DMat3::from_rotation_x(r.x)
 }
 
+/// Why a vector has no direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum NoDirection {
+    Zero,
+    NotFinite,
+}
+
+impl NoDirection {
+    fn what(self) -> &'static str {
+        match self {
+            NoDirection::Zero => "a zero vector",
+            NoDirection::NotFinite => "a vector that is not finite",
+        }
+    }
+
+    fn label(self) -> &'static str {
+        match self {
+            NoDirection::Zero => "this vector has no direction",
+            NoDirection::NotFinite => "a component is infinite or not a number",
+        }
+    }
+}
+
+/// The unit vector along `v`. A vector whose length overflows (components near 1e200)
+/// or underflows still has a direction: it is scaled by its largest component first.
+fn direction(v: DVec3) -> Result<DVec3, NoDirection> {
+    if !v.is_finite() {
+        return Err(NoDirection::NotFinite);
+    }
+    let largest = v.abs().max_element();
+    if largest == 0.0 {
+        return Err(NoDirection::Zero);
+    }
+    v.try_normalize().or_else(|| (v / largest).try_normalize()).ok_or(NoDirection::Zero)
+}
+
 impl Evaluator<'_> {
+    /// Calls a built-in function; a new string it makes counts against the memory budget.
     pub(crate) fn call_builtin(&mut self, f: Builtin, args: &[Expr], span: Span) -> EvalResult<Value> {
+        let v = self.builtin_value(f, args, span)?;
+        if let Value::Str(s) = &v {
+            if s.len() > MAX_STRING {
+                return error(
+                    format!("`{}` made a string longer than {} KiB", f.text(), MAX_STRING >> 10),
+                    span,
+                    "too long",
+                );
+            }
+            self.count_new_string(s.len(), span)?;
+        }
+        Ok(v)
+    }
+
+    fn builtin_value(&mut self, f: Builtin, args: &[Expr], span: Span) -> EvalResult<Value> {
         use Builtin as B;
         match f {
             B::Defined => return self.defined(args, span),
@@ -59,20 +111,19 @@ impl Evaluator<'_> {
         let cx = Call { f, args, values: &values, span };
         match f {
             B::Vlength => Ok(Value::Float(cx.vec3(0)?.length())),
-            B::Vnormalize => {
-                let v = cx.vec3(0)?;
-                match v.try_normalize() {
-                    Some(n) => Ok(vec3(n)),
-                    None => error("`vnormalize` of a zero vector", args[0].span, "this vector has no direction"),
-                }
-            }
+            B::Vnormalize => match direction(cx.vec3(0)?) {
+                Ok(n) => Ok(vec3(n)),
+                Err(why) => error(format!("`vnormalize` of {}", why.what()), args[0].span, why.label()),
+            },
             B::Vcross => Ok(vec3(cx.vec3(0)?.cross(cx.vec3(1)?))),
             B::Vdot => Ok(Value::Float(cx.vec3(0)?.dot(cx.vec3(1)?))),
             B::Vrotate => Ok(vec3(rotation_xyz(cx.vec3(1)?) * cx.vec3(0)?)),
             B::VaxisRotate => {
-                let axis = cx.vec3(1)?;
-                let Some(axis) = axis.try_normalize() else {
-                    return error("`vaxis_rotate` about a zero axis", args[1].span, "this axis has no direction");
+                let axis = match direction(cx.vec3(1)?) {
+                    Ok(a) => a,
+                    Err(why) => {
+                        return error(format!("`vaxis_rotate` about {}", why.what()), args[1].span, why.label());
+                    }
                 };
                 let q = DQuat::from_axis_angle(axis, cx.float(2)?.to_radians());
                 Ok(vec3(q * cx.vec3(0)?))
@@ -479,6 +530,16 @@ fn atof(s: &str) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn huge_and_tiny_vectors_have_a_direction() {
+        assert_eq!(direction(DVec3::new(1e300, 0.0, 0.0)), Ok(DVec3::X));
+        assert_eq!(direction(DVec3::new(0.0, 1e-320, 0.0)), Ok(DVec3::Y));
+        let d = direction(DVec3::new(3e200, 4e200, 0.0)).unwrap();
+        assert!((d - DVec3::new(0.6, 0.8, 0.0)).length() < 1e-15);
+        assert_eq!(direction(DVec3::ZERO), Err(NoDirection::Zero));
+        assert_eq!(direction(DVec3::new(f64::INFINITY, 0.0, 0.0)), Err(NoDirection::NotFinite));
+    }
 
     #[test]
     fn random_numbers_match_pov_ray() {

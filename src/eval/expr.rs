@@ -54,7 +54,10 @@ impl Evaluator<'_> {
     pub(crate) fn eval(&mut self, e: &Expr) -> EvalResult<Value> {
         match &e.kind {
             ExprKind::Number(n) => Ok(Value::Float(*n)),
-            ExprKind::Str(s) => Ok(Value::Str(s.clone())),
+            ExprKind::Str(s) => {
+                self.check_escapes(e.span);
+                Ok(Value::Str(s.clone()))
+            }
             ExprKind::Ident(sym) => match self.scopes.get(*sym) {
                 Some(Value::Poison) => Err(Stop::Poisoned),
                 Some(v) => Ok(v.clone()),
@@ -99,6 +102,39 @@ impl Evaluator<'_> {
             ExprKind::Index(base, index) => self.index(base, index, e.span),
             ExprKind::Array(lit) => self.array_literal(lit, e.span),
             ExprKind::Function(def) => self.function_value(def, e.span),
+        }
+    }
+
+    /// Warns about each unknown escape (`"\q"`, `"\x00"`) in the string literal at
+    /// `span`: it stands for the character after the backslash, which is rarely what was
+    /// meant.
+    fn check_escapes(&mut self, span: Span) {
+        let raw = self.sources.text(span);
+        // The literal itself: a parenthesised string's span also holds the parentheses.
+        let (Some(open), Some(close)) = (raw.find('"'), raw.rfind('"')) else { return };
+        if !raw[open..close].contains('\\') {
+            return;
+        }
+        let mut unknown = Vec::new();
+        let mut chars = raw[..close].char_indices().skip_while(|&(i, _)| i <= open);
+        while let Some((i, c)) = chars.next() {
+            if c != '\\' {
+                continue;
+            }
+            match chars.next() {
+                Some((_, '"' | '\\' | 'n' | 't' | 'r' | 'a' | 'b' | 'f' | 'v')) | None => {}
+                Some((j, other)) => unknown.push((i, j + other.len_utf8(), other)),
+            }
+        }
+        for (start, end, c) in unknown {
+            let at = Span::new(span.file, span.start as usize + start, span.start as usize + end);
+            self.warn(
+                Diagnostic::warning("rayscene::escape", format!("unknown escape `\\{c}` in a string"), at)
+                    .with_label(format!("read as `{c}`"))
+                    .with_help(
+                        "the escapes are `\\\"` `\\\\` `\\n` `\\t` `\\r` `\\a` `\\b` `\\f` `\\v`; write `\\\\` for a backslash",
+                    ),
+            );
         }
     }
 

@@ -356,6 +356,12 @@ impl Evaluator<'_> {
 
     pub(crate) fn message(&mut self, kind: MessageKind, e: &Expr, span: Span) -> EvalResult<()> {
         let text = self.eval_string(e, "a message string")?;
+        // A diagnostic always says something, even when the scene's message is empty.
+        let text = match kind {
+            MessageKind::Warning if text.is_empty() => "(`#warning` with an empty message)".into(),
+            MessageKind::Error if text.is_empty() => "(`#error` with an empty message)".into(),
+            _ => text,
+        };
         match kind {
             MessageKind::Debug => self.debug(&text),
             MessageKind::Warning => self.warn(

@@ -89,24 +89,33 @@ impl Evaluator<'_> {
         }
         dirs.push((PathBuf::from("."), PathBuf::from(".")));
         dirs.extend(self.options.include_dirs.iter().map(|d| (d.clone(), d.clone())));
+        // A folder or device of the name is only taken when no regular file is found:
+        // reading it then says what it is, instead of "cannot find".
+        let mut not_a_file = None;
         for (dir, shown) in &dirs {
             for n in &names {
                 let candidate = dir.join(n);
-                if candidate.is_file() {
-                    let path = candidate.canonicalize().unwrap_or(candidate);
-                    let display = if shown.as_os_str().is_empty() || shown == Path::new(".") {
-                        n.clone()
-                    } else {
-                        shown.join(n).display().to_string()
-                    };
-                    return Ok(Origin::File { path, display });
+                let Ok(meta) = std::fs::metadata(&candidate) else { continue };
+                let display = if shown.as_os_str().is_empty() || shown == Path::new(".") {
+                    n.clone()
+                } else {
+                    shown.join(n).display().to_string()
+                };
+                if !meta.is_file() {
+                    not_a_file.get_or_insert(Origin::File { path: candidate, display });
+                    continue;
                 }
+                let path = candidate.canonicalize().unwrap_or(candidate);
+                return Ok(Origin::File { path, display });
             }
         }
         for n in &names {
             if let Some((builtin, _)) = BUILTIN_INCLUDES.iter().find(|(b, _)| b == n) {
                 return Ok(Origin::Builtin(builtin));
             }
+        }
+        if let Some(origin) = not_a_file {
+            return Ok(origin);
         }
         let mut searched: Vec<String> = Vec::new();
         for (_, shown) in &dirs {
@@ -139,7 +148,7 @@ impl Evaluator<'_> {
                 Err(crate::source::ReadError::Io(e)) => {
                     return Err(Diagnostic::error(
                         "rayscene::include_read",
-                        format!("cannot read `{name}`: {e}"),
+                        format!("cannot read `{name}`: {}", crate::source::io_reason(&e)),
                         span,
                     )
                     .with_label("included here")

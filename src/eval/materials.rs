@@ -15,7 +15,7 @@ use super::expr::{finite, float_colour_warning};
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
-use crate::scene::graph::{Colour, Finish, Interior, Pattern, Pigment, Reflection, Texture};
+use crate::scene::graph::{Colour, Finish, Interior, MAX_PATTERN_DEPTH, Pattern, Pigment, Reflection, Texture};
 use crate::syntax::ast::{Block, Expr, ExprKind, Item, ItemKind, Setting};
 use crate::syntax::keywords::{Kw, TransformOp};
 
@@ -269,7 +269,13 @@ impl Sink for PigmentBody {
                 for (slot, e) in pigments.iter_mut().zip(entries) {
                     *slot = ev.pigment_entry(e)?;
                 }
-                self.pigment.pattern = Pattern::Checker(Box::new(pigments));
+                self.pigment.pattern = Pattern::checker(pigments).or_else(|_| {
+                    error(
+                        format!("patterns nested more than {MAX_PATTERN_DEPTH} deep"),
+                        item.span,
+                        "one level too many",
+                    )
+                })?;
                 Ok(())
             }
             ItemKind::Setting(s) if channel(s.kw).is_some() => {

@@ -26,6 +26,7 @@ mod settings;
 mod splines;
 mod value;
 
+use std::borrow::Cow;
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::rc::Rc;
@@ -34,6 +35,7 @@ use std::time::Duration;
 pub use include::BUILTIN_INCLUDES;
 pub use value::Value;
 
+use crate::budget::{Account, Memory};
 use crate::diag::{Diagnostic, FileId, SourceMap, Span, did_you_mean};
 use crate::scene::GraphSink;
 use crate::scene::graph::{CameraSpec, Colour, Finish, GlobalSettings, Texture};
@@ -54,6 +56,9 @@ pub struct Limits {
     pub max_macro_calls: u64,
     /// Nested `#include`s.
     pub max_include_depth: usize,
+    /// The memory budget, in bytes, for the interpreter's strings and the scene's tables
+    /// (see [`crate::budget`]).
+    pub max_memory: u64,
 }
 
 impl Default for Limits {
@@ -63,6 +68,7 @@ impl Default for Limits {
             max_macro_depth: 400,
             max_macro_calls: 10_000_000,
             max_include_depth: 64,
+            max_memory: crate::budget::default_limit(),
         }
     }
 }
@@ -186,8 +192,11 @@ pub(crate) trait Sink {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()>;
 }
 
-/// At most this many evaluation errors are reported in one run.
-const MAX_ERRORS: usize = 10;
+/// Evaluation stops after this many errors.
+const MAX_ERRORS: usize = crate::diag::MAX_COUNTED_ERRORS;
+
+/// Live strings are counted each time this many bytes of new strings have been made.
+const STRING_COUNT_INTERVAL: usize = 16 << 20;
 
 /// At most this many warnings are kept; past that, more of the same help nobody.
 const MAX_WARNINGS: usize = 50;
@@ -213,6 +222,10 @@ pub struct Evaluator<'a> {
     /// Regions kept as text that are being read, innermost last, with their text as read
     /// (conditionals decided), for the regions nested in them.
     pub(crate) fragments: Vec<(Span, std::sync::Arc<str>)>,
+    /// The budget the scene's strings and the sink's tables share.
+    pub(crate) memory: Memory,
+    /// Bytes of strings made since the live strings were last counted.
+    pub(crate) new_string_bytes: usize,
 }
 
 impl<'a> Evaluator<'a> {
@@ -224,6 +237,7 @@ impl<'a> Evaluator<'a> {
         options: &'a Options,
         sink: &'a mut dyn GraphSink,
     ) -> Evaluator<'a> {
+        let memory = sink.memory();
         let mut ev = Evaluator {
             names,
             sources,
@@ -241,6 +255,8 @@ impl<'a> Evaluator<'a> {
             version: 3.7,
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
             fragments: Vec::new(),
+            memory,
+            new_string_bytes: 0,
         };
         let from_name =
             (!ev.sources.is_empty()).then(|| ev.sources.get(FileId(0)).path.as_deref().map(Dialect::of_path)).flatten();
@@ -310,7 +326,7 @@ impl Evaluator<'_> {
             ItemKind::Declare(d) => self.declare(d),
             ItemKind::Undef(id) => {
                 if !self.scopes.undef(id.sym) {
-                    let name = self.names.name(id.sym);
+                    let name = self.name(id.sym);
                     self.warn(
                         Diagnostic::warning(
                             "rayscene::undef",
@@ -368,22 +384,46 @@ impl Evaluator<'_> {
         matches!(self.scopes.get(sym), Some(Value::Function(_) | Value::Spline(_)))
     }
 
-    pub(crate) fn name(&self, sym: Symbol) -> &str {
-        self.names.name(sym)
+    /// Notes `len` bytes of new string. Every [`STRING_COUNT_INTERVAL`] bytes, the
+    /// strings the scene holds are counted against the memory budget: a string lives as
+    /// long as a variable holds it, so a recursive macro's `#local` copies add up where
+    /// each string alone is small.
+    pub(crate) fn count_new_string(&mut self, len: usize, span: Span) -> EvalResult<()> {
+        self.new_string_bytes += len;
+        if self.new_string_bytes < STRING_COUNT_INTERVAL {
+            return Ok(());
+        }
+        self.new_string_bytes = 0;
+        let live = self.scopes.string_bytes() as u64;
+        self.memory.set(Account::Strings, live).map_err(|e| {
+            Diagnostic::error("rayscene::memory", format!("the scene's strings take {}", e.describe()), span)
+                .with_label("no memory left for this string")
+                .with_help("a string lives as long as a variable holds it; `#undef` the ones no longer needed, or raise `--max-memory`")
+                .into()
+        })
+    }
+
+    /// A name as messages quote it: cut short if it is very long.
+    pub(crate) fn name(&self, sym: Symbol) -> Cow<'_, str> {
+        crate::diag::shown_name(self.names.name(sym))
     }
 
     /// The error for an identifier that is not defined, with the nearest visible name
     /// or keyword as a suggestion.
     pub(crate) fn undefined(&self, sym: Symbol, span: Span) -> Stop {
+        let full = self.names.name(sym);
         let name = self.name(sym);
         let visible: Vec<&str> = self.scopes.visible().into_iter().map(|s| self.names.name(s)).collect();
         let mut d = Diagnostic::error("rayscene::undefined", format!("unknown identifier `{name}`"), span)
             .with_label("not declared");
-        if let Some(file) = include::builtin_declaring(name) {
+        if let Some(file) = include::builtin_declaring(full) {
             d = d.with_help(format!("`{name}` is declared in `{file}`; add `#include \"{file}\"` before using it"));
-        } else if let Some(s) = did_you_mean(name, visible.iter().copied()) {
+        } else if let Some(s) = did_you_mean(full, visible.iter().copied()) {
             d = d.with_help(format!("did you mean `{s}`?"));
-        } else if let Some(s) = did_you_mean(name, keywords::all_keywords()) {
+        } else if !full.contains(|c: char| c.is_ascii_uppercase())
+            && let Some(s) = did_you_mean(full, keywords::all_keywords())
+        {
+            // Keywords are lower case: a capitalised name is the scene's own.
             d = d.with_help(format!("did you mean the keyword `{s}`?"));
         }
         d.into()

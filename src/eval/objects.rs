@@ -14,7 +14,9 @@ use super::params::Args;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Span};
-use crate::scene::graph::{AttachedTexture, CsgOp, ObjectKind, ObjectNode, Pigment, Texture, Transform};
+use crate::scene::graph::{
+    AttachedTexture, CsgOp, MAX_UNION_DEPTH, ObjectKind, ObjectNode, Pigment, Texture, Transform,
+};
 use crate::scene::shapes::{self, ShapeError};
 use crate::syntax::ast::{Block, Item, ItemKind};
 use crate::syntax::keywords::Kw;
@@ -67,12 +69,36 @@ impl Evaluator<'_> {
         body.finish(self)
     }
 
+    /// Just inside the block's `{`: where its first parameter goes. Comments between
+    /// the keyword and the brace are skipped.
+    fn body_start(&self, b: &BlockHead) -> Span {
+        let text = self.sources.text(Span { start: b.keyword.end, ..b.span });
+        let mut rest = text;
+        loop {
+            rest = rest.trim_start();
+            if let Some(r) = rest.strip_prefix("//") {
+                rest = r.find('\n').map_or("", |i| &r[i..]);
+            } else if let Some(r) = rest.strip_prefix("/*") {
+                rest = r.find("*/").map_or("", |i| &r[i + 2..]);
+            } else {
+                break;
+            }
+        }
+        match rest.strip_prefix('{') {
+            Some(after) => {
+                let at = b.keyword.end + (text.len() - after.len()) as u32;
+                Span { file: b.keyword.file, start: at, end: at }
+            }
+            None => b.keyword.after(),
+        }
+    }
+
     /// Builds the object of `b` from its positional parameters.
     fn build_object(&mut self, b: &BlockHead, values: &[(Value, Span)]) -> EvalResult<ObjectNode> {
         if b.kw.info().params.is_none() {
             return Err(crate::syntax::unsupported(b.kw.text(), b.keyword).into());
         }
-        let args = self.positional(b.kw, values, b.keyword.after())?;
+        let args = self.positional(b.kw, values, self.body_start(b))?;
         if b.kw == Kw::LightSource {
             return Ok(self.light_node(&args, b.span));
         }
@@ -250,12 +276,24 @@ impl ObjectBody {
         let node = self.node(ev)?;
         if group_kind(kw).is_some() {
             check_group(ev, kw, keyword, children.len())?;
-            node.kind = match &node.kind {
-                ObjectKind::Union(_) if merged_union => ObjectKind::Csg(CsgOp::Union, children.into()),
-                ObjectKind::Union(_) => ObjectKind::Union(children.into()),
-                ObjectKind::Csg(op, _) => ObjectKind::Csg(*op, children.into()),
+            let op = match &node.kind {
+                ObjectKind::Union(_) if merged_union => Some(CsgOp::Union),
+                ObjectKind::Union(_) => None,
+                ObjectKind::Csg(op, _) => Some(*op),
                 _ => unreachable!("a group block builds a group"),
             };
+            let grouped = node.set_children(children, |c| match op {
+                Some(op) => ObjectKind::Csg(op, c.into()),
+                None => ObjectKind::Union(c.into()),
+            });
+            if grouped.is_err() {
+                return error(
+                    format!("objects nested more than {MAX_UNION_DEPTH} deep"),
+                    keyword,
+                    "one level too many",
+                )
+                .map_err(|e| e.with_help("a loop that puts a declared group inside a new one adds a level each time"));
+            }
         }
         if let Some(span) = open {
             let opened = match &mut node.kind {

@@ -121,7 +121,13 @@ impl Scopes {
         self.frames.last_mut().expect("bind: a macro frame is open").entries.push((sym, slot));
     }
 
+    /// Writes `value` at `loc`. Writing the value already there changes nothing, and is
+    /// not counted as a write: a loop whose iterations only store the same values again
+    /// makes no progress.
     pub fn set_at(&mut self, loc: Location, sym: Symbol, value: Value) {
+        if self.get_at(loc).is_some_and(|old| old.same_as(&value)) {
+            return;
+        }
         self.tick += 1;
         self.mark(sym);
         match loc {
@@ -201,6 +207,23 @@ impl Scopes {
         syms.iter().any(|s| self.written.get(s.index()).is_some_and(|&t| t > since))
     }
 
+    /// Bytes of the strings held by any table, each shared string counted once.
+    pub fn string_bytes(&self) -> usize {
+        let mut seen = std::collections::HashSet::new();
+        let globals = self.globals.iter().flatten();
+        let locals = self.frames.iter().flat_map(|f| &f.entries).filter_map(|(_, slot)| match slot {
+            Slot::Value(v) => Some(v),
+            _ => None,
+        });
+        globals
+            .chain(locals)
+            .filter_map(|v| match v {
+                Value::Str(s) if seen.insert(s.as_ptr()) => Some(s.len()),
+                _ => None,
+            })
+            .sum()
+    }
+
     /// Every visible name, innermost first, for "did you mean" suggestions.
     pub fn visible(&self) -> Vec<Symbol> {
         let mut out = Vec::new();
@@ -250,6 +273,33 @@ mod tests {
         assert_eq!(f(&s.get(p)), 5.0);
         s.pop_frame();
         assert_eq!(f(&s.get(q)), 5.0);
+    }
+
+    #[test]
+    fn writing_the_same_value_again_is_no_write() {
+        let a = Symbol(0);
+        let mut s = Scopes::default();
+        s.declare(a, Value::Float(1.0));
+        let before = s.tick();
+        let watch = s.start_watch();
+        s.declare(a, Value::Float(1.0));
+        assert!(!s.written_since(&[a], before));
+        assert!(!s.end_watch(watch));
+        s.declare(a, Value::Float(2.0));
+        assert!(s.written_since(&[a], before));
+    }
+
+    #[test]
+    fn shared_strings_are_counted_once() {
+        let mut s = Scopes::default();
+        let text: std::sync::Arc<str> = "x".repeat(100).into();
+        s.declare(Symbol(0), Value::Str(text.clone()));
+        s.push_frame();
+        s.local(Symbol(1), Value::Str(text));
+        s.local(Symbol(2), Value::Str("y".repeat(10).into()));
+        assert_eq!(s.string_bytes(), 110);
+        s.pop_frame();
+        assert_eq!(s.string_bytes(), 100);
     }
 
     #[test]

@@ -94,6 +94,28 @@ impl Value {
         }
     }
 
+    /// Whether `other` is this very value: equal bit for bit, the same text, or the same
+    /// shared object. (Two objects written alike are not the same object.)
+    pub fn same_as(&self, other: &Value) -> bool {
+        let bits =
+            |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        match (self, other) {
+            (Value::Float(a), Value::Float(b)) => a.to_bits() == b.to_bits(),
+            (Value::Vector(a), Value::Vector(b)) => bits(a.components(), b.components()),
+            (Value::Colour(a), Value::Colour(b)) => bits(a, b),
+            (Value::Str(a), Value::Str(b)) => a == b,
+            (Value::Object(a), Value::Object(b)) => Rc::ptr_eq(a, b),
+            (Value::Pigment(a), Value::Pigment(b)) => Rc::ptr_eq(a, b),
+            (Value::Finish(a), Value::Finish(b)) => Rc::ptr_eq(a, b),
+            (Value::Texture(a), Value::Texture(b)) => Rc::ptr_eq(a, b),
+            (Value::Interior(a), Value::Interior(b)) => Rc::ptr_eq(a, b),
+            (Value::Transform(a), Value::Transform(b)) => Rc::ptr_eq(a, b),
+            (Value::Camera(a), Value::Camera(b)) => Rc::ptr_eq(a, b),
+            (Value::Macro(a), Value::Macro(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        }
+    }
+
     /// Float, vector or colour: the values arithmetic applies to.
     pub fn is_numeric(&self) -> bool {
         matches!(self, Value::Float(_) | Value::Vector(_) | Value::Colour(_))

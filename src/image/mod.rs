@@ -2,7 +2,9 @@
 //! working gamma, sRGB-encoded and quantised as `floor(v * 255 + 0.5)`, as POV-Ray 3.7
 //! does; then written as binary PPM or as PNG with an sRGB chunk. Files are written
 //! atomically: to a temporary file beside the target, renamed into place only when
-//! complete.
+//! complete. The temporary file has a name no one can guess and is always created
+//! fresh, so nothing planted at that name (a symbolic link to a precious file, say) is
+//! ever opened.
 
 mod buffer;
 mod png;
@@ -10,10 +12,13 @@ mod ppm;
 
 pub use buffer::Image;
 
-use std::fs::File;
+use std::ffi::OsString;
+use std::fs::{File, OpenOptions};
+use std::hash::BuildHasher;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::colour::{srgb_decode, srgb_encode};
 
@@ -102,19 +107,33 @@ pub fn check_writable(path: &Path) -> std::io::Result<()> {
             return Err(std::io::Error::other("it is not a regular file"));
         }
     }
-    let tmp = temp_path(path);
-    File::create(&tmp)?;
+    let (file, tmp) = create_temp(path)?;
+    drop(file);
     std::fs::remove_file(&tmp)
+}
+
+/// Whether `a` and `b` name the same existing file (through links too).
+pub fn is_same_file(a: &Path, b: &Path) -> bool {
+    let (Ok(x), Ok(y)) = (std::fs::metadata(a), std::fs::metadata(b)) else { return false };
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        x.dev() == y.dev() && x.ino() == y.ino()
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (x, y);
+        matches!((a.canonicalize(), b.canonicalize()), (Ok(p), Ok(q)) if p == q)
+    }
 }
 
 /// Writes `rgb` (8-bit, `width * height * 3` bytes) to `path` atomically.
 pub fn write(path: &Path, format: Format, width: u32, height: u32, rgb: &[u8]) -> std::io::Result<()> {
-    let tmp = temp_path(path);
+    let (file, tmp) = create_temp(path)?;
     if let Ok(mut g) = IN_PROGRESS.lock() {
         *g = Some(tmp.clone());
     }
     let result = (|| {
-        let file = File::create(&tmp)?;
         let mut out = BufWriter::new(file);
         match format {
             Format::Ppm => ppm::write(&mut out, width, height, rgb)?,
@@ -133,11 +152,41 @@ pub fn write(path: &Path, format: Format, width: u32, height: u32, rgb: &[u8]) -
     result
 }
 
-/// A hidden temporary name in the target's folder, so the final rename stays on one
-/// file system.
-fn temp_path(path: &Path) -> PathBuf {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
+/// Creates a hidden temporary file in the target's folder (so the final rename stays on
+/// one file system) under an unpredictable name. `create_new` is `O_CREAT | O_EXCL`: it
+/// fails on any existing name, a symbolic link included, so it never follows one.
+fn create_temp(path: &Path) -> std::io::Result<(File, PathBuf)> {
+    let name = path.file_name().unwrap_or_default();
+    let mut last = None;
+    for _ in 0..16 {
+        let mut tmp_name = OsString::from(".");
+        tmp_name.push(name);
+        tmp_name.push(format!(".{:016x}.tmp", unpredictable()));
+        let tmp = path.with_file_name(tmp_name);
+        match open_fresh(&tmp) {
+            Ok(file) => return Ok((file, tmp)),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => last = Some(e),
+            Err(e) => return Err(e),
+        }
+    }
+    Err(last.unwrap_or_else(|| std::io::Error::other("cannot create a temporary file")))
+}
+
+/// Creates `path` for writing; fails if anything, a link included, is already there.
+fn open_fresh(path: &Path) -> std::io::Result<File> {
+    OpenOptions::new().write(true).create_new(true).open(path)
+}
+
+/// 64 bits no other process can predict: the standard library's randomly keyed hasher
+/// (seeded from the operating system) over the process, the time and a counter.
+fn unpredictable() -> u64 {
+    static COUNTER: AtomicU64 = AtomicU64::new(0);
+    let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap_or_default();
+    std::collections::hash_map::RandomState::new().hash_one((
+        std::process::id(),
+        now.as_nanos(),
+        COUNTER.fetch_add(1, Ordering::Relaxed),
+    ))
 }
 
 /// Writes and flushes; a convenience for tests that compare bytes.
@@ -169,6 +218,27 @@ mod tests {
                 assert_eq!(table.encode(x), encode_channel(x, 1.0), "around the start of byte {b}");
             }
         }
+    }
+
+    /// A link planted where the temporary file goes is never followed, dangling or not.
+    #[cfg(unix)]
+    #[test]
+    fn a_fresh_file_is_never_opened_through_a_link() {
+        let dir = std::env::temp_dir().join(format!("rayscene-fresh-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("precious"), b"keep").unwrap();
+        std::os::unix::fs::symlink(dir.join("precious"), dir.join("link")).unwrap();
+        std::os::unix::fs::symlink(dir.join("nowhere"), dir.join("dangling")).unwrap();
+        for name in ["link", "dangling"] {
+            let e = open_fresh(&dir.join(name)).unwrap_err();
+            assert_eq!(e.kind(), std::io::ErrorKind::AlreadyExists, "{name}");
+        }
+        assert_eq!(std::fs::read(dir.join("precious")).unwrap(), b"keep");
+        assert!(!dir.join("nowhere").exists());
+        let (a, b) = (unpredictable(), unpredictable());
+        assert_ne!(a, b);
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     /// POV-Ray writes rgb 0.5 as 188 in a linear scene and as 128 with assumed_gamma 2.2.

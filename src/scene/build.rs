@@ -14,7 +14,8 @@ use super::camera;
 use super::flat::{Camera, FlatPigment, Light, Material, PatternKind, PatternNode, Scene};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
 use super::graph::{CameraSpec, Colour, Finish, GlobalSettings, Interior, ObjectNode, Pattern, Pigment, Texture};
-use crate::diag::Diagnostic;
+use crate::budget::{self, Account, Memory, OverBudget};
+use crate::diag::{Diagnostic, Span};
 use crate::geometry::bvh::Box32;
 use crate::geometry::csg::{CsgNode, CsgTree, Leaf, NodeKind};
 use crate::geometry::{Aabb, Geom, Instance, Shape, ShapeStore, Xform};
@@ -22,12 +23,21 @@ use crate::geometry::{Aabb, Geom, Instance, Shape, ShapeStore, Xform};
 /// Where the evaluator delivers top-level objects (and lights, which are objects too).
 pub trait GraphSink {
     fn object(&mut self, node: ObjectNode) -> Result<(), Diagnostic>;
+    /// The memory budget the sink's tables count against; the interpreter's strings
+    /// count against the same one.
+    fn memory(&self) -> Memory;
 }
 
 /// Objects are flattened this many at a time.
 const BATCH: usize = 1024;
 
-#[derive(Default)]
+/// The acceleration structure is budgeted for this many objects at a time.
+const BVH_CHUNK: usize = 4096;
+
+/// Bytes each bounded object will need beyond its instance and box: its share of the
+/// acceleration structure and of the tracer's reordered copy.
+const BVH_BYTES_PER_OBJECT: u64 = budget::BYTES_PER_OBJECT - 96;
+
 pub struct SceneBuilder {
     objects: Vec<Instance>,
     bounds: Vec<Box32>,
@@ -44,6 +54,7 @@ pub struct SceneBuilder {
     lights: Vec<Light>,
     materials: Materials,
     pending: Vec<ObjectNode>,
+    memory: Memory,
     /// Time spent flattening, for `--stats`.
     pub flatten_time: Duration,
 }
@@ -53,9 +64,32 @@ impl GraphSink for SceneBuilder {
         self.pending.push(node);
         if self.pending.len() >= BATCH { self.flush() } else { Ok(()) }
     }
+
+    fn memory(&self) -> Memory {
+        self.memory.clone()
+    }
 }
 
 impl SceneBuilder {
+    /// A builder whose tables count against `memory`.
+    pub fn new(memory: Memory) -> SceneBuilder {
+        SceneBuilder {
+            objects: Vec::new(),
+            bounds: Vec::new(),
+            unbounded: Vec::new(),
+            store: ShapeStore::default(),
+            primitives: 0,
+            next_medium: 0,
+            projectors: Vec::new(),
+            projecting: None,
+            lights: Vec::new(),
+            materials: Materials::default(),
+            pending: Vec::new(),
+            memory,
+            flatten_time: Duration::ZERO,
+        }
+    }
+
     fn flush(&mut self) -> Result<(), Diagnostic> {
         let start = Instant::now();
         let pending = std::mem::take(&mut self.pending);
@@ -104,38 +138,11 @@ impl SceneBuilder {
 
 impl FlatSink for SceneBuilder {
     fn object(&mut self, o: &FlatObject<'_>) -> Result<(), Diagnostic> {
-        let medium = self.next_medium;
-        self.next_medium += 1;
-        let (instance, bounds) = match o {
-            FlatObject::Leaf(leaf) => {
-                self.primitives += 1;
-                let material = self.materials.intern(leaf);
-                let geom = self.geom(leaf);
-                let bounds = world_bounds(leaf.shape, &leaf.world_from_object);
-                (Instance { geom, material, medium, no_shadow: leaf.no_shadow }, bounds)
-            }
-            FlatObject::Csg { nodes, interior, .. } => {
-                let tree = self.csg(nodes, *interior, medium);
-                let bounds = tree.bounds();
-                self.store.csgs.push(tree);
-                let geom = Geom::Csg((self.store.csgs.len() - 1) as u32);
-                // The tree's leaves carry their own materials and shadow flags.
-                (Instance { geom, material: 0, medium, no_shadow: false }, bounds)
-            }
-        };
-        match (self.projecting, bounds) {
-            (Some(p), _) => self.projectors[p].push(instance),
-            (None, Some(b)) => {
-                self.objects.push(instance);
-                self.bounds.push(Box32::from_aabb(&b));
-            }
-            (None, None) => self.unbounded.push(instance),
-        }
-        Ok(())
+        self.add(o).map_err(|e| over_budget(e, o.span()))
     }
 
-    fn light(&mut self, light: Light) {
-        self.lights.push(light);
+    fn light(&mut self, light: Light, span: Span) -> Result<(), Diagnostic> {
+        budget::push(&mut self.lights, light, &self.memory).map_err(|e| over_budget(e, span))
     }
 
     fn begin_projector(&mut self) -> u32 {
@@ -153,25 +160,69 @@ impl FlatSink for SceneBuilder {
     }
 }
 
+/// The error for a scene whose tables outgrow the memory budget, at the object that
+/// did not fit.
+pub fn over_budget(e: OverBudget, span: Span) -> Diagnostic {
+    Diagnostic::error("rayscene::memory", format!("the scene needs {}", e.describe()), span)
+        .with_label("no memory left for this object")
+        .with_help("raise the budget with `--max-memory`, or use fewer objects and patterns")
+}
+
 impl SceneBuilder {
+    fn add(&mut self, o: &FlatObject<'_>) -> Result<(), OverBudget> {
+        let medium = self.next_medium;
+        self.next_medium += 1;
+        let (instance, bounds) = match o {
+            FlatObject::Leaf(leaf) => {
+                self.primitives += 1;
+                let material = self.materials.intern(leaf, &self.memory)?;
+                let geom = self.geom(leaf)?;
+                let bounds = world_bounds(leaf.shape, &leaf.world_from_object);
+                (Instance { geom, material, medium, no_shadow: leaf.no_shadow }, bounds)
+            }
+            FlatObject::Csg { nodes, interior, .. } => {
+                let tree = self.csg(nodes, *interior, medium)?;
+                let bounds = tree.bounds();
+                budget::push(&mut self.store.csgs, tree, &self.memory)?;
+                let geom = Geom::Csg((self.store.csgs.len() - 1) as u32);
+                // The tree's leaves carry their own materials and shadow flags.
+                (Instance { geom, material: 0, medium, no_shadow: false }, bounds)
+            }
+        };
+        let memory = &self.memory;
+        match (self.projecting, bounds) {
+            (Some(p), _) => budget::push(&mut self.projectors[p], instance, memory)?,
+            (None, Some(b)) => {
+                if self.objects.len().is_multiple_of(BVH_CHUNK) {
+                    memory.grow(Account::Tables, BVH_CHUNK as u64 * BVH_BYTES_PER_OBJECT)?;
+                }
+                budget::push(&mut self.objects, instance, memory)?;
+                budget::push(&mut self.bounds, Box32::from_aabb(&b), memory)?;
+            }
+            (None, None) => budget::push(&mut self.unbounded, instance, memory)?,
+        }
+        Ok(())
+    }
+
     /// A sphere that is only moved and uniformly scaled (or rotated) needs no matrix.
-    fn geom(&mut self, leaf: &FlatLeaf<'_>) -> Geom {
+    fn geom(&mut self, leaf: &FlatLeaf<'_>) -> Result<Geom, OverBudget> {
         if *leaf.shape == Shape::Sphere
             && let Some(radius) = uniform_scale(&leaf.world_from_object)
         {
-            return Geom::Sphere { centre: leaf.world_from_object.translation, radius };
+            return Ok(Geom::Sphere { centre: leaf.world_from_object.translation, radius });
         }
-        self.store.xforms.push(Xform::new(&leaf.object_from_world));
-        Geom::Shape { xform: (self.store.xforms.len() - 1) as u32, shape: leaf.shape.clone() }
+        budget::push(&mut self.store.xforms, Xform::new(&leaf.object_from_world), &self.memory)?;
+        Ok(Geom::Shape { xform: (self.store.xforms.len() - 1) as u32, shape: leaf.shape.clone() })
     }
 
     /// The tree for a flattened CSG object. Leaves with the root's interior share the
     /// root's medium; any other interior gets one of its own.
-    fn csg(&mut self, nodes: &[FlatNode<'_>], root: Option<&Rc<Interior>>, medium: u32) -> CsgTree {
+    fn csg(&mut self, nodes: &[FlatNode<'_>], root: Option<&Rc<Interior>>, medium: u32) -> Result<CsgTree, OverBudget> {
         let mut mediums: HashMap<*const Interior, u32> = HashMap::new();
         if let Some(i) = root {
             mediums.insert(Rc::as_ptr(i), medium);
         }
+        self.memory.check((nodes.len() * std::mem::size_of::<CsgNode>()) as u64)?;
         let mut out: Vec<CsgNode> = Vec::with_capacity(nodes.len());
         for n in nodes {
             let node = match n {
@@ -189,7 +240,7 @@ impl SceneBuilder {
                         shape: l.shape.clone(),
                         xform: Xform::new(&l.object_from_world),
                         inverted: l.inverted,
-                        material: self.materials.intern(l),
+                        material: self.materials.intern(l, &self.memory)?,
                         medium: leaf_medium,
                         no_shadow: l.no_shadow,
                     };
@@ -199,7 +250,7 @@ impl SceneBuilder {
             };
             out.push(node);
         }
-        CsgTree::new(out)
+        Ok(CsgTree::new(out))
     }
 }
 
@@ -273,7 +324,7 @@ struct Materials {
 }
 
 impl Materials {
-    fn intern(&mut self, o: &FlatLeaf<'_>) -> u32 {
+    fn intern(&mut self, o: &FlatLeaf<'_>, memory: &Memory) -> Result<u32, OverBudget> {
         let uniform = o.texture.is_none_or(|t| t.pigment.is_uniform());
         // A texture used by one object only needs no lookup; this keeps a scene of a
         // million individually coloured spheres free of a million-entry map.
@@ -282,63 +333,72 @@ impl Materials {
                 || o.texture.is_none_or(|t| Rc::strong_count(t) > 1)
                 || o.interior.is_some_and(|i| Rc::strong_count(i) > 1));
         if !shareable {
-            return self.push(o);
+            return self.push(o, memory);
         }
         let key = (o.texture.map_or(std::ptr::null(), Rc::as_ptr), o.interior.map_or(std::ptr::null(), Rc::as_ptr));
         if let Some(shared) = self.shared.get(&key) {
-            return shared.id;
+            return Ok(shared.id);
         }
-        let id = self.push(o);
+        let id = self.push(o, memory)?;
+        memory.grow(Account::Tables, 2 * std::mem::size_of::<((usize, usize), SharedMaterial)>() as u64)?;
         self.shared.insert(key, SharedMaterial { _texture: o.texture.cloned(), _interior: o.interior.cloned(), id });
-        id
+        Ok(id)
     }
 
-    fn push(&mut self, o: &FlatLeaf<'_>) -> u32 {
+    fn push(&mut self, o: &FlatLeaf<'_>, memory: &Memory) -> Result<u32, OverBudget> {
+        // A pigment that copies itself expands exponentially: refuse it before expanding.
+        let nodes = o.texture.map_or(0, |t| t.pigment.nodes());
+        memory.check(nodes.saturating_mul(std::mem::size_of::<PatternNode>() as u64))?;
         let (pigment, finish) = match o.texture {
-            Some(t) => (self.pigment(&t.pigment, o.texture_frame), self.finish(&t.finish)),
-            None => (FlatPigment::Solid([0.0; 5]), self.default_finish()),
+            Some(t) => (self.pigment(&t.pigment, o.texture_frame, memory)?, self.finish(&t.finish, memory)?),
+            None => (FlatPigment::Solid([0.0; 5]), self.default_finish(memory)?),
         };
         let ior = o.interior.map_or(1.0, |i| i.ior) as f32;
-        self.list.push(Material { pigment, finish, ior });
-        (self.list.len() - 1) as u32
+        budget::push(&mut self.list, Material { pigment, finish, ior }, memory)?;
+        Ok((self.list.len() - 1) as u32)
     }
 
-    fn finish(&mut self, f: &Rc<Finish>) -> u32 {
+    fn finish(&mut self, f: &Rc<Finish>, memory: &Memory) -> Result<u32, OverBudget> {
         if let Some((_, id)) = self.last_finish.as_ref().filter(|(last, _)| Rc::ptr_eq(last, f)) {
-            return *id;
+            return Ok(*id);
         }
-        let id = self.finish_by_value(f);
+        let id = self.finish_by_value(f, memory)?;
         self.last_finish = Some((f.clone(), id));
-        id
+        Ok(id)
     }
 
-    fn finish_by_value(&mut self, f: &Finish) -> u32 {
-        let next = self.finishes.len() as u32;
-        let id = *self.finish_ids.entry(f.key()).or_insert(next);
-        if id == next {
-            self.finishes.push(*f);
+    fn finish_by_value(&mut self, f: &Finish, memory: &Memory) -> Result<u32, OverBudget> {
+        let key = f.key();
+        if let Some(&id) = self.finish_ids.get(&key) {
+            return Ok(id);
         }
-        id
+        let id = self.finishes.len() as u32;
+        budget::push(&mut self.finishes, *f, memory)?;
+        // The map's entry: the key and the id, and about as much again for the table.
+        memory.grow(Account::Tables, 2 * std::mem::size_of::<([u64; 24], u32)>() as u64)?;
+        self.finish_ids.insert(key, id);
+        Ok(id)
     }
 
-    fn default_finish(&mut self) -> u32 {
-        self.finish_by_value(&Finish::default())
+    fn default_finish(&mut self, memory: &Memory) -> Result<u32, OverBudget> {
+        self.finish_by_value(&Finish::default(), memory)
     }
 
     /// `world_from_frame` is where the pigment's enclosing space sits in the world.
-    fn pigment(&mut self, p: &Pigment, world_from_frame: DAffine3) -> FlatPigment {
+    fn pigment(&mut self, p: &Pigment, world_from_frame: DAffine3, memory: &Memory) -> Result<FlatPigment, OverBudget> {
         let world_from_pattern = world_from_frame * p.transform.matrix();
-        match &p.pattern {
+        Ok(match &p.pattern {
             Pattern::Solid(c) => FlatPigment::Solid(c.to_array().map(|v| v as f32)),
-            Pattern::Checker(entries) => {
-                let a = self.pigment(&entries[0], world_from_pattern);
-                let b = self.pigment(&entries[1], world_from_pattern);
-                self.patterns.push(PatternNode {
+            Pattern::Checker(c) => {
+                let a = self.pigment(&c.entries[0], world_from_pattern, memory)?;
+                let b = self.pigment(&c.entries[1], world_from_pattern, memory)?;
+                let node = PatternNode {
                     pattern_from_world: world_from_pattern.inverse(),
                     kind: PatternKind::Checker([a, b]),
-                });
+                };
+                budget::push(&mut self.patterns, node, memory)?;
                 FlatPigment::Pattern((self.patterns.len() - 1) as u32)
             }
-        }
+        })
     }
 }

@@ -11,26 +11,50 @@ use super::camera;
 use super::flat::{Light, LightKind};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, flatten};
 use super::graph::{CameraSpec, Colour, Finish, GlobalSettings, ObjectNode, Pattern, Pigment};
-use crate::diag::Diagnostic;
+use crate::budget::{Account, Memory, OverBudget};
+use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
 
-#[derive(Default)]
+/// The most text one pattern node prints: its two colours and its matrix.
+const PATTERN_TEXT_BYTES: u64 = 400;
+
+/// The dump's text counts against the memory budget, as a render's tables would.
 pub struct SceneDump {
     objects: String,
     lights: String,
     object_count: usize,
     light_count: usize,
     projector_count: u32,
+    memory: Memory,
 }
 
 impl GraphSink for SceneDump {
     fn object(&mut self, node: ObjectNode) -> Result<(), Diagnostic> {
         flatten(&node, self)
     }
+
+    fn memory(&self) -> Memory {
+        self.memory.clone()
+    }
 }
 
-impl FlatSink for SceneDump {
-    fn object(&mut self, o: &FlatObject<'_>) -> Result<(), Diagnostic> {
+impl SceneDump {
+    pub fn new(memory: Memory) -> SceneDump {
+        SceneDump {
+            objects: String::new(),
+            lights: String::new(),
+            object_count: 0,
+            light_count: 0,
+            projector_count: 0,
+            memory,
+        }
+    }
+
+    fn count_text(&self) -> Result<(), OverBudget> {
+        self.memory.set(Account::Tables, (self.objects.capacity() + self.lights.capacity()) as u64)
+    }
+
+    fn write_object(&mut self, o: &FlatObject<'_>) {
         match o {
             FlatObject::Leaf(leaf) => {
                 let _ = writeln!(self.objects, "object {} {}", self.object_count, shape_text(leaf.shape));
@@ -54,7 +78,16 @@ impl FlatSink for SceneDump {
             }
         }
         self.object_count += 1;
-        Ok(())
+    }
+}
+
+impl FlatSink for SceneDump {
+    fn object(&mut self, o: &FlatObject<'_>) -> Result<(), Diagnostic> {
+        let over = |e| super::build::over_budget(e, o.span());
+        // A pigment that copies itself prints exponentially: refuse it before printing.
+        self.memory.check(o.pattern_nodes().saturating_mul(PATTERN_TEXT_BYTES)).map_err(over)?;
+        self.write_object(o);
+        self.count_text().map_err(over)
     }
 
     fn begin_projector(&mut self) -> u32 {
@@ -71,7 +104,7 @@ impl FlatSink for SceneDump {
         self.object_count
     }
 
-    fn light(&mut self, l: Light) {
+    fn light(&mut self, l: Light, span: Span) -> Result<(), Diagnostic> {
         let _ = write!(self.lights, "light {} at {} colour {}", self.light_count, vec3(l.location), vec3(l.colour));
         self.light_count += 1;
         if l.shadowless {
@@ -100,6 +133,7 @@ impl FlatSink for SceneDump {
             let _ = write!(self.lights, " projected_through {p}");
         }
         self.lights.push('\n');
+        self.count_text().map_err(|e| super::build::over_budget(e, span))
     }
 }
 
@@ -223,8 +257,9 @@ fn pigment_text(p: &Pigment, world_from_frame: &DAffine3) -> String {
     let frame = *world_from_frame * p.transform.matrix();
     match &p.pattern {
         Pattern::Solid(c) => colour_text(c),
-        Pattern::Checker(e) => {
-            let mut s = format!("checker({}, {})", pigment_text(&e[0], &frame), pigment_text(&e[1], &frame));
+        Pattern::Checker(c) => {
+            let [a, b] = &c.entries;
+            let mut s = format!("checker({}, {})", pigment_text(a, &frame), pigment_text(b, &frame));
             if frame != DAffine3::IDENTITY {
                 let m = frame;
                 let _ = write!(

@@ -67,10 +67,34 @@ pub enum FlatObject<'a> {
     Csg { nodes: Vec<FlatNode<'a>>, interior: Option<&'a Rc<Interior>>, span: Span },
 }
 
+impl FlatObject<'_> {
+    /// Where the object was written.
+    pub fn span(&self) -> Span {
+        match self {
+            FlatObject::Leaf(l) => l.span,
+            FlatObject::Csg { span, .. } => *span,
+        }
+    }
+
+    /// Pattern nodes the object's pigments flatten into, all leaves together
+    /// (saturating): a pigment that copies itself grows exponentially when expanded.
+    pub fn pattern_nodes(&self) -> u64 {
+        let leaf = |l: &FlatLeaf<'_>| l.texture.map_or(0, |t| t.pigment.nodes());
+        match self {
+            FlatObject::Leaf(l) => leaf(l),
+            FlatObject::Csg { nodes, .. } => nodes
+                .iter()
+                .filter_map(|n| if let FlatNode::Leaf(l) = n { Some(leaf(l)) } else { None })
+                .fold(0, u64::saturating_add),
+        }
+    }
+}
+
 /// Receives flattened objects and lights: the compact render scene, or the text dump.
 pub trait FlatSink {
     fn object(&mut self, object: &FlatObject<'_>) -> Result<(), Diagnostic>;
-    fn light(&mut self, light: Light);
+    /// A light; `span` is where it was written, for a light that does not fit.
+    fn light(&mut self, light: Light, span: Span) -> Result<(), Diagnostic>;
     /// The objects flattened until [`FlatSink::end_projector`] shape a light's
     /// `projected_through` instead of being drawn; returns the projector's index.
     fn begin_projector(&mut self) -> u32;
@@ -145,7 +169,7 @@ fn flatten_node<'a>(node: &'a ObjectNode, parent: Inherited<'a>, sink: &mut impl
             }
             Ok(())
         }
-        ObjectKind::Light(spec) => light(spec, &here.world_from_parent, sink),
+        ObjectKind::Light(spec) => light(spec, &here.world_from_parent, node.span, sink),
         _ => {
             let mut tree = Tree { nodes: Vec::new() };
             tree.node(node, parent, false, sink)?;
@@ -217,7 +241,7 @@ impl<'a> Tree<'a> {
             ObjectKind::Union(children) => self.op(CsgOp::Union, children, here, invert, sink)?,
             ObjectKind::Csg(op, children) => self.op(*op, children, here, invert, sink)?,
             ObjectKind::Light(spec) => {
-                light(spec, &here.world_from_parent, sink)?;
+                light(spec, &here.world_from_parent, node.span, sink)?;
                 // A light adds no surface: an empty union.
                 self.push(FlatNode::Op { op: SetOp::Union, children: Vec::new(), clip: Vec::new() })
             }
@@ -274,7 +298,12 @@ fn texture_frame(world_from_local: DAffine3, t: &AttachedTexture) -> DAffine3 {
 
 /// A light source, with its `looks_like` object drawn at it and its
 /// `projected_through` object.
-fn light(spec: &LightSpec, world_from_local: &DAffine3, sink: &mut impl FlatSink) -> Result<(), Diagnostic> {
+fn light(
+    spec: &LightSpec,
+    world_from_local: &DAffine3,
+    span: Span,
+    sink: &mut impl FlatSink,
+) -> Result<(), Diagnostic> {
     let mut light = place_light(spec, world_from_local);
     if let Some(p) = &spec.projected_through {
         let id = sink.begin_projector();
@@ -288,8 +317,7 @@ fn light(spec: &LightSpec, world_from_local: &DAffine3, sink: &mut impl FlatSink
         let at = *world_from_local * DAffine3::from_translation(spec.location);
         flatten_node(o, Inherited { no_shadow: true, ..root_with(at) }, sink)?;
     }
-    sink.light(light);
-    Ok(())
+    sink.light(light, span)
 }
 
 fn root_with(world_from_parent: DAffine3) -> Inherited<'static> {
@@ -342,20 +370,33 @@ pub fn place_light(spec: &LightSpec, world_from_local: &DAffine3) -> Light {
 }
 
 /// The inverse and the normal matrix. Every transform was checked for invertibility
-/// where it was written; this catches products that underflow or overflow.
+/// where it was written; this catches products that underflow to singular, overflow
+/// to infinite, or leave the range the tracer's single-precision bounding boxes hold.
 fn invert(m: &DAffine3, span: Span) -> Result<(DAffine3, DMat3), Diagnostic> {
     let det = m.matrix3.determinant();
-    let inv = m.inverse();
-    let usable = det.is_finite() && det.abs() >= 1e-300 && inv.matrix3.is_finite() && inv.translation.is_finite();
-    if !usable {
-        let (message, help) = if det.is_finite() && det.abs() < 1.0 {
-            ("this object's transforms collapse it to nothing", "look for a scale that is zero or extremely small")
-        } else {
-            ("this object's transforms make it too large to render", "look for an extremely large scale or size")
-        };
-        return Err(Diagnostic::error("rayscene::singular", message, span)
+    let too_large = !m.is_finite() || !det.is_finite() || det.abs() > 1e300;
+    if too_large {
+        return Err(Diagnostic::error("rayscene::singular", "this object is too large to place", span)
+            .with_label("the combined matrix overflows")
+            .with_help("sizes and scales multiply; keep the object's combined size well below 1e30"));
+    }
+    if det.abs() < 1e-300 {
+        return Err(Diagnostic::error("rayscene::singular", "this object's transforms collapse it to nothing", span)
             .with_label("the combined matrix cannot be inverted")
-            .with_help(help));
+            .with_help("look for a scale that is zero or extremely small along some axis"));
+    }
+    let inv = m.inverse();
+    if !within_tracer_range(m) || !within_tracer_range(&inv) {
+        let d = Diagnostic::error("rayscene::singular", "this object is too large or too small to render", span)
+            .with_label("its matrix is out of the tracer's range")
+            .with_help("the tracer handles sizes of about 1e-30 to 1e30; scale the scene to sizes nearer 1");
+        return Err(d);
     }
     Ok((inv, inv.matrix3.transpose()))
+}
+
+/// Whether every entry of `m` is finite and at most 1e30 in size, so that the object's
+/// bounds fit the tracer's single-precision boxes with room to spare.
+fn within_tracer_range(m: &DAffine3) -> bool {
+    m.to_cols_array().iter().all(|v| v.is_finite() && v.abs() <= 1e30)
 }

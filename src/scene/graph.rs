@@ -70,8 +70,36 @@ impl Transform {
 pub enum Pattern {
     Solid(Colour),
     /// POV-Ray's checker: cells of side 1, the first entry where floor(x)+floor(y)+
-    /// floor(z) is even.
-    Checker(Box<[Pigment; 2]>),
+    /// floor(z) is even. Shared, not copied: a pigment made of two copies of itself,
+    /// again and again, stays as small as the scene that wrote it.
+    Checker(Rc<Checker>),
+}
+
+/// Patterns nest at most this deep (a checker of checkers of ...). Flattening and
+/// shading recurse once per level.
+pub const MAX_PATTERN_DEPTH: u32 = 1000;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Checker {
+    pub entries: [Pigment; 2],
+    /// Pattern nodes this checker flattens into (its own and its entries'), saturating:
+    /// sharing keeps the graph small, but flattening copies every use.
+    pub nodes: u64,
+    /// Levels of patterns, this one included.
+    pub depth: u32,
+}
+
+impl Pattern {
+    /// A checker of `entries`, unless that nests patterns deeper than
+    /// [`MAX_PATTERN_DEPTH`].
+    pub fn checker(entries: [Pigment; 2]) -> Result<Pattern, TooDeep> {
+        let depth = 1 + entries.iter().map(Pigment::depth).max().unwrap_or(0);
+        if depth > MAX_PATTERN_DEPTH {
+            return Err(TooDeep);
+        }
+        let nodes = entries.iter().map(Pigment::nodes).fold(1u64, u64::saturating_add);
+        Ok(Pattern::Checker(Rc::new(Checker { entries, nodes, depth })))
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -89,6 +117,22 @@ impl Pigment {
     /// A pigment whose colour does not depend on the point.
     pub fn is_uniform(&self) -> bool {
         matches!(self.pattern, Pattern::Solid(_))
+    }
+
+    /// Pattern nodes this pigment flattens into.
+    pub fn nodes(&self) -> u64 {
+        match &self.pattern {
+            Pattern::Solid(_) => 0,
+            Pattern::Checker(c) => c.nodes,
+        }
+    }
+
+    /// Levels of patterns: 0 for a plain colour.
+    pub fn depth(&self) -> u32 {
+        match &self.pattern {
+            Pattern::Solid(_) => 0,
+            Pattern::Checker(c) => c.depth,
+        }
     }
 }
 
@@ -238,6 +282,8 @@ pub struct ObjectNode {
     pub extra: Option<Box<ObjectExtra>>,
     /// Where the object was written, for errors found when the scene is built.
     pub span: Span,
+    /// Levels of unions below and including this node: 0 for a primitive or a light.
+    pub depth: u32,
 }
 
 /// The rarely used parts of an object.
@@ -279,6 +325,16 @@ pub struct Primitive {
     pub base: DAffine3,
 }
 
+/// Unions nest at most this deep. Syntax nests only 200 deep, but a loop that places a
+/// declared union in a new one adds a level per iteration; flattening and freeing
+/// such a tree recurse once per level, so the depth is bounded where it grows.
+pub const MAX_UNION_DEPTH: u32 = 10_000;
+
+/// A union would nest deeper than [`MAX_UNION_DEPTH`], or a pattern deeper than
+/// [`MAX_PATTERN_DEPTH`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TooDeep;
+
 impl ObjectNode {
     pub fn new(kind: ObjectKind, span: Span) -> ObjectNode {
         ObjectNode {
@@ -290,7 +346,23 @@ impl ObjectNode {
             inverse: false,
             extra: None,
             span,
+            depth: 0,
         }
+    }
+
+    /// Makes this node the group `make(children)` (a union or a CSG operation).
+    pub fn set_children(
+        &mut self,
+        children: Vec<ObjectNode>,
+        make: impl FnOnce(Vec<ObjectNode>) -> ObjectKind,
+    ) -> Result<(), TooDeep> {
+        let depth = children.iter().map(|c| c.depth).max().unwrap_or(0) + 1;
+        if depth > MAX_UNION_DEPTH {
+            return Err(TooDeep);
+        }
+        self.depth = depth;
+        self.kind = make(children);
+        Ok(())
     }
 
     pub fn clipped_by(&self) -> &[ObjectNode] {

@@ -300,7 +300,15 @@ impl Scanner<'_> {
             return false;
         };
         let start = self.stack[m].1.start as usize - self.offset;
-        self.pos = directive_block_end(self.src, start);
+        // A macro that never ends is the mistake itself, whatever its body holds.
+        let Some(end) = directive_block_end(self.src, start) else {
+            // Everything after is in the macro, so there is nothing more to check.
+            self.errors.push(d);
+            self.stack.truncate(m);
+            self.pos = self.src.len();
+            return false;
+        };
+        self.pos = end;
         self.stack.truncate(m);
         self.conditionals.retain(|c| c.depth < m);
         if self.stack.is_empty() {
@@ -420,8 +428,8 @@ impl Scanner<'_> {
 
 /// Just past the `#end` that closes the directive block starting at `start`, counting
 /// directives only (braces and parentheses may not balance in a macro's body); strings
-/// and comments are skipped. The end of the text if there is none.
-fn directive_block_end(src: &[u8], start: usize) -> usize {
+/// and comments are skipped. `None` if there is none.
+fn directive_block_end(src: &[u8], start: usize) -> Option<usize> {
     let mut depth = 0usize;
     let mut p = start;
     while p < src.len() {
@@ -453,7 +461,7 @@ fn directive_block_end(src: &[u8], start: usize) -> usize {
                     b"end" => {
                         depth = depth.saturating_sub(1);
                         if depth == 0 {
-                            return q;
+                            return Some(q);
                         }
                     }
                     _ => {}
@@ -463,7 +471,7 @@ fn directive_block_end(src: &[u8], start: usize) -> usize {
             _ => p += 1,
         }
     }
-    src.len()
+    None
 }
 
 /// Just past the block comment that starts at `start`, or `None` if it is never closed.

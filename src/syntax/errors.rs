@@ -9,7 +9,7 @@ use pest::error::{ErrorVariant, InputLocation};
 
 use super::Rule;
 use super::keywords;
-use crate::diag::{Diagnostic, FileId, Span, did_you_mean};
+use crate::diag::{Diagnostic, FileId, Span, did_you_mean, shown_name};
 
 /// Builds the diagnostic for a pest failure in `text` (the suffix of the file starting
 /// at `offset`).
@@ -29,7 +29,13 @@ pub(super) fn parse_error(err: &pest::error::Error<Rule>, full_text: &str, offse
     let mut d =
         Diagnostic::error("rayscene::syntax", format!("expected {expected_text}, found {}", found.describe), span)
             .with_label(format!("expected {expected_text}"));
-    if let Some(help) = hint(err, &found) {
+    let doubled_comma = found.text == "," && full_text[..pos].trim_end().ends_with(',');
+    let help = if doubled_comma {
+        Some("two commas in a row: remove one, or put the missing value between them".into())
+    } else {
+        hint(err, &found)
+    };
+    if let Some(help) = help {
         d = d.with_help(help);
     }
     d
@@ -52,16 +58,16 @@ impl<'a> Found<'a> {
             let len = rest.find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_')).unwrap_or(rest.len());
             let w = &rest[..len];
             let kind = if keywords::all_keywords().contains(&w) { "keyword" } else { "name" };
-            return Found { text: w, describe: format!("{kind} `{w}`"), len };
+            return Found { text: w, describe: format!("{kind} `{}`", shown_name(w)), len };
         }
         if c.is_ascii_digit() {
             let len = rest.find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '.')).unwrap_or(rest.len());
-            return Found { text: &rest[..len], describe: format!("number `{}`", &rest[..len]), len };
+            return Found { text: &rest[..len], describe: format!("number `{}`", shown_name(&rest[..len])), len };
         }
         if c == '#' {
             let len =
                 1 + rest[1..].find(|ch: char| !(ch.is_ascii_alphanumeric() || ch == '_')).unwrap_or(rest.len() - 1);
-            return Found { text: &rest[..len], describe: format!("`{}`", &rest[..len]), len };
+            return Found { text: &rest[..len], describe: format!("`{}`", shown_name(&rest[..len])), len };
         }
         let len = c.len_utf8();
         Found { text: &rest[..len], describe: format!("`{}`", &rest[..len]), len }
@@ -133,7 +139,8 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::array_init | Rule::array_elem => "array elements",
         Rule::macro_call | Rule::call_args | Rule::macro_arg => "a macro call",
         Rule::constant => "a constant",
-        Rule::scene | Rule::item | Rule::value_item | Rule::value_start => "an object, modifier or directive",
+        Rule::scene | Rule::item => "an object, modifier or directive",
+        Rule::value_item | Rule::value_start => "a value",
         Rule::block => "a block",
         Rule::setting | Rule::setting_arg => "a keyword",
         Rule::map_entry => "a map entry `[value ...]`",

@@ -37,18 +37,19 @@ struct SceneParser;
 /// nesting (`rgb rgb rgb ...`) has no brackets for the structural scan to bound.
 pub const PARSE_STACK: usize = 1 << 30;
 
-/// At most this many syntax errors are reported for one file.
-const MAX_ERRORS: usize = 10;
+/// Reading a file stops after this many syntax errors.
+const MAX_ERRORS: usize = crate::diag::MAX_COUNTED_ERRORS;
 
 /// Parses one file. On failure returns every error found (at least one).
 pub fn parse(text: &str, file: FileId, interner: &mut Interner, plan: ReadPlan) -> Result<Ast, Vec<Diagnostic>> {
-    read_items(text, file, plan, |reader| {
+    let (ast, errors) = read_items(text, file, plan, |reader| {
         let mut items = Vec::new();
         while let Some(item) = reader.next_item(interner) {
             items.push(item);
         }
         Ast { items }
-    })
+    })?;
+    if errors.is_empty() { Ok(ast) } else { Err(errors) }
 }
 
 #[cfg(test)]

@@ -64,14 +64,14 @@ const READER_STACK: usize = super::PARSE_STACK;
 const READ_AHEAD: usize = 4;
 
 /// Runs the structural scan on `text`, then calls `body` with the file's items. Returns
-/// what `body` returned, or the syntax errors if there were any (then `body`'s result is
-/// dropped: a file with a syntax error is only ever reported for its syntax errors).
+/// what `body` returned with the syntax errors found (none for a sound file); a file
+/// that fails the structural scan is not read at all, and its errors are the `Err`.
 pub fn read_items<T>(
     text: &str,
     file: FileId,
     plan: ReadPlan,
     body: impl FnOnce(&mut Items<'_>) -> T,
-) -> Result<T, Vec<Diagnostic>> {
+) -> Result<(T, Vec<Diagnostic>), Vec<Diagnostic>> {
     let structure = balance::check(text, file)?;
     let cuts = cuts(text, &structure, plan.stretch_bytes);
     if plan.threads < 2 || cuts.len() < 3 {
@@ -112,7 +112,7 @@ pub fn read_items<T>(
             exhausted: false,
         }));
         let result = body(&mut items);
-        items.finish().map(|()| result)
+        Ok((result, items.finish()))
     })
 }
 
@@ -131,7 +131,8 @@ pub fn read_fragment(
     while let Some(item) = items.next_item(names) {
         out.push(item);
     }
-    items.finish().map(|()| out)
+    let errors = items.finish();
+    if errors.is_empty() { Ok(out) } else { Err(errors) }
 }
 
 /// [`read_items`] on the caller's thread only.
@@ -140,10 +141,10 @@ fn read_alone<T>(
     file: FileId,
     structure: &Structure,
     body: impl FnOnce(&mut Items<'_>) -> T,
-) -> Result<T, Vec<Diagnostic>> {
+) -> Result<(T, Vec<Diagnostic>), Vec<Diagnostic>> {
     let mut items = Items::Sequential(Stretch::new(text, file, structure, 0, usize::MAX));
     let result = body(&mut items);
-    items.finish().map(|()| result)
+    Ok((result, items.finish()))
 }
 
 /// The top-level items of one file, in order.
@@ -171,8 +172,9 @@ impl Items<'_> {
         }
     }
 
-    fn finish(self) -> Result<(), Vec<Diagnostic>> {
-        let errors = match self {
+    /// The syntax errors found.
+    fn finish(self) -> Vec<Diagnostic> {
+        match self {
             Items::Sequential(s) => s.errors,
             Items::Parallel(mut p) => {
                 // Errors past the last item handed out only count if the caller read on.
@@ -181,8 +183,7 @@ impl Items<'_> {
                 }
                 p.errors
             }
-        };
-        if errors.is_empty() { Ok(()) } else { Err(errors) }
+        }
     }
 }
 
@@ -585,7 +586,7 @@ mod tests {
     #[test]
     fn cuts_inside_items_and_error_limits_read_the_same() {
         let mut text = String::new();
-        for i in 0..60 {
+        for i in 0..360 {
             text.push_str(&format!("sphere {{ <{i}, 0, 0>, 1 pigment {{ rgb 1 }} }}\n"));
             match i % 6 {
                 0 => text.push_str("#declare A = 1 +\n  2 +\n  3;\n"),
@@ -613,17 +614,18 @@ mod tests {
         assert!(errors.len() >= MAX_ERRORS, "{} errors", errors.len());
         assert_same_as_sequential("with errors", &with_errors);
 
-        // Nine errors, then an item with two: the report stops after that item, with 11.
+        // One error short of the limit, then an item with two: the reading stops after
+        // that item, one past the limit.
         let mut over_the_limit = String::new();
-        for i in 0..14 {
-            over_the_limit.push_str(if i == 9 { "sphere { 1.2.3, 4.5.6 }\n" } else { "sphere { , }\n" });
+        for i in 0..MAX_ERRORS + 4 {
+            over_the_limit.push_str(if i == MAX_ERRORS - 1 { "sphere { 1.2.3, 4.5.6 }\n" } else { "sphere { , }\n" });
             over_the_limit.push_str("sphere { 0, 1 }\n");
         }
         assert_eq!(read(&over_the_limit, ReadPlan::SEQUENTIAL).unwrap_err().len(), MAX_ERRORS + 1);
         assert_same_as_sequential("over the limit", &over_the_limit);
 
-        // Mistakes with no good item between them: the report still stops at 10.
-        let in_a_row = "sphere { , }\n".repeat(15);
+        // Mistakes with no good item between them: the reading still stops at the limit.
+        let in_a_row = "sphere { , }\n".repeat(MAX_ERRORS + 5);
         assert_eq!(read(&in_a_row, ReadPlan::SEQUENTIAL).unwrap_err().len(), MAX_ERRORS);
         assert_same_as_sequential("in a row", &in_a_row);
     }
