@@ -45,7 +45,7 @@ fn parse_err() {
 
 #[test]
 fn eval_ok() {
-    insta::glob!("fixtures/eval/ok/*.scn", |path| {
+    insta::glob!("fixtures/eval/ok/*.{scn,pov}", |path| {
         let path = common::relative(path);
         match load::dump_scene(&path, &options()) {
             Ok(l) => {

@@ -12,15 +12,17 @@ use glam::{DAffine3, DMat3, DVec3};
 use super::builtins::rotation_xyz;
 use super::context::{describe, misplaced};
 use super::expr::{finite, float_colour_warning};
-use super::value::Value;
+use super::patterns::{PatternDraft, PatternUse};
+use super::value::{MapValue, Value};
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
-use crate::scene::graph::{Colour, Finish, Interior, MAX_PATTERN_DEPTH, Pattern, Pigment, Reflection, Texture};
+use crate::pattern::warp::Warp;
+use crate::scene::graph::{
+    Colour, Entries, Finish, Interior, MAX_PATTERN_DEPTH, MapOf, Mapped, Normal, Pattern, Pigment, Reflection,
+    SlopeMap, Texture, Transform,
+};
 use crate::syntax::ast::{Block, Expr, ExprKind, Item, ItemKind, Setting};
 use crate::syntax::keywords::{Kw, TransformOp};
-
-/// POV-Ray's default checker colours.
-const CHECKER_DEFAULTS: [DVec3; 2] = [DVec3::new(0.0, 0.0, 1.0), DVec3::new(0.0, 1.0, 0.0)];
 
 impl Evaluator<'_> {
     pub(crate) fn transform_op(&mut self, op: TransformOp, e: &Expr, span: Span) -> EvalResult<DAffine3> {
@@ -91,9 +93,9 @@ impl Evaluator<'_> {
     }
 
     pub(crate) fn pigment(&mut self, b: &Block, base: Pigment) -> EvalResult<Pigment> {
-        let mut sink = PigmentBody { pigment: base };
+        let mut sink = PigmentBody::new(base);
         self.run(&b.items, &mut sink)?;
-        Ok(sink.pigment)
+        sink.finish(b.span)
     }
 
     /// A `finish { }` block edited from `base`. A block that only names a declared
@@ -106,9 +108,9 @@ impl Evaluator<'_> {
     }
 
     pub(crate) fn texture(&mut self, b: &Block) -> EvalResult<Texture> {
-        let mut sink = TextureBody { texture: (*self.default_texture).clone() };
+        let mut sink = TextureBody::new((*self.default_texture).clone());
         self.run(&b.items, &mut sink)?;
-        Ok(sink.texture)
+        sink.finish(b.span)
     }
 
     pub(crate) fn interior(&mut self, b: &Block, base: Interior) -> EvalResult<Interior> {
@@ -182,6 +184,7 @@ impl Sink for DefaultBody {
             Kw::Pigment => self.texture.pigment = ev.pigment(b, self.texture.pigment.clone())?,
             Kw::Finish => self.texture.finish = ev.finish(b, &self.texture.finish.clone())?,
             Kw::Texture => self.texture = ev.texture(b)?,
+            Kw::Normal => self.texture.normal = Some(ev.normal(b, self.texture.normal.clone())?),
             _ => {
                 return misplaced(item, &describe(item), "`#default`").map_err(|e| {
                     e.with_help("`#default` takes `pigment { }`, `normal { }`, `finish { }` or `texture { }`")
@@ -229,16 +232,136 @@ impl Sink for TransformBody {
 
 struct PigmentBody {
     pigment: Pigment,
+    /// The pattern being written, if any (a patterned base pigment starts it).
+    draft: PatternDraft,
+    /// The base pigment's entries, kept unless new ones are written.
+    entries: Option<Entries<Pigment>>,
+    /// A block pattern's entries as written after its keyword.
+    list: Option<Vec<Pigment>>,
+    map: Option<MapOf<Pigment>>,
+    /// The block pattern whose entries were just written, with how many it takes: a
+    /// colour right after them is one entry too many.
+    entries_just_read: Option<(Kw, usize)>,
 }
 
 impl PigmentBody {
+    fn new(base: Pigment) -> PigmentBody {
+        let mut body = PigmentBody {
+            pigment: Pigment::default(),
+            draft: PatternDraft::default(),
+            entries: None,
+            list: None,
+            map: None,
+            entries_just_read: None,
+        };
+        body.replace(base);
+        body
+    }
+
+    /// Starts again from `p`, keeping nothing written before.
+    fn replace(&mut self, p: Pigment) {
+        (self.draft, self.entries) = match &p.pattern {
+            Pattern::Mapped(m) => (PatternDraft::from_spec(&m.spec), Some(m.entries.clone())),
+            Pattern::Solid(_) => (PatternDraft::default(), None),
+        };
+        self.list = None;
+        self.map = None;
+        self.pigment = p;
+    }
+
     fn transform(&mut self, m: DAffine3) {
         self.pigment.transform = self.pigment.transform.then(m);
     }
+
+    /// A warp applies after the transforms written before it, which therefore move into
+    /// the pattern's warp list.
+    fn warp(&mut self, w: Warp) {
+        let before = std::mem::replace(&mut self.pigment.transform, Transform::IDENTITY);
+        if before != Transform::IDENTITY {
+            self.draft.warps.push(Warp::Transform(before.matrix().inverse()));
+        }
+        self.draft.warps.push(w);
+    }
+
+    /// The pigment with its pattern and entries put together.
+    fn finish(mut self, span: Span) -> EvalResult<Pigment> {
+        let Some(spec) = self.draft.spec() else { return Ok(self.pigment) };
+        let entries = match spec.pattern.block_count() {
+            Some(n) => {
+                let mut list = self.list.take().unwrap_or_else(|| match self.entries.take() {
+                    Some(Entries::List(l)) => l,
+                    _ => Vec::new(),
+                });
+                let defaults = block_defaults(&spec.pattern);
+                while list.len() < n {
+                    list.push(Pigment::solid(Colour::rgb(defaults[list.len() % defaults.len()])));
+                }
+                Entries::List(list)
+            }
+            None => match (self.map.take(), self.entries.take()) {
+                (Some(m), _) => Entries::Map(m),
+                (None, Some(Entries::Map(m))) => Entries::Map(m),
+                _ => Entries::Map(grey_ramp()),
+            },
+        };
+        let mapped = Mapped::new(spec, entries).or_else(|_| too_deep(span))?;
+        self.pigment.pattern = Pattern::Mapped(Rc::new(mapped));
+        Ok(self.pigment)
+    }
+}
+
+/// POV-Ray's default map for continuous patterns: black to white.
+fn grey_ramp() -> MapOf<Pigment> {
+    Rc::from(vec![(0.0, Pigment::solid(Colour::BLACK)), (1.0, Pigment::solid(Colour::rgb(DVec3::ONE)))])
+}
+
+/// POV-Ray's default colours of the block patterns.
+fn block_defaults(p: &crate::pattern::patterns::Pattern) -> &'static [DVec3] {
+    use crate::pattern::patterns::Pattern as P;
+    const BLUE: DVec3 = DVec3::new(0.0, 0.0, 1.0);
+    const GREEN: DVec3 = DVec3::new(0.0, 1.0, 0.0);
+    const RED: DVec3 = DVec3::new(1.0, 0.0, 0.0);
+    const BRICK: [DVec3; 2] = [DVec3::new(0.5, 0.5, 0.5), DVec3::new(0.6, 0.15, 0.15)];
+    const HEXAGON: [DVec3; 3] = [BLUE, GREEN, RED];
+    const OTHERS: [DVec3; 6] =
+        [BLUE, GREEN, RED, DVec3::new(1.0, 1.0, 0.0), DVec3::new(0.0, 1.0, 1.0), DVec3::new(1.0, 0.0, 1.0)];
+    match p {
+        P::Brick { .. } => &BRICK,
+        P::Hexagon => &HEXAGON,
+        _ => &OTHERS,
+    }
+}
+
+fn too_deep<T>(span: Span) -> EvalResult<T> {
+    error(format!("patterns nested more than {MAX_PATTERN_DEPTH} deep"), span, "one level too many")
+}
+
+/// A block pattern's entries: at most as many as the pattern has.
+fn check_entry_count(pattern: Option<&crate::pattern::patterns::Pattern>, s: &Setting, given: usize) -> EvalResult<()> {
+    let Some(n) = pattern.and_then(|p| p.block_count()) else {
+        if let Some(extra) = s.args.get(s.args.len() - given) {
+            return error(format!("`{}` takes no entries", s.kw.text()), extra.span, "unexpected value")
+                .map_err(|e| e.with_help("a colour for a continuous pattern goes in a `color_map { }`"));
+        }
+        return Ok(());
+    };
+    if given > n {
+        let extra = &s.args[s.args.len() - given + n];
+        return error(
+            format!("`{}` takes at most {n} entries, found {given}", s.kw.text()),
+            extra.span,
+            "one entry too many",
+        );
+    }
+    Ok(())
 }
 
 impl Sink for PigmentBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if let (Some((kw, n)), ItemKind::Value(e)) = (self.entries_just_read.take(), &item.kind) {
+            return error(format!("`{}` takes at most {n} entries", kw.text()), e.span, "one entry too many")
+                .map_err(|err| err.with_help("a colour after a block pattern's entries would replace the pattern"));
+        }
         if let Some(m) = ev.transform_item(item)? {
             self.transform(m);
             return Ok(());
@@ -247,7 +370,7 @@ impl Sink for PigmentBody {
             ItemKind::Value(e) => {
                 match ev.eval(e)? {
                     // A declared pigment replaces the whole pigment.
-                    Value::Pigment(p) => self.pigment = (*p).clone(),
+                    Value::Pigment(p) => self.replace((*p).clone()),
                     // A colour replaces the pattern; transforms are kept.
                     v => {
                         if let Value::Float(f) = v {
@@ -255,27 +378,10 @@ impl Sink for PigmentBody {
                         }
                         let c = ev.colour_of(&v, e.span)?;
                         finite(&c.to_array(), e.span)?;
-                        self.pigment.pattern = Pattern::Solid(c);
+                        let transform = self.pigment.transform.clone();
+                        self.replace(Pigment { pattern: Pattern::Solid(c), transform });
                     }
                 }
-                Ok(())
-            }
-            ItemKind::Setting(s) if s.kw == Kw::Checker => {
-                let entries = &s.args;
-                let mut pigments = [
-                    Pigment::solid(Colour::rgb(CHECKER_DEFAULTS[0])),
-                    Pigment::solid(Colour::rgb(CHECKER_DEFAULTS[1])),
-                ];
-                for (slot, e) in pigments.iter_mut().zip(entries) {
-                    *slot = ev.pigment_entry(e)?;
-                }
-                self.pigment.pattern = Pattern::checker(pigments).or_else(|_| {
-                    error(
-                        format!("patterns nested more than {MAX_PATTERN_DEPTH} deep"),
-                        item.span,
-                        "one level too many",
-                    )
-                })?;
                 Ok(())
             }
             ItemKind::Setting(s) if channel(s.kw).is_some() => {
@@ -290,7 +396,320 @@ impl Sink for PigmentBody {
                 set_channel(c, s.kw, v);
                 Ok(())
             }
+            ItemKind::Setting(s) if matches!(s.kw, Kw::QuickColor | Kw::QuickColour) => {
+                // Only for quick previews; it never changes a full render.
+                ev.eval_colour(ev.one_arg(s)?).map(|_| ())
+            }
+            ItemKind::Setting(s) => {
+                let Some(rest) = ev.pattern_setting(&mut self.draft, s, PatternUse::Pigment)? else {
+                    return misplaced(item, &describe(item), "a pigment");
+                };
+                if ev_is_pattern_keyword(&self.draft, s) {
+                    check_entry_count(self.draft.pattern.as_ref(), s, rest.len())?;
+                    if !rest.is_empty() {
+                        let mut list = Vec::with_capacity(rest.len());
+                        for e in rest {
+                            list.push(ev.pigment_entry(e)?);
+                        }
+                        let full = self.draft.pattern.as_ref().and_then(|p| p.block_count());
+                        if full == Some(list.len()) {
+                            self.entries_just_read = full.map(|n| (s.kw, n));
+                        }
+                        self.list = Some(list);
+                    }
+                }
+                Ok(())
+            }
+            ItemKind::Block(b) => match b.kw {
+                Kw::Warp => {
+                    let w = ev.warp_block(b)?;
+                    self.warp(w);
+                    Ok(())
+                }
+                Kw::ColorMap | Kw::ColourMap => {
+                    self.map = Some(ev.colour_map(b)?);
+                    Ok(())
+                }
+                Kw::PigmentMap => {
+                    self.map = Some(ev.pigment_map(b)?);
+                    Ok(())
+                }
+                _ => misplaced(item, &describe(item), "a pigment"),
+            },
             _ => misplaced(item, &describe(item), "a pigment"),
+        }
+    }
+}
+
+/// Whether `s` is the pattern keyword just read into `draft` (not a modifier).
+fn ev_is_pattern_keyword(draft: &PatternDraft, s: &Setting) -> bool {
+    draft.at == Some(s.keyword_span)
+}
+
+impl Evaluator<'_> {
+    /// `pigment_map { [v pigment items] ... }`.
+    fn pigment_map(&mut self, b: &Block) -> EvalResult<MapOf<Pigment>> {
+        let mut declared = None;
+        let read = self.map_entries_or_declared(b, &mut declared)?;
+        if let Some(Value::Map(m)) = declared {
+            return match &*m {
+                MapValue::Pigments(p) => Ok(p.clone()),
+                other => error(format!("expected a pigment map, found {}", other.name()), b.span, "not a pigment map"),
+            };
+        }
+        let mut out = Vec::with_capacity(read.entries.len());
+        for (v, e, span) in read.entries {
+            let mut sink = PigmentBody::new(Pigment::default());
+            self.run(&e.items, &mut sink)?;
+            out.push((v, sink.finish(span)?));
+        }
+        Ok(out.into())
+    }
+
+    /// `normal { ... }` edited from `base`.
+    pub(crate) fn normal(&mut self, b: &Block, base: Option<Rc<Normal>>) -> EvalResult<Rc<Normal>> {
+        let mut sink = NormalBody::new(base.as_deref().cloned());
+        self.run(&b.items, &mut sink)?;
+        sink.finish(b.span).map(Rc::new)
+    }
+
+    /// `normal_map { [v normal items] ... }`.
+    fn normal_map(&mut self, b: &Block) -> EvalResult<MapOf<Normal>> {
+        let mut declared = None;
+        let read = self.map_entries_or_declared(b, &mut declared)?;
+        if let Some(Value::Map(m)) = declared {
+            return match &*m {
+                MapValue::Normals(n) => Ok(n.clone()),
+                other => error(format!("expected a normal map, found {}", other.name()), b.span, "not a normal map"),
+            };
+        }
+        let mut out = Vec::with_capacity(read.entries.len());
+        for (v, e, span) in read.entries {
+            let mut sink = NormalBody::new(None);
+            self.run(&e.items, &mut sink)?;
+            out.push((v, sink.finish(span)?));
+        }
+        Ok(out.into())
+    }
+
+    /// `texture_map { [v texture items] ... }`.
+    fn texture_map(&mut self, b: &Block) -> EvalResult<MapOf<Rc<Texture>>> {
+        let mut declared = None;
+        let read = self.map_entries_or_declared(b, &mut declared)?;
+        if let Some(Value::Map(m)) = declared {
+            return match &*m {
+                MapValue::Textures(t) => Ok(t.clone()),
+                other => error(format!("expected a texture map, found {}", other.name()), b.span, "not a texture map"),
+            };
+        }
+        let mut out = Vec::with_capacity(read.entries.len());
+        for (v, e, span) in read.entries {
+            let mut sink = TextureBody::new((*self.default_texture).clone());
+            self.run(&e.items, &mut sink)?;
+            out.push((v, Rc::new(sink.finish(span)?)));
+        }
+        Ok(out.into())
+    }
+
+    /// A declared map: `#declare M = color_map { ... }`.
+    pub(crate) fn map_value(&mut self, b: &Block) -> EvalResult<Value> {
+        let m = match b.kw {
+            Kw::ColorMap | Kw::ColourMap => MapValue::Pigments(self.colour_map(b)?),
+            Kw::PigmentMap => MapValue::Pigments(self.pigment_map(b)?),
+            Kw::NormalMap => MapValue::Normals(self.normal_map(b)?),
+            Kw::TextureMap => MapValue::Textures(self.texture_map(b)?),
+            _ => MapValue::Slopes(self.slope_map(b)?),
+        };
+        Ok(Value::Map(Rc::new(m)))
+    }
+
+    /// A normal from a value or a `normal { }` block: a block pattern's entries.
+    fn normal_entry(&mut self, e: &Expr) -> EvalResult<Normal> {
+        if let ExprKind::Block(b) = &e.kind
+            && b.kw == Kw::Normal
+        {
+            return self.normal(b, None).map(|n| (*n).clone());
+        }
+        match self.eval(e)? {
+            Value::Normal(n) => Ok((*n).clone()),
+            v => error(format!("expected a normal, found {}", v.type_name()), e.span, "not a normal"),
+        }
+    }
+
+    /// A texture from a value or a `texture { }` block: a block pattern's entries.
+    fn texture_entry(&mut self, e: &Expr) -> EvalResult<Rc<Texture>> {
+        if let ExprKind::Block(b) = &e.kind
+            && b.kw == Kw::Texture
+        {
+            return self.texture(b).map(Rc::new);
+        }
+        match self.eval(e)? {
+            Value::Texture(t) => Ok(t),
+            v => error(format!("expected a texture, found {}", v.type_name()), e.span, "not a texture"),
+        }
+    }
+}
+
+struct NormalBody {
+    normal: Option<Normal>,
+    draft: PatternDraft,
+    amount: Option<f64>,
+    accuracy: Option<f64>,
+    slope_map: Option<SlopeMap>,
+    list: Option<Vec<Normal>>,
+    map: Option<MapOf<Normal>>,
+    transform: Transform,
+}
+
+impl NormalBody {
+    fn new(base: Option<Normal>) -> NormalBody {
+        let mut body = NormalBody {
+            normal: None,
+            draft: PatternDraft::default(),
+            amount: None,
+            accuracy: None,
+            slope_map: None,
+            list: None,
+            map: None,
+            transform: Transform::IDENTITY,
+        };
+        if let Some(n) = base {
+            body.replace(n);
+        }
+        body
+    }
+
+    fn replace(&mut self, n: Normal) {
+        self.draft = PatternDraft::from_spec(&n.spec);
+        self.amount = Some(n.amount);
+        self.accuracy = Some(n.accuracy);
+        self.slope_map = n.slope_map.clone();
+        self.list = None;
+        self.map = None;
+        self.transform = n.transform.clone();
+        self.normal = Some(n);
+    }
+
+    fn finish(self, span: Span) -> EvalResult<Normal> {
+        let base = self.normal;
+        let Some(spec) = self.draft.spec() else {
+            return match base {
+                Some(mut n) => {
+                    n.transform = self.transform;
+                    Ok(n)
+                }
+                None => error("this `normal { }` names no pattern", span, "no pattern")
+                    .map_err(|e| e.with_help("write a pattern and its depth, such as `normal { bumps 0.5 }`")),
+            };
+        };
+        let entries = match (self.list, self.map) {
+            (Some(list), _) => Some(Entries::List(list)),
+            (None, Some(map)) => Some(Entries::Map(map)),
+            (None, None) => base.as_ref().and_then(|b| b.entries.as_ref()).map(|m| m.entries.clone()),
+        };
+        let entries = match entries {
+            Some(e) => Some(Rc::new(Mapped::new(spec.clone(), e).or_else(|_| too_deep(span))?)),
+            None => None,
+        };
+        Ok(Normal {
+            spec,
+            amount: self.amount.unwrap_or(crate::pattern::normals::DEFAULT_AMOUNT),
+            accuracy: self.accuracy.unwrap_or(crate::pattern::normals::DEFAULT_ACCURACY),
+            slope_map: self.slope_map,
+            entries,
+            transform: self.transform,
+        })
+    }
+}
+
+impl Sink for NormalBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if let Some(m) = ev.transform_item(item)? {
+            self.transform = self.transform.then(m);
+            return Ok(());
+        }
+        match &item.kind {
+            ItemKind::Value(e) => match ev.eval(e)? {
+                Value::Normal(n) => {
+                    self.replace((*n).clone());
+                    Ok(())
+                }
+                // `onion 0.6`: the depth after a pattern that takes no values of its own.
+                Value::Float(f) if self.draft.pattern.is_some() => {
+                    super::expr::finite(&[f], e.span)?;
+                    self.amount = Some(f);
+                    Ok(())
+                }
+                other => error(format!("expected a normal, found {}", other.type_name()), e.span, "not a normal")
+                    .map_err(|err| match other {
+                        Value::Float(_) => err.with_help("a depth follows the pattern: `normal { bumps 0.5 }`"),
+                        _ => err,
+                    }),
+            },
+            ItemKind::Setting(s) if matches!(s.kw, Kw::BumpSize | Kw::Accuracy | Kw::NoBumpScale) => {
+                match s.kw {
+                    Kw::BumpSize => self.amount = Some(ev.setting_float(s)?),
+                    Kw::Accuracy => self.accuracy = Some(ev.setting_float(s)?),
+                    _ => {
+                        ev.flag(s)?;
+                    }
+                }
+                Ok(())
+            }
+            ItemKind::Setting(s) => {
+                let Some(rest) = ev.pattern_setting(&mut self.draft, s, PatternUse::Normal)? else {
+                    return misplaced(item, &describe(item), "a normal");
+                };
+                if !ev_is_pattern_keyword(&self.draft, s) {
+                    return Ok(());
+                }
+                let block = self.draft.pattern.as_ref().and_then(|p| p.block_count());
+                match (block, rest) {
+                    (_, []) => {}
+                    (None, [amount]) => self.amount = Some(ev.eval_float(amount)?),
+                    (None, [_, extra, ..]) => {
+                        return error(format!("`{}` takes one depth", s.kw.text()), extra.span, "unexpected value");
+                    }
+                    (Some(_), rest) => {
+                        // `checker 0.5`: a block pattern with a depth but no entries.
+                        if let [one] = rest
+                            && !matches!(one.kind, ExprKind::Block(_))
+                            && let Value::Float(f) = ev.eval(one)?
+                        {
+                            self.amount = Some(f);
+                            return Ok(());
+                        }
+                        check_entry_count(self.draft.pattern.as_ref(), s, rest.len())?;
+                        let mut list = Vec::with_capacity(rest.len());
+                        for e in rest {
+                            list.push(ev.normal_entry(e)?);
+                        }
+                        self.list = Some(list);
+                    }
+                }
+                Ok(())
+            }
+            ItemKind::Block(b) => match b.kw {
+                Kw::Warp => {
+                    let w = ev.warp_block(b)?;
+                    let before = std::mem::replace(&mut self.transform, Transform::IDENTITY);
+                    if before != Transform::IDENTITY {
+                        self.draft.warps.push(Warp::Transform(before.matrix().inverse()));
+                    }
+                    self.draft.warps.push(w);
+                    Ok(())
+                }
+                Kw::SlopeMap => {
+                    self.slope_map = Some(ev.slope_map(b)?);
+                    Ok(())
+                }
+                Kw::NormalMap => {
+                    self.map = Some(ev.normal_map(b)?);
+                    Ok(())
+                }
+                _ => misplaced(item, &describe(item), "a normal"),
+            },
+            _ => misplaced(item, &describe(item), "a normal"),
         }
     }
 }
@@ -429,12 +848,73 @@ impl Sink for ReflectionBody<'_> {
 
 struct TextureBody {
     texture: Texture,
+    /// A pattern of textures: `texture_map` or a block pattern of textures.
+    draft: PatternDraft,
+    list: Option<Vec<Rc<Texture>>>,
+    map: Option<MapOf<Rc<Texture>>>,
+    /// The transforms written so far, for a pattern of textures.
+    transform: Transform,
 }
 
 impl TextureBody {
+    fn new(base: Texture) -> TextureBody {
+        let mut body = TextureBody {
+            texture: base.clone(),
+            draft: PatternDraft::default(),
+            list: None,
+            map: None,
+            transform: Transform::IDENTITY,
+        };
+        body.replace(base);
+        body
+    }
+
+    fn replace(&mut self, t: Texture) {
+        self.draft = PatternDraft::default();
+        self.list = None;
+        self.map = None;
+        self.transform = Transform::IDENTITY;
+        if let Some((m, transform)) = &t.mapped {
+            self.draft = PatternDraft::from_spec(&m.spec);
+            self.transform = transform.clone();
+            match &m.entries {
+                Entries::Map(e) => self.map = Some(e.clone()),
+                Entries::List(l) => self.list = Some(l.clone()),
+            }
+        }
+        self.texture = t;
+    }
+
     fn transform(&mut self, m: DAffine3) {
-        let p = &mut self.texture.pigment;
-        p.transform = p.transform.then(m);
+        self.texture.transform_by(m);
+        self.transform = self.transform.then(m);
+    }
+
+    fn finish(mut self, span: Span) -> EvalResult<Texture> {
+        let Some(spec) = self.draft.spec() else {
+            if self.map.is_some() {
+                return error("this `texture_map` has no pattern to follow", span, "no pattern").map_err(|e| {
+                    e.with_help("write a pattern before the map, such as `gradient x texture_map { ... }`")
+                });
+            }
+            return Ok(self.texture);
+        };
+        let entries = match (spec.pattern.block_count(), self.list.take(), self.map.take()) {
+            (Some(n), Some(list), _) if list.len() == n => Entries::List(list),
+            (None, _, Some(map)) => Entries::Map(map),
+            (Some(n), _, _) => {
+                return error(format!("this pattern of textures needs {n} textures"), span, "textures missing")
+                    .map_err(|e| e.with_help("write them after the pattern: `checker texture { A } texture { B }`"));
+            }
+            (None, _, None) => {
+                return error("this texture's pattern has no `texture_map`", span, "no texture map").map_err(|e| {
+                    e.with_help("a pattern in a texture picks textures: add `texture_map { [0 T1] [1 T2] }`")
+                });
+            }
+        };
+        let mapped = Mapped::new(spec, entries).or_else(|_| too_deep(span))?;
+        self.texture.mapped = Some((Rc::new(mapped), self.transform));
+        Ok(self.texture)
     }
 }
 
@@ -447,7 +927,7 @@ impl Sink for TextureBody {
         match &item.kind {
             ItemKind::Value(e) => match ev.eval(e)? {
                 Value::Texture(t) => {
-                    self.texture = (*t).clone();
+                    self.replace((*t).clone());
                     Ok(())
                 }
                 other => error(format!("expected a texture, found {}", other.type_name()), e.span, "not a texture")
@@ -458,6 +938,22 @@ impl Sink for TextureBody {
                         _ => err,
                     }),
             },
+            ItemKind::Setting(s) => {
+                let Some(rest) = ev.pattern_setting(&mut self.draft, s, PatternUse::Texture)? else {
+                    return misplaced(item, &describe(item), "a texture");
+                };
+                if ev_is_pattern_keyword(&self.draft, s) {
+                    check_entry_count(self.draft.pattern.as_ref(), s, rest.len())?;
+                    if !rest.is_empty() {
+                        let mut list = Vec::with_capacity(rest.len());
+                        for e in rest {
+                            list.push(ev.texture_entry(e)?);
+                        }
+                        self.list = Some(list);
+                    }
+                }
+                Ok(())
+            }
             ItemKind::Block(b) => match b.kw {
                 Kw::Pigment => {
                     let base = self.texture.pigment.clone();
@@ -466,6 +962,23 @@ impl Sink for TextureBody {
                 }
                 Kw::Finish => {
                     self.texture.finish = ev.finish(b, &self.texture.finish.clone())?;
+                    Ok(())
+                }
+                Kw::Normal => {
+                    self.texture.normal = Some(ev.normal(b, self.texture.normal.clone())?);
+                    Ok(())
+                }
+                Kw::TextureMap => {
+                    self.map = Some(ev.texture_map(b)?);
+                    Ok(())
+                }
+                Kw::Warp => {
+                    let w = ev.warp_block(b)?;
+                    let before = std::mem::replace(&mut self.transform, Transform::IDENTITY);
+                    if before != Transform::IDENTITY {
+                        self.draft.warps.push(Warp::Transform(before.matrix().inverse()));
+                    }
+                    self.draft.warps.push(w);
                     Ok(())
                 }
                 _ => misplaced(item, &describe(item), "a texture"),

@@ -21,6 +21,7 @@ mod materials;
 mod modifiers;
 mod objects;
 mod params;
+mod patterns;
 mod scope;
 mod settings;
 mod splines;

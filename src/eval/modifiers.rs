@@ -70,7 +70,23 @@ impl Evaluator<'_> {
             }
             Kw::Texture => {
                 let t = self.texture(b)?;
-                self.attach_texture(node, t);
+                self.layer_texture(node, t);
+                Ok(())
+            }
+            Kw::Normal => {
+                let base = node.texture.as_ref().and_then(|t| t.texture.normal.clone());
+                let base = base.map(|n| {
+                    let mut n = (*n).clone();
+                    if let Some(att) = &node.texture {
+                        let world_from_texture = node.transform * att.local_from_texture.matrix();
+                        if world_from_texture != glam::DAffine3::IDENTITY {
+                            n.transform = n.transform.then(world_from_texture);
+                        }
+                    }
+                    Rc::new(n)
+                });
+                let normal = self.normal(b, base)?;
+                self.edit_texture(node, |t| t.normal = Some(normal));
                 Ok(())
             }
             Kw::Interior => {

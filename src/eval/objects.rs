@@ -31,6 +31,10 @@ impl Evaluator<'_> {
         Ok(match b.kw {
             k if k.is_object() => Value::Object(Rc::new(self.object(b)?)),
             Kw::Pigment => Value::Pigment(Rc::new(self.pigment(b, Default::default())?)),
+            Kw::Normal => Value::Normal(self.normal(b, None)?),
+            Kw::ColorMap | Kw::ColourMap | Kw::PigmentMap | Kw::NormalMap | Kw::TextureMap | Kw::SlopeMap => {
+                self.map_value(b)?
+            }
             Kw::Finish => {
                 let base = self.default_texture.finish.clone();
                 Value::Finish(self.finish(b, &base)?)
@@ -135,6 +139,17 @@ impl Evaluator<'_> {
         node.texture = Some(AttachedTexture { texture: Rc::new(texture), local_from_texture });
     }
 
+    /// Puts `texture` on top of the object's texture, if it has one: the layers below
+    /// show where it lets light through.
+    pub(crate) fn layer_texture(&self, node: &mut ObjectNode, mut texture: Texture) {
+        if let Some(att) = node.texture.take() {
+            let mut below = (*att.texture).clone();
+            rebase_texture(&mut below, node.transform, &att.local_from_texture);
+            texture.under = Some(Rc::new(below));
+        }
+        self.attach_texture(node, texture);
+    }
+
     /// The object's pigment as it stands at this point of its body, as the base for a
     /// `pigment { }` block.
     pub(crate) fn current_pigment(&self, node: &ObjectNode) -> Pigment {
@@ -157,7 +172,7 @@ impl Evaluator<'_> {
             local_from_texture: Transform::IDENTITY,
         });
         let texture = Rc::make_mut(&mut att.texture);
-        rebase(&mut texture.pigment, now, &att.local_from_texture);
+        rebase_texture(texture, now, &att.local_from_texture);
         edit(texture);
         att.local_from_texture = attachment(now, texture);
     }
@@ -201,10 +216,21 @@ fn primitive(kw: Kw, a: &Args) -> Option<Result<crate::scene::graph::Primitive, 
 /// Where a texture attached now sits relative to the object: the inverse of the
 /// transforms so far, so that only later ones move it. A plain colour does not care.
 fn attachment(world_from_local: DAffine3, texture: &Texture) -> Transform {
-    if texture.pigment.is_uniform() || world_from_local == DAffine3::IDENTITY {
+    if texture.is_uniform() || world_from_local == DAffine3::IDENTITY {
         Transform::IDENTITY
     } else {
         Transform::new(world_from_local.inverse())
+    }
+}
+
+/// [`rebase`] for a whole texture: its pigment, normal, pattern and layers.
+fn rebase_texture(t: &mut Texture, world_from_local: DAffine3, local_from_texture: &Transform) {
+    if t.is_uniform() {
+        return;
+    }
+    let world_from_texture = world_from_local * local_from_texture.matrix();
+    if world_from_texture != DAffine3::IDENTITY {
+        t.transform_by(world_from_texture);
     }
 }
 

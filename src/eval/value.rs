@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use glam::{DAffine3, DVec3};
 
-use crate::scene::graph::{CameraSpec, Colour, Finish, Interior, ObjectNode, Pigment, Texture};
+use crate::scene::graph::{CameraSpec, Colour, Finish, Interior, MapOf, ObjectNode, Pigment, SlopeMap, Texture};
 use crate::syntax::ast::MacroDef;
 
 #[derive(Clone, Debug)]
@@ -21,6 +21,9 @@ pub enum Value {
     Str(Arc<str>),
     Object(Rc<ObjectNode>),
     Pigment(Rc<Pigment>),
+    Normal(Rc<crate::scene::graph::Normal>),
+    /// A declared `color_map`, `pigment_map`, `normal_map`, `texture_map` or `slope_map`.
+    Map(Rc<MapValue>),
     Finish(Rc<Finish>),
     Texture(Rc<Texture>),
     Interior(Rc<Interior>),
@@ -36,6 +39,27 @@ pub enum Value {
     /// Stands in for a value whose computation failed and was already reported, so that
     /// later uses stay silent instead of cascading into more errors.
     Poison,
+}
+
+/// The entries of a declared map.
+#[derive(Clone, Debug, PartialEq)]
+pub enum MapValue {
+    /// `color_map` (solid pigments) and `pigment_map`.
+    Pigments(MapOf<Pigment>),
+    Normals(MapOf<crate::scene::graph::Normal>),
+    Textures(MapOf<Rc<Texture>>),
+    Slopes(SlopeMap),
+}
+
+impl MapValue {
+    pub fn name(&self) -> &'static str {
+        match self {
+            MapValue::Pigments(_) => "a colour or pigment map",
+            MapValue::Normals(_) => "a normal map",
+            MapValue::Textures(_) => "a texture map",
+            MapValue::Slopes(_) => "a slope map",
+        }
+    }
 }
 
 /// A vector of 2 to 5 components.
@@ -78,6 +102,8 @@ impl Value {
                 _ => "an object".into(),
             },
             Value::Pigment(_) => "a pigment".into(),
+            Value::Normal(_) => "a normal".into(),
+            Value::Map(m) => m.name().into(),
             Value::Finish(_) => "a finish".into(),
             Value::Texture(_) => "a texture".into(),
             Value::Interior(_) => "an interior".into(),

@@ -7,6 +7,7 @@ pub mod lights;
 pub mod pigment;
 pub mod sampler;
 pub mod shading;
+pub mod surface;
 pub mod trace;
 
 use std::time::{Duration, Instant};

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use crate::scene::flat::{FlatPigment, PatternKind, PatternNode};
+use crate::scene::flat::{FlatEntries, FlatPigment, PatternNode};
 
 /// A pigment sample: colour, filter, transmit.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,38 +18,74 @@ impl Sample {
     pub fn transmitted(&self) -> DVec3 {
         self.rgb * self.filter + DVec3::splat(self.transmit)
     }
+
+    fn solid(c: [f32; 5]) -> Sample {
+        Sample { rgb: DVec3::new(c[0].into(), c[1].into(), c[2].into()), filter: c[3].into(), transmit: c[4].into() }
+    }
+
+    fn lerp(self, other: Sample, t: f64) -> Sample {
+        Sample {
+            rgb: self.rgb.lerp(other.rgb, t),
+            filter: self.filter + (other.filter - self.filter) * t,
+            transmit: self.transmit + (other.transmit - self.transmit) * t,
+        }
+    }
 }
 
-pub fn sample(p: FlatPigment, at: DVec3, patterns: &[PatternNode]) -> Sample {
+pub fn sample(p: FlatPigment, at: DVec3, patterns: &[PatternNode<FlatPigment>]) -> Sample {
     match p {
-        FlatPigment::Solid(c) => Sample {
-            rgb: DVec3::new(c[0].into(), c[1].into(), c[2].into()),
-            filter: c[3].into(),
-            transmit: c[4].into(),
-        },
+        FlatPigment::Solid(c) => Sample::solid(c),
         FlatPigment::Pattern(i) => {
             let node = &patterns[i as usize];
-            let q = node.pattern_from_world.transform_point3(at);
-            match &node.kind {
-                PatternKind::Checker(entries) => sample(entries[checker(q)], at, patterns),
+            match pick(node, at) {
+                Pick::One(e) => sample(*e, at, patterns),
+                Pick::Blend(a, b, t) => sample(*a, at, patterns).lerp(sample(*b, at, patterns), t),
             }
         }
     }
 }
 
-/// POV-Ray's checker: which of the two entries covers the cell around `q`. Points on a
-/// cell boundary belong to the cell above them (the 1e-10 nudge).
-pub fn checker(q: DVec3) -> usize {
-    let cell = |v: f64| (v + 1e-10).floor() as i64;
-    ((cell(q.x) + cell(q.y) + cell(q.z)) & 1) as usize
+/// What a pattern picks at a point: one entry, or a blend of two (`t` of the way from
+/// the first to the second).
+pub enum Pick<'a, T> {
+    One(&'a T),
+    Blend(&'a T, &'a T, f64),
+}
+
+/// The entry or entries of `node` at the world point `at`.
+pub fn pick<T>(node: &PatternNode<T>, at: DVec3) -> Pick<'_, T> {
+    match &node.entries {
+        FlatEntries::List(list) => Pick::One(&list[node.spec.block(at).min(list.len() - 1)]),
+        FlatEntries::Map(map) => map_lookup(map, node.spec.evaluate(at)),
+    }
+}
+
+/// POV-Ray's map lookup: below the first entry or above the last, that entry; between
+/// two, a linear blend; exactly on a sharp step (two entries of one value) the
+/// earlier entry.
+pub fn map_lookup<T>(map: &[(f64, T)], v: f64) -> Pick<'_, T> {
+    let first = &map[0];
+    if v <= first.0 || map.len() == 1 {
+        return Pick::One(&first.1);
+    }
+    for w in map.windows(2) {
+        let (lo, hi) = (&w[0], &w[1]);
+        if v <= hi.0 {
+            let span = hi.0 - lo.0;
+            let t = if span > 0.0 { (v - lo.0) / span } else { 1.0 };
+            return Pick::Blend(&lo.1, &hi.1, t);
+        }
+    }
+    Pick::One(&map[map.len() - 1].1)
 }
 
 /// Whether a pigment can never let light through, so a shadow ray can stop at it.
-pub fn always_opaque(p: FlatPigment, patterns: &[PatternNode]) -> bool {
+pub fn always_opaque(p: FlatPigment, patterns: &[PatternNode<FlatPigment>]) -> bool {
     match p {
         FlatPigment::Solid(c) => c[3] == 0.0 && c[4] == 0.0,
-        FlatPigment::Pattern(i) => match &patterns[i as usize].kind {
-            PatternKind::Checker(e) => e.iter().all(|&x| always_opaque(x, patterns)),
+        FlatPigment::Pattern(i) => match &patterns[i as usize].entries {
+            FlatEntries::List(e) => e.iter().all(|&x| always_opaque(x, patterns)),
+            FlatEntries::Map(e) => e.iter().all(|&(_, x)| always_opaque(x, patterns)),
         },
     }
 }
@@ -58,15 +94,22 @@ pub fn always_opaque(p: FlatPigment, patterns: &[PatternNode]) -> bool {
 mod tests {
     use super::*;
 
-    /// POV_REFERENCE §10: the origin's cell has the first colour, (-0.5,0,0) the second.
+    fn value(p: Pick<'_, u32>) -> f64 {
+        match p {
+            Pick::One(&e) => f64::from(e),
+            Pick::Blend(&a, &b, t) => f64::from(a) + (f64::from(b) - f64::from(a)) * t,
+        }
+    }
+
     #[test]
-    fn checker_matches_pov_ray() {
-        assert_eq!(checker(DVec3::ZERO), 0);
-        assert_eq!(checker(DVec3::new(0.5, 0.5, 0.5)), 0);
-        assert_eq!(checker(DVec3::new(-0.5, 0.0, 0.0)), 1);
-        assert_eq!(checker(DVec3::new(1.5, 0.5, 0.0)), 1);
-        // On a boundary the cell above wins.
-        assert_eq!(checker(DVec3::new(1.0, 0.0, 0.0)), 1);
-        assert_eq!(checker(DVec3::new(-1e-12, 0.0, 0.0)), 0);
+    fn map_lookup_clamps_blends_and_steps() {
+        let map = [(0.2, 0u32), (0.6, 10), (0.6, 20), (1.0, 30)];
+        assert_eq!(value(map_lookup(&map, 0.0)), 0.0);
+        assert!((value(map_lookup(&map, 0.4)) - 5.0).abs() < 1e-12);
+        // Exactly at the step the earlier entry wins, just above it the later one.
+        assert_eq!(value(map_lookup(&map, 0.6)), 10.0);
+        assert!((value(map_lookup(&map, 0.6 + 1e-9)) - 20.0).abs() < 1e-6);
+        assert!((value(map_lookup(&map, 0.8)) - 25.0).abs() < 1e-12);
+        assert_eq!(value(map_lookup(&map, 1.5)), 30.0);
     }
 }

@@ -11,10 +11,12 @@ use super::RayCounts;
 use super::lights::{self, AreaSampler, Incidence};
 use super::pigment;
 use super::shading::{self, Surface};
+use super::surface::{self, Layer, Materials};
 use crate::geometry::bvh::Bvh;
 use crate::geometry::{Hit, Instance, Interval, Ray, ShapeStore};
 use crate::scene::Scene;
-use crate::scene::flat::{Camera, Finish, GlobalSettings, Light, Material, PatternNode};
+use crate::scene::flat::NONE;
+use crate::scene::flat::{Camera, GlobalSettings, Light};
 
 /// Straight passes through ior-1 surfaces allowed for one ray, a guard against rays
 /// that make no progress.
@@ -47,11 +49,7 @@ pub struct Tracer {
     /// The objects of lights' `projected_through`, which are not drawn.
     projectors: Vec<Vec<Instance>>,
     store: ShapeStore,
-    materials: Vec<Material>,
-    /// `opaque[m]`: material m never lets light through, so a shadow ray can stop at it.
-    opaque: Vec<bool>,
-    finishes: Vec<Finish>,
-    patterns: Vec<PatternNode>,
+    materials: Materials,
     pub lights: Vec<Light>,
     pub background: DVec3,
     pub settings: GlobalSettings,
@@ -115,21 +113,18 @@ impl Media {
 
 impl Tracer {
     /// Builds the acceleration structure and reorders the objects to match it.
-    pub fn new(scene: Scene) -> Tracer {
+    pub fn new(mut scene: Scene) -> Tracer {
+        let materials = Materials::take(&mut scene);
         let mut bvh = Bvh::build(scene.bounds);
         let mut objects = scene.objects;
         bvh.permute_into_leaf_order(&mut objects);
-        let opaque = scene.materials.iter().map(|m| pigment::always_opaque(m.pigment, &scene.patterns)).collect();
         Tracer {
             objects,
             bvh,
             planes: scene.unbounded,
             projectors: scene.projectors,
             store: scene.store,
-            materials: scene.materials,
-            opaque,
-            finishes: scene.finishes,
-            patterns: scene.patterns,
+            materials,
             lights: scene.lights,
             background: scene.background,
             settings: scene.settings,
@@ -179,15 +174,14 @@ impl Tracer {
             if inst.no_shadow {
                 return false;
             }
-            if matches!(inst.geom, crate::geometry::Geom::Csg(_)) || !self.opaque[inst.material as usize] {
+            if matches!(inst.geom, crate::geometry::Geom::Csg(_)) || !self.materials.is_opaque(inst.material) {
                 crossings.clear();
                 self.store.crossings(inst, &ray, range, &mut crossings);
                 for h in crossings.iter().filter(|h| !h.no_shadow) {
-                    if self.opaque[h.material as usize] {
+                    if self.materials.is_opaque(h.material) {
                         return true;
                     }
-                    let m = &self.materials[h.material as usize];
-                    filter *= pigment::sample(m.pigment, ray.at(h.t), &self.patterns).transmitted();
+                    filter *= self.materials.transmittance(h.material, ray.at(h.t));
                 }
                 return filter == DVec3::ZERO;
             }
@@ -275,28 +269,65 @@ impl Tracer {
 
     /// The colour at a hit, and the straight continuation through it if there is one.
     fn shade(&self, ray: &Ray, hit: &Hit, state: RayState, counts: &mut RayCounts) -> (DVec3, Option<Onward>) {
-        let material = &self.materials[hit.material as usize];
-        let finish = &self.finishes[material.finish as usize];
         let p = ray.at(hit.t);
-        let d = ray.dir;
         let n = hit.normal.normalize();
         // Every surface is two-sided: the normal is turned to face the ray.
-        let entering = n.dot(d) < 0.0;
+        let entering = n.dot(ray.dir) < 0.0;
         let n = if entering { n } else { -n };
-        let pig = pigment::sample(material.pigment, p, &self.patterns);
-        let surface = Surface { point: p, dir: d, normal: n, pigment: pig, finish };
-        let mut colour =
-            shading::local_light(&surface, &self.settings, &self.lights, |i, inc| self.visibility(i, p, inc, counts));
+        let at = At { ray, hit, p, entering };
+        let tables = &self.materials;
+        match tables.single(hit.material) {
+            Some(m) => {
+                let pigment = pigment::sample(m.pigment, p, &tables.patterns);
+                let normal = if m.normal == NONE { n } else { surface::perturb(&tables.normals, m.normal, p, n) };
+                let finish = &tables.finishes[m.finish as usize];
+                let layer = Layer { weight: DVec3::ONE, pigment, finish, normal };
+                self.shade_layers(&at, std::slice::from_ref(&layer), pigment.transmitted(), state, counts)
+            }
+            None => {
+                let mut layers = Vec::new();
+                let through = tables.layers(hit.material, p, n, &mut layers);
+                if layers.is_empty() {
+                    return (DVec3::ZERO, None);
+                }
+                self.shade_layers(&at, &layers, through, state, counts)
+            }
+        }
+    }
 
-        let (ior_from, ior_to, media_after) = if entering {
-            (state.media.current(), f64::from(material.ior), state.media.entered(hit.medium, material.ior.into()))
+    /// The colour of the texture layers at a hit (top layer first), `through` being the
+    /// light the whole surface lets through.
+    #[inline(always)]
+    fn shade_layers<'l>(
+        &self,
+        at: &At<'_>,
+        layers: &[Layer<'l>],
+        through: DVec3,
+        state: RayState,
+        counts: &mut RayCounts,
+    ) -> (DVec3, Option<Onward>) {
+        let (p, d) = (at.p, at.ray.dir);
+        let surface = |l: &Layer<'l>| -> Surface<'l> {
+            Surface { point: p, dir: d, normal: l.normal, pigment: l.pigment, finish: l.finish }
+        };
+        let mut colour = DVec3::ZERO;
+        for l in layers {
+            let lit = shading::local_light(&surface(l), &self.settings, &self.lights, |i, inc| {
+                self.visibility(i, p, inc, counts)
+            });
+            colour += l.weight * lit;
+        }
+        let material = &self.materials.list[at.hit.material as usize];
+        let (ior_from, ior_to, media_after) = if at.entering {
+            (state.media.current(), f64::from(material.ior), state.media.entered(at.hit.medium, material.ior.into()))
         } else {
-            let after = state.media.left(hit.medium);
+            let after = state.media.left(at.hit.medium);
             (f64::from(material.ior), after.current(), after)
         };
-        let crossing = Crossing { surface, cos_i: -d.dot(n), ior_from, ior_to, media_after };
+        let top = surface(&layers[0]);
+        let crossing = Crossing { cos_i: -d.dot(top.normal), surface: top, ior_from, ior_to, media_after };
         let mut onward = None;
-        match self.transmit(&crossing, &state, counts) {
+        match self.transmit(&crossing, through, &state, counts) {
             Transmission::TotalInternal => {
                 // Total internal reflection replaces the finish's reflection, at full strength.
                 counts.reflected += 1;
@@ -305,11 +336,11 @@ impl Tracer {
             }
             Transmission::Refracted(c) => {
                 colour += c;
-                colour += self.reflect(&crossing, &state, counts);
+                colour += self.reflect(&crossing, layers, &state, counts);
             }
             Transmission::Straight(straight_on) => {
                 onward = straight_on;
-                colour += self.reflect(&crossing, &state, counts);
+                colour += self.reflect(&crossing, layers, &state, counts);
             }
         }
         (colour, onward)
@@ -320,8 +351,7 @@ impl Tracer {
     // `transmit` and `reflect` are parts of `shade`, split out to be read apart; kept
     // inline, as out of line they cost whitted.pov about 10% (large moved values).
     #[inline(always)]
-    fn transmit(&self, x: &Crossing<'_>, state: &RayState, counts: &mut RayCounts) -> Transmission {
-        let filtered = x.surface.pigment.transmitted();
+    fn transmit(&self, x: &Crossing<'_>, filtered: DVec3, state: &RayState, counts: &mut RayCounts) -> Transmission {
         if crate::colour::grey(filtered).abs().min(1.0) <= self.settings.adc_bailout {
             return Transmission::Straight(None);
         }
@@ -346,24 +376,33 @@ impl Tracer {
         }
     }
 
-    /// The light the finish's `reflection` mirrors, one level deeper.
+    /// The light the layers' `reflection` mirrors, one level deeper.
     #[inline(always)]
-    fn reflect(&self, x: &Crossing<'_>, state: &RayState, counts: &mut RayCounts) -> DVec3 {
-        let reflection = &x.surface.finish.reflection;
-        if reflection.is_none() {
-            return DVec3::ZERO;
+    fn reflect(&self, x: &Crossing<'_>, layers: &[Layer<'_>], state: &RayState, counts: &mut RayCounts) -> DVec3 {
+        let mut refl = DVec3::ZERO;
+        let mut exponent = None;
+        for l in layers {
+            let reflection = &l.finish.reflection;
+            if !reflection.is_none() {
+                refl += l.weight * shading::reflectivity(reflection, x.cos_i, x.ior_to / x.ior_from, l.pigment.rgb);
+                exponent.get_or_insert(reflection.exponent);
+            }
         }
-        let refl = shading::reflectivity(reflection, x.cos_i, x.ior_to / x.ior_from, x.surface.pigment.rgb);
         let strongest = refl.max_element();
-        if strongest <= 0.0 {
-            return DVec3::ZERO;
-        }
+        let Some(e) = exponent.filter(|_| strongest > 0.0) else { return DVec3::ZERO };
         counts.reflected += 1;
         let next = RayState { level: state.level + 1, weight: state.weight * strongest, straight_passes: 0, ..*state };
         let seen = self.trace(&x.mirror(), next, counts);
-        let e = reflection.exponent;
         refl * if e == 1.0 { seen } else { seen.max(DVec3::ZERO).powf(1.0 / e) }
     }
+}
+
+/// Where a ray hit, for shading.
+struct At<'a> {
+    ray: &'a Ray,
+    hit: &'a Hit,
+    p: DVec3,
+    entering: bool,
 }
 
 /// A ray meeting a surface, with the normal turned towards the ray: the media on

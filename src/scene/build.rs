@@ -11,14 +11,19 @@ use std::time::{Duration, Instant};
 use glam::{DAffine3, DVec3};
 
 use super::camera;
-use super::flat::{Camera, FlatPigment, Light, Material, PatternKind, PatternNode, Scene};
+use super::flat::{Camera, FlatEntries, FlatNormal, FlatPigment, Light, Material, NONE, PatternNode, Scene};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
-use super::graph::{CameraSpec, Colour, Finish, GlobalSettings, Interior, ObjectNode, Pattern, Pigment, Texture};
+use super::graph::{
+    CameraSpec, Colour, Entries, Finish, GlobalSettings, Interior, Nested, Normal, ObjectNode, Pattern, Pigment,
+    Texture,
+};
 use crate::budget::{self, Account, Memory, OverBudget};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::bvh::Box32;
 use crate::geometry::csg::{CsgNode, CsgTree, Leaf, NodeKind};
 use crate::geometry::{Aabb, Geom, Instance, Shape, ShapeStore, Xform};
+use crate::pattern::spec::PatternSpec;
+use crate::pattern::warp::Warp;
 
 /// Where the evaluator delivers top-level objects (and lights, which are objects too).
 pub trait GraphSink {
@@ -117,7 +122,7 @@ impl SceneBuilder {
     ) -> Result<Scene, Diagnostic> {
         self.flush()?;
         let camera: Camera = camera::resolve(camera.unwrap_or(&CameraSpec::default()), image, dialect)?;
-        let Materials { list, finishes, patterns, .. } = self.materials;
+        let Materials { list, finishes, patterns, normals, texture_maps, .. } = self.materials;
         Ok(Scene {
             camera,
             lights: self.lights,
@@ -132,6 +137,8 @@ impl SceneBuilder {
             materials: list,
             finishes,
             patterns,
+            normals,
+            texture_maps,
         })
     }
 }
@@ -314,7 +321,9 @@ struct SharedMaterial {
 struct Materials {
     list: Vec<Material>,
     finishes: Vec<Finish>,
-    patterns: Vec<PatternNode>,
+    patterns: Vec<PatternNode<FlatPigment>>,
+    normals: Vec<FlatNormal>,
+    texture_maps: Vec<PatternNode<u32>>,
     /// Equal finishes are stored once.
     finish_ids: HashMap<[u64; 24], u32>,
     /// The finish of the previous object, which the next one very often shares; the
@@ -325,7 +334,7 @@ struct Materials {
 
 impl Materials {
     fn intern(&mut self, o: &FlatLeaf<'_>, memory: &Memory) -> Result<u32, OverBudget> {
-        let uniform = o.texture.is_none_or(|t| t.pigment.is_uniform());
+        let uniform = o.texture.is_none_or(|t| t.is_uniform());
         // A texture used by one object only needs no lookup; this keeps a scene of a
         // million individually coloured spheres free of a million-entry map.
         let shareable = uniform
@@ -346,16 +355,78 @@ impl Materials {
     }
 
     fn push(&mut self, o: &FlatLeaf<'_>, memory: &Memory) -> Result<u32, OverBudget> {
-        // A pigment that copies itself expands exponentially: refuse it before expanding.
-        let nodes = o.texture.map_or(0, |t| t.pigment.nodes());
-        memory.check(nodes.saturating_mul(std::mem::size_of::<PatternNode>() as u64))?;
-        let (pigment, finish) = match o.texture {
-            Some(t) => (self.pigment(&t.pigment, o.texture_frame, memory)?, self.finish(&t.finish, memory)?),
-            None => (FlatPigment::Solid([0.0; 5]), self.default_finish(memory)?),
-        };
+        // A pattern that copies itself expands exponentially: refuse it before expanding.
+        let nodes = o.texture.map_or(0, |t| t.nodes());
+        memory.check(nodes.saturating_mul(std::mem::size_of::<PatternNode<FlatPigment>>() as u64))?;
         let ior = o.interior.map_or(1.0, |i| i.ior) as f32;
-        budget::push(&mut self.list, Material { pigment, finish, ior }, memory)?;
+        match o.texture {
+            Some(t) => self.texture(t, o.texture_frame, ior, memory),
+            None => {
+                let finish = self.default_finish(memory)?;
+                self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)
+            }
+        }
+    }
+
+    fn add(&mut self, m: Material, memory: &Memory) -> Result<u32, OverBudget> {
+        budget::push(&mut self.list, m, memory)?;
         Ok((self.list.len() - 1) as u32)
+    }
+
+    /// The material of `t` with its layers under it, `world_from_frame` being where the
+    /// texture's enclosing space sits in the world.
+    fn texture(
+        &mut self,
+        t: &Texture,
+        world_from_frame: DAffine3,
+        ior: f32,
+        memory: &Memory,
+    ) -> Result<u32, OverBudget> {
+        let under = match &t.under {
+            Some(u) => self.texture(u, world_from_frame, ior, memory)?,
+            None => NONE,
+        };
+        let material = match &t.mapped {
+            Some((mapped, transform)) => {
+                let world_from_pattern = world_from_frame * transform.matrix();
+                let entries = flat_entries(&mapped.entries, |tex| self.texture(tex, world_from_pattern, ior, memory))?;
+                let node = PatternNode { spec: world_spec(&mapped.spec, world_from_pattern), entries };
+                budget::push(&mut self.texture_maps, node, memory)?;
+                let finish = self.default_finish(memory)?;
+                let texture_map = (self.texture_maps.len() - 1) as u32;
+                Material { under, texture_map, ..Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior) }
+            }
+            None => {
+                let pigment = self.pigment(&t.pigment, world_from_frame, memory)?;
+                let finish = self.finish(&t.finish, memory)?;
+                let normal = match &t.normal {
+                    Some(n) => self.normal(n, world_from_frame, memory)?,
+                    None => NONE,
+                };
+                Material { normal, under, ..Material::plain(pigment, finish, ior) }
+            }
+        };
+        self.add(material, memory)
+    }
+
+    fn normal(&mut self, n: &Normal, world_from_frame: DAffine3, memory: &Memory) -> Result<u32, OverBudget> {
+        let world_from_pattern = world_from_frame * n.transform.matrix();
+        let (spec, entries) = match &n.entries {
+            Some(m) => {
+                let entries = flat_entries(&m.entries, |sub| self.normal(sub, world_from_pattern, memory))?;
+                (&m.spec, Some(entries))
+            }
+            None => (&n.spec, None),
+        };
+        let flat = FlatNormal {
+            spec: world_spec(spec, world_from_pattern),
+            amount: n.amount,
+            accuracy: n.accuracy,
+            slope_map: n.slope_map.as_ref().map(|m| m.to_vec()),
+            entries,
+        };
+        budget::push(&mut self.normals, flat, memory)?;
+        Ok((self.normals.len() - 1) as u32)
     }
 
     fn finish(&mut self, f: &Rc<Finish>, memory: &Memory) -> Result<u32, OverBudget> {
@@ -389,16 +460,33 @@ impl Materials {
         let world_from_pattern = world_from_frame * p.transform.matrix();
         Ok(match &p.pattern {
             Pattern::Solid(c) => FlatPigment::Solid(c.to_array().map(|v| v as f32)),
-            Pattern::Checker(c) => {
-                let a = self.pigment(&c.entries[0], world_from_pattern, memory)?;
-                let b = self.pigment(&c.entries[1], world_from_pattern, memory)?;
-                let node = PatternNode {
-                    pattern_from_world: world_from_pattern.inverse(),
-                    kind: PatternKind::Checker([a, b]),
-                };
+            Pattern::Mapped(m) => {
+                let entries = flat_entries(&m.entries, |e| self.pigment(e, world_from_pattern, memory))?;
+                let node = PatternNode { spec: world_spec(&m.spec, world_from_pattern), entries };
                 budget::push(&mut self.patterns, node, memory)?;
                 FlatPigment::Pattern((self.patterns.len() - 1) as u32)
             }
         })
     }
+}
+
+/// The entries of a pattern, each flattened by `flatten`.
+fn flat_entries<T, U, E>(
+    entries: &Entries<T>,
+    mut flatten: impl FnMut(&T) -> Result<U, E>,
+) -> Result<FlatEntries<U>, E> {
+    Ok(match entries {
+        Entries::Map(m) => FlatEntries::Map(m.iter().map(|(v, e)| Ok((*v, flatten(e)?))).collect::<Result<_, E>>()?),
+        Entries::List(l) => FlatEntries::List(l.iter().map(flatten).collect::<Result<_, E>>()?),
+    })
+}
+
+/// `spec` evaluated at world points: the map from the world into pattern space comes
+/// first, so it is the innermost (last) entry of the warp list.
+fn world_spec(spec: &PatternSpec, world_from_pattern: DAffine3) -> PatternSpec {
+    let mut spec = spec.clone();
+    if world_from_pattern != DAffine3::IDENTITY {
+        spec.warps.push(Warp::Transform(world_from_pattern.inverse()));
+    }
+    spec
 }

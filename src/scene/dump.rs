@@ -10,7 +10,7 @@ use super::build::GraphSink;
 use super::camera;
 use super::flat::{Light, LightKind};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, flatten};
-use super::graph::{CameraSpec, Colour, Finish, GlobalSettings, ObjectNode, Pattern, Pigment};
+use super::graph::{CameraSpec, Colour, Entries, Finish, GlobalSettings, ObjectNode, Pattern, Pigment, Texture};
 use crate::budget::{Account, Memory, OverBudget};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
@@ -221,10 +221,7 @@ fn shape_text(shape: &Shape) -> String {
 fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
     write_matrix(out, indent, "world_from_object", &o.world_from_object);
     match o.texture {
-        Some(t) => {
-            let _ = writeln!(out, "{indent}pigment {}", pigment_text(&t.pigment, &o.texture_frame));
-            let _ = writeln!(out, "{indent}finish {}", finish_text(&t.finish));
-        }
+        Some(t) => write_texture(out, t, &o.texture_frame, indent),
         None => {
             let _ =
                 writeln!(out, "{indent}pigment (default) {}", pigment_text(&Pigment::default(), &DAffine3::IDENTITY));
@@ -253,33 +250,102 @@ fn write_matrix(out: &mut String, indent: &str, name: &str, m: &DAffine3) {
     }
 }
 
+/// A texture's pigment, finish and normal, or its pattern of textures, then the layers
+/// under it.
+fn write_texture(out: &mut String, t: &Texture, frame: &DAffine3, indent: &str) {
+    match &t.mapped {
+        Some((m, transform)) => {
+            let frame = *frame * transform.matrix();
+            let _ = writeln!(out, "{indent}texture pattern {}{}", spec_text(&m.spec), frame_text(&frame));
+            let entries: Vec<(String, &Texture)> = match &m.entries {
+                Entries::List(l) => l.iter().enumerate().map(|(i, e)| (format!("entry {i}"), &**e)).collect(),
+                Entries::Map(map) => map.iter().map(|(v, e)| (format!("[{}]", num(*v)), &**e)).collect(),
+            };
+            for (key, e) in entries {
+                let _ = writeln!(out, "{indent}  {key}");
+                write_texture(out, e, &frame, &format!("{indent}    "));
+            }
+        }
+        None => {
+            let _ = writeln!(out, "{indent}pigment {}", pigment_text(&t.pigment, frame));
+            let _ = writeln!(out, "{indent}finish {}", finish_text(&t.finish));
+            if let Some(n) = &t.normal {
+                let frame = *frame * n.transform.matrix();
+                let _ = writeln!(
+                    out,
+                    "{indent}normal {} amount {}{}",
+                    spec_text(&n.spec),
+                    num(n.amount),
+                    frame_text(&frame)
+                );
+            }
+        }
+    }
+    if let Some(u) = &t.under {
+        let _ = writeln!(out, "{indent}layer under");
+        write_texture(out, u, frame, &format!("{indent}  "));
+    }
+}
+
 fn pigment_text(p: &Pigment, world_from_frame: &DAffine3) -> String {
     let frame = *world_from_frame * p.transform.matrix();
     match &p.pattern {
         Pattern::Solid(c) => colour_text(c),
-        Pattern::Checker(c) => {
-            let [a, b] = &c.entries;
-            let mut s = format!("checker({}, {})", pigment_text(a, &frame), pigment_text(b, &frame));
-            if frame != DAffine3::IDENTITY {
-                let m = frame;
-                let _ = write!(
-                    s,
-                    " world_from_pattern [{} {} {} {} {} {} {} {} {} | {}]",
-                    num(m.matrix3.x_axis.x),
-                    num(m.matrix3.y_axis.x),
-                    num(m.matrix3.z_axis.x),
-                    num(m.matrix3.x_axis.y),
-                    num(m.matrix3.y_axis.y),
-                    num(m.matrix3.z_axis.y),
-                    num(m.matrix3.x_axis.z),
-                    num(m.matrix3.y_axis.z),
-                    num(m.matrix3.z_axis.z),
-                    vec3(m.translation)
-                );
-            }
-            s
+        Pattern::Mapped(m) => {
+            let entries: Vec<String> = match &m.entries {
+                Entries::List(l) => l.iter().map(|e| pigment_text(e, &frame)).collect(),
+                Entries::Map(map) => {
+                    map.iter().map(|(v, e)| format!("[{} {}]", num(*v), pigment_text(e, &frame))).collect()
+                }
+            };
+            format!("{}({}){}", spec_text(&m.spec), entries.join(", "), frame_text(&frame))
         }
     }
+}
+
+/// A pattern with the modifiers that differ from its defaults.
+fn spec_text(spec: &crate::pattern::spec::PatternSpec) -> String {
+    let name = format!("{:?}", spec.pattern);
+    let mut s = name.split([' ', '(', '{']).next().unwrap_or("").to_lowercase();
+    if let crate::pattern::patterns::Pattern::Gradient(v) = spec.pattern {
+        let _ = write!(s, " {}", vec3(v));
+    }
+    let default = crate::pattern::spec::PatternSpec::new(spec.pattern.clone());
+    if spec.frequency != default.frequency {
+        let _ = write!(s, " frequency {}", num(spec.frequency));
+    }
+    if spec.phase != default.phase {
+        let _ = write!(s, " phase {}", num(spec.phase));
+    }
+    if let Some(w) = spec.wave {
+        let _ = write!(s, " {}_wave", format!("{w:?}").to_lowercase());
+    }
+    if let Some(t) = spec.turbulence {
+        let _ = write!(s, " turbulence {}", vec3(t.amount));
+    }
+    if !spec.warps.is_empty() {
+        let _ = write!(s, " warps {}", spec.warps.len());
+    }
+    s
+}
+
+fn frame_text(m: &DAffine3) -> String {
+    if *m == DAffine3::IDENTITY {
+        return String::new();
+    }
+    format!(
+        " world_from_pattern [{} {} {} {} {} {} {} {} {} | {}]",
+        num(m.matrix3.x_axis.x),
+        num(m.matrix3.y_axis.x),
+        num(m.matrix3.z_axis.x),
+        num(m.matrix3.x_axis.y),
+        num(m.matrix3.y_axis.y),
+        num(m.matrix3.z_axis.y),
+        num(m.matrix3.x_axis.z),
+        num(m.matrix3.y_axis.z),
+        num(m.matrix3.z_axis.z),
+        vec3(m.translation)
+    )
 }
 
 fn colour_text(c: &Colour) -> String {

@@ -5,12 +5,13 @@
 //! It is kept compact so that a million objects are cheap: a sphere needs no matrix,
 //! materials are shared by index, and finishes are stored once per distinct finish.
 
-use glam::{DAffine3, DVec3};
+use glam::DVec3;
 
 // Finishes and settings are plain data, the same in the graph and the flat scene.
 pub use super::graph::{Finish, GlobalSettings, Reflection};
 use crate::geometry::bvh::Box32;
 pub use crate::geometry::{Instance, ShapeStore};
+use crate::pattern::spec::PatternSpec;
 
 /// A pigment reduced to what the tracer evaluates: a colour, or a pattern node.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,23 +21,56 @@ pub enum FlatPigment {
     Pattern(u32),
 }
 
-/// A patterned pigment with its full world-to-pattern transform.
+/// A pattern with its full world-to-pattern map as the innermost entry of its warp
+/// list, so that it is evaluated at world points, and what it picks: pigments (in
+/// `Scene::patterns`), normals (`Scene::normals`) or materials (`Scene::texture_maps`).
 #[derive(Clone, Debug, PartialEq)]
-pub struct PatternNode {
-    pub pattern_from_world: DAffine3,
-    pub kind: PatternKind,
+pub struct PatternNode<T> {
+    pub spec: PatternSpec,
+    pub entries: FlatEntries<T>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
-pub enum PatternKind {
-    Checker([FlatPigment; 2]),
+pub enum FlatEntries<T> {
+    /// Values in increasing order.
+    Map(Vec<(f64, T)>),
+    List(Vec<T>),
 }
+
+/// A flattened `normal { }`: the pattern (evaluated at world points), or entries that
+/// replace its own perturbation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FlatNormal {
+    pub spec: PatternSpec,
+    pub amount: f64,
+    pub accuracy: f64,
+    pub slope_map: Option<Vec<(f64, [f64; 2])>>,
+    /// Indices into `Scene::normals`.
+    pub entries: Option<FlatEntries<u32>>,
+}
+
+/// No normal, layer or texture map.
+pub const NONE: u32 = u32::MAX;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Material {
     pub pigment: FlatPigment,
     pub finish: u32,
     pub ior: f32,
+    /// Index into `Scene::normals`, or [`NONE`].
+    pub normal: u32,
+    /// The layer under this one (an index into `Scene::materials`), or [`NONE`].
+    pub under: u32,
+    /// Index into `Scene::texture_maps`, or [`NONE`]: when set, it decides the
+    /// surface instead of this material's pigment, finish and normal.
+    pub texture_map: u32,
+}
+
+impl Material {
+    /// A plain material of one texture layer.
+    pub fn plain(pigment: FlatPigment, finish: u32, ior: f32) -> Material {
+        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE }
+    }
 }
 
 /// The resolved camera. For the perspective camera, rays leave `location` towards
@@ -130,7 +164,10 @@ pub struct Scene {
     pub projectors: Vec<Vec<Instance>>,
     pub materials: Vec<Material>,
     pub finishes: Vec<Finish>,
-    pub patterns: Vec<PatternNode>,
+    pub patterns: Vec<PatternNode<FlatPigment>>,
+    pub normals: Vec<FlatNormal>,
+    /// Texture maps; entries are indices into `materials`.
+    pub texture_maps: Vec<PatternNode<u32>>,
 }
 
 impl Scene {
@@ -147,6 +184,6 @@ mod tests {
     #[test]
     fn instances_stay_small() {
         assert!(std::mem::size_of::<Instance>() <= 56, "{}", std::mem::size_of::<Instance>());
-        assert_eq!(std::mem::size_of::<Material>(), 32);
+        assert_eq!(std::mem::size_of::<Material>(), 44);
     }
 }

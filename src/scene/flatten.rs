@@ -18,7 +18,7 @@ use std::rc::Rc;
 use glam::{DAffine3, DMat3, DVec3};
 
 use super::flat::{AreaLight, Light};
-use super::graph::{AttachedTexture, CsgOp, Interior, LightKind, LightSpec, ObjectKind, ObjectNode, Texture};
+use super::graph::{AttachedTexture, CsgOp, Interior, LightKind, LightSpec, Nested, ObjectKind, ObjectNode, Texture};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
 
@@ -79,7 +79,7 @@ impl FlatObject<'_> {
     /// Pattern nodes the object's pigments flatten into, all leaves together
     /// (saturating): a pigment that copies itself grows exponentially when expanded.
     pub fn pattern_nodes(&self) -> u64 {
-        let leaf = |l: &FlatLeaf<'_>| l.texture.map_or(0, |t| t.pigment.nodes());
+        let leaf = |l: &FlatLeaf<'_>| l.texture.map_or(0, |t| t.nodes());
         match self {
             FlatObject::Leaf(l) => leaf(l),
             FlatObject::Csg { nodes, .. } => nodes

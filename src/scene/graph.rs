@@ -13,6 +13,7 @@ use glam::{DAffine3, DVec3};
 
 use crate::diag::Span;
 use crate::geometry::Shape;
+use crate::pattern::spec::PatternSpec;
 
 /// A colour with POV-Ray's five channels: linear red, green, blue, then filter
 /// (light passes, tinted by the colour) and transmit (light passes untinted).
@@ -69,36 +70,72 @@ impl Transform {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Pattern {
     Solid(Colour),
-    /// POV-Ray's checker: cells of side 1, the first entry where floor(x)+floor(y)+
-    /// floor(z) is even. Shared, not copied: a pigment made of two copies of itself,
-    /// again and again, stays as small as the scene that wrote it.
-    Checker(Rc<Checker>),
+    /// A pattern choosing between, or blending, pigments: `gradient y color_map { }`,
+    /// `checker Red, Blue`, `bozo pigment_map { }`. Shared, not copied: a pigment made of
+    /// two copies of itself, again and again, stays as small as the scene that wrote it.
+    Mapped(Rc<Mapped<Pigment>>),
 }
 
 /// Patterns nest at most this deep (a checker of checkers of ...). Flattening and
 /// shading recurse once per level.
 pub const MAX_PATTERN_DEPTH: u32 = 1000;
 
+/// A map or block list holds at most this many entries, as in POV-Ray.
+pub const MAX_MAP_ENTRIES: usize = 256;
+
+/// A map's `[value entry]` pairs, shared.
+pub type MapOf<T> = Rc<[(f64, T)]>;
+
+/// A `slope_map`: values to `<height, slope>`.
+pub type SlopeMap = MapOf<[f64; 2]>;
+
+/// A pattern with what it picks or blends: pigments, normals or textures.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Checker {
-    pub entries: [Pigment; 2],
-    /// Pattern nodes this checker flattens into (its own and its entries'), saturating:
-    /// sharing keeps the graph small, but flattening copies every use.
+pub struct Mapped<T> {
+    pub spec: PatternSpec,
+    pub entries: Entries<T>,
+    /// Nodes this flattens into (its own and its entries'), saturating: sharing keeps
+    /// the graph small, but flattening copies every use.
     pub nodes: u64,
     /// Levels of patterns, this one included.
     pub depth: u32,
 }
 
-impl Pattern {
-    /// A checker of `entries`, unless that nests patterns deeper than
-    /// [`MAX_PATTERN_DEPTH`].
-    pub fn checker(entries: [Pigment; 2]) -> Result<Pattern, TooDeep> {
-        let depth = 1 + entries.iter().map(Pigment::depth).max().unwrap_or(0);
+/// The entries of a pattern.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Entries<T> {
+    /// `[value entry]` pairs, values in increasing order: values between two entries
+    /// blend them, values outside take the nearest end.
+    Map(MapOf<T>),
+    /// A block pattern's entries, picked by index.
+    List(Vec<T>),
+}
+
+impl<T> Entries<T> {
+    pub fn items(&self) -> impl Iterator<Item = &T> {
+        let (map, list) = match self {
+            Entries::Map(m) => (Some(m.iter().map(|(_, t)| t)), None),
+            Entries::List(l) => (None, Some(l.iter())),
+        };
+        map.into_iter().flatten().chain(list.into_iter().flatten())
+    }
+}
+
+/// What nests: pigments, normals and textures, sized for the nesting limits.
+pub trait Nested {
+    fn nodes(&self) -> u64;
+    fn depth(&self) -> u32;
+}
+
+impl<T: Nested> Mapped<T> {
+    /// The pattern with its entries, unless that nests deeper than [`MAX_PATTERN_DEPTH`].
+    pub fn new(spec: PatternSpec, entries: Entries<T>) -> Result<Mapped<T>, TooDeep> {
+        let depth = 1 + entries.items().map(Nested::depth).max().unwrap_or(0);
         if depth > MAX_PATTERN_DEPTH {
             return Err(TooDeep);
         }
-        let nodes = entries.iter().map(Pigment::nodes).fold(1u64, u64::saturating_add);
-        Ok(Pattern::Checker(Rc::new(Checker { entries, nodes, depth })))
+        let nodes = entries.items().map(Nested::nodes).fold(1u64, u64::saturating_add);
+        Ok(Mapped { spec, entries, nodes, depth })
     }
 }
 
@@ -118,21 +155,49 @@ impl Pigment {
     pub fn is_uniform(&self) -> bool {
         matches!(self.pattern, Pattern::Solid(_))
     }
+}
 
+impl Nested for Pigment {
     /// Pattern nodes this pigment flattens into.
-    pub fn nodes(&self) -> u64 {
+    fn nodes(&self) -> u64 {
         match &self.pattern {
             Pattern::Solid(_) => 0,
-            Pattern::Checker(c) => c.nodes,
+            Pattern::Mapped(m) => m.nodes,
         }
     }
 
     /// Levels of patterns: 0 for a plain colour.
-    pub fn depth(&self) -> u32 {
+    fn depth(&self) -> u32 {
         match &self.pattern {
             Pattern::Solid(_) => 0,
-            Pattern::Checker(c) => c.depth,
+            Pattern::Mapped(m) => m.depth,
         }
+    }
+}
+
+/// `normal { PATTERN amount ... }`: how a pattern tilts the surface normal.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Normal {
+    pub spec: PatternSpec,
+    /// The bump height (`bumps 0.5`, `bump_size 0.5`); POV-Ray's default 0.5.
+    pub amount: f64,
+    /// The offset of the numerical slope's samples (default 0.02).
+    pub accuracy: f64,
+    /// `slope_map { [value <height, slope>] }`: shapes the pattern before its slope.
+    pub slope_map: Option<SlopeMap>,
+    /// `normal_map { }` or a block pattern of normals: the entries replace the pattern's
+    /// own perturbation.
+    pub entries: Option<Rc<Mapped<Normal>>>,
+    /// `world_from_pattern`.
+    pub transform: Transform,
+}
+
+impl Nested for Normal {
+    fn nodes(&self) -> u64 {
+        self.entries.as_ref().map_or(1, |m| m.nodes)
+    }
+    fn depth(&self) -> u32 {
+        self.entries.as_ref().map_or(1, |m| m.depth)
     }
 }
 
@@ -239,11 +304,60 @@ impl Finish {
 pub struct Texture {
     pub pigment: Pigment,
     pub finish: Rc<Finish>,
+    pub normal: Option<Rc<Normal>>,
+    /// `texture_map { }` or a block pattern of textures, with `world_from_pattern`:
+    /// when present it replaces the pigment, finish and normal.
+    pub mapped: Option<(Rc<Mapped<Rc<Texture>>>, Transform)>,
+    /// The layer under this one: `texture { A } texture { B }` puts B over A, and A shows
+    /// where B lets light through.
+    pub under: Option<Rc<Texture>>,
 }
 
 impl Texture {
     pub fn new(default_finish: &Rc<Finish>) -> Texture {
-        Texture { pigment: Pigment::default(), finish: default_finish.clone() }
+        Texture { pigment: Pigment::default(), finish: default_finish.clone(), normal: None, mapped: None, under: None }
+    }
+
+    /// A texture that looks the same everywhere, so its frame does not matter.
+    pub fn is_uniform(&self) -> bool {
+        self.pigment.is_uniform()
+            && self.normal.is_none()
+            && self.mapped.is_none()
+            && self.under.as_ref().is_none_or(|t| t.is_uniform())
+    }
+
+    /// Moves the texture by `m` (applied after the transforms it already has).
+    pub fn transform_by(&mut self, m: DAffine3) {
+        if !self.pigment.is_uniform() {
+            self.pigment.transform = self.pigment.transform.then(m);
+        }
+        if let Some(n) = &mut self.normal {
+            let n = Rc::make_mut(n);
+            n.transform = n.transform.then(m);
+        }
+        if let Some((_, t)) = &mut self.mapped {
+            *t = t.then(m);
+        }
+        if let Some(u) = &mut self.under {
+            Rc::make_mut(u).transform_by(m);
+        }
+    }
+}
+
+impl Nested for Rc<Texture> {
+    fn nodes(&self) -> u64 {
+        let own = match &self.mapped {
+            Some((m, _)) => m.nodes,
+            None => 1 + self.pigment.nodes() + self.normal.as_ref().map_or(0, |n| n.nodes()),
+        };
+        own.saturating_add(self.under.as_ref().map_or(0, |u| u.nodes()))
+    }
+    fn depth(&self) -> u32 {
+        let own = match &self.mapped {
+            Some((m, _)) => m.depth,
+            None => self.pigment.depth().max(self.normal.as_ref().map_or(0, |n| n.depth())),
+        };
+        own.max(self.under.as_ref().map_or(0, |u| u.depth()))
     }
 }
 

@@ -1,0 +1,574 @@
+//! Reading patterns: the pattern keyword with its own parameters, the modifiers every
+//! pattern takes (`frequency`, waves, `turbulence`, `warp { }`, ...), and the maps
+//! (`color_map`, `pigment_map`, `normal_map`, `texture_map`, `slope_map`).
+//!
+//! One reader serves `pigment { }`, `normal { }` and `texture { }`: each body hands its
+//! settings to [`Evaluator::pattern_setting`] and its blocks to
+//! [`Evaluator::pattern_block`] first, and builds its own entries.
+
+use glam::{DVec2, DVec3};
+
+use super::context::{describe, misplaced};
+use super::value::Value;
+use super::{Dialect, EvalResult, Evaluator, Sink, error};
+use crate::diag::{Diagnostic, Severity, Span};
+use crate::pattern::cellular::Crackle;
+use crate::pattern::fractals::{Fractal, FractalKind, MagnetType};
+use crate::pattern::noise::NoiseGenerator;
+use crate::pattern::patterns::{Facets, Pattern};
+use crate::pattern::spec::PatternSpec;
+use crate::pattern::turbulence::Turbulence;
+use crate::pattern::warp::{BlackHole, Mapping, MappingKind, Repeat, Warp};
+use crate::pattern::wave::Wave;
+use crate::scene::graph::{MAX_MAP_ENTRIES, MapOf, SlopeMap};
+use crate::syntax::ast::{Block, Expr, Item, ItemKind, MapEntry, Setting};
+use crate::syntax::keywords::Kw;
+
+/// Where a pattern is read, for the patterns and modifiers that only belong in some.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum PatternUse {
+    Pigment,
+    Normal,
+    Texture,
+}
+
+impl PatternUse {
+    fn block(self) -> &'static str {
+        match self {
+            PatternUse::Pigment => "a pigment",
+            PatternUse::Normal => "a normal",
+            PatternUse::Texture => "a texture",
+        }
+    }
+}
+
+/// A pattern as read so far. Modifiers may come before or after the pattern keyword;
+/// they are applied when the pattern is complete.
+#[derive(Default)]
+pub(crate) struct PatternDraft {
+    pub pattern: Option<Pattern>,
+    /// Where the pattern keyword was written.
+    pub at: Option<Span>,
+    pub warps: Vec<Warp>,
+    turbulence: Option<DVec3>,
+    octaves: Option<u32>,
+    omega: Option<f64>,
+    lambda: Option<f64>,
+    frequency: Option<f64>,
+    phase: Option<f64>,
+    wave: Option<Wave>,
+    generator: Option<NoiseGenerator>,
+    magnet: Option<MagnetType>,
+}
+
+impl PatternDraft {
+    /// A draft continuing the pattern of `spec` (a declared pigment edited further).
+    pub fn from_spec(spec: &PatternSpec) -> PatternDraft {
+        PatternDraft {
+            pattern: Some(spec.pattern.clone()),
+            warps: spec.warps.clone(),
+            turbulence: spec.turbulence.map(|t| t.amount),
+            octaves: spec.turbulence.map(|t| t.octaves),
+            omega: spec.turbulence.map(|t| t.omega),
+            lambda: spec.turbulence.map(|t| t.lambda),
+            frequency: Some(spec.frequency),
+            phase: Some(spec.phase),
+            wave: spec.wave,
+            generator: Some(spec.generator),
+            ..PatternDraft::default()
+        }
+    }
+
+    /// The finished pattern with its modifiers, or `None` if no pattern was named.
+    pub fn spec(&self) -> Option<PatternSpec> {
+        let pattern = self.pattern.clone()?;
+        let mut spec = PatternSpec::new(pattern);
+        spec.warps = self.warps.clone();
+        if let Some(amount) = self.turbulence {
+            let d = Turbulence::default();
+            spec.turbulence = Some(Turbulence {
+                amount,
+                octaves: self.octaves.unwrap_or(d.octaves),
+                omega: self.omega.unwrap_or(d.omega),
+                lambda: self.lambda.unwrap_or(d.lambda),
+            });
+        }
+        // Block patterns ignore frequency and phase, as POV-Ray does.
+        if spec.pattern.block_count().is_none() {
+            spec.frequency = self.frequency.unwrap_or(spec.frequency);
+            spec.phase = self.phase.unwrap_or(spec.phase);
+        }
+        spec.wave = self.wave.or(spec.wave);
+        spec.generator = self.generator.unwrap_or(spec.generator);
+        Some(spec)
+    }
+}
+
+/// Patterns rayscene does not evaluate: a located refusal rather than a wrong image.
+fn unavailable(kw: Kw) -> Option<&'static str> {
+    Some(match kw {
+        Kw::Tiling => "`tiling`",
+        Kw::Pavement => "`pavement`",
+        Kw::Average => "`average`",
+        Kw::ImagePattern => "`image_pattern`",
+        Kw::PigmentPattern => "`pigment_pattern`",
+        Kw::Slope => "`slope`",
+        _ => return None,
+    })
+}
+
+impl Evaluator<'_> {
+    /// Reads `s` into `draft` if it names a pattern or a pattern modifier. Returns the
+    /// values written after a pattern keyword that the pattern does not use itself: a
+    /// block pattern's entries (`checker Red, Blue`) or a normal's amount (`bumps 0.5`),
+    /// or `None` if `s` is not about patterns.
+    pub(crate) fn pattern_setting<'s>(
+        &mut self,
+        draft: &mut PatternDraft,
+        s: &'s Setting,
+        used: PatternUse,
+    ) -> EvalResult<Option<&'s [Expr]>> {
+        if let Some(name) = unavailable(s.kw) {
+            return Err(Diagnostic::error(
+                "rayscene::unsupported",
+                format!("the {name} pattern is not available in rayscene"),
+                s.keyword_span,
+            )
+            .with_label("not available")
+            .with_help("use another pattern, such as `gradient`, `bozo` or `crackle`, with a `color_map`")
+            .into());
+        }
+        if let Some(pattern) = self.pattern_keyword(draft, s, used)? {
+            draft.pattern = Some(pattern);
+            draft.at = Some(s.keyword_span);
+            let own = own_values(s.kw);
+            return Ok(Some(&s.args[own.min(s.args.len())..]));
+        }
+        if self.pattern_modifier(draft, s)? {
+            return Ok(Some(&[]));
+        }
+        Ok(None)
+    }
+
+    /// The pattern a keyword names, with its own parameters.
+    fn pattern_keyword(
+        &mut self,
+        draft: &mut PatternDraft,
+        s: &Setting,
+        used: PatternUse,
+    ) -> EvalResult<Option<Pattern>> {
+        let arg = |i: usize| s.args.get(i);
+        Ok(Some(match s.kw {
+            Kw::Agate => Pattern::Agate { turb: 1.0 },
+            Kw::Aoi => Pattern::Aoi,
+            Kw::Boxed => Pattern::Boxed,
+            Kw::Bozo => Pattern::Bozo,
+            Kw::Brick => Pattern::Brick { size: DVec3::new(8.0, 3.0, 4.5), mortar: 0.5 },
+            Kw::Bumps => Pattern::Bumps,
+            Kw::Cells => Pattern::Cells,
+            Kw::Checker => Pattern::Checker,
+            Kw::Crackle => Pattern::Crackle(Crackle::default()),
+            Kw::Cubic => Pattern::Cubic,
+            Kw::Cylindrical => Pattern::Cylindrical,
+            Kw::Dents => Pattern::Dents,
+            Kw::Facets => {
+                if used != PatternUse::Normal {
+                    return error(
+                        "`facets` is a normal pattern only",
+                        s.keyword_span,
+                        format!("not allowed in {}", used.block()),
+                    )
+                    .map_err(|e| e.with_help("write it in `normal { facets }`"));
+                }
+                Pattern::Facets(Facets::Size(0.1))
+            }
+            Kw::Gradient => Pattern::Gradient(self.setting_vec3(s)?),
+            Kw::Granite => Pattern::Granite,
+            Kw::Hexagon => Pattern::Hexagon,
+            Kw::Leopard => Pattern::Leopard,
+            Kw::Marble => Pattern::Marble,
+            Kw::Onion => Pattern::Onion,
+            Kw::Planar => Pattern::Planar,
+            Kw::Quilted => Pattern::Quilted { control0: 1.0, control1: 1.0 },
+            Kw::Radial => Pattern::Radial,
+            Kw::Ripples => Pattern::Ripples,
+            Kw::Spherical => Pattern::Spherical,
+            Kw::Spiral1 => Pattern::Spiral1(self.setting_float(s)?),
+            Kw::Spiral2 => Pattern::Spiral2(self.setting_float(s)?),
+            Kw::Spotted => Pattern::Spotted,
+            Kw::Square => Pattern::Square,
+            Kw::Triangular => Pattern::Triangular,
+            Kw::Waves => Pattern::Waves,
+            Kw::Wood => Pattern::Wood,
+            Kw::Wrinkles => Pattern::Wrinkles,
+            Kw::Mandel => {
+                let iterations = match arg(0) {
+                    Some(e) => self.iterations(e)?,
+                    None => 64,
+                };
+                let kind = match draft.magnet {
+                    Some(t) => FractalKind::MagnetMandel(t),
+                    None => FractalKind::Mandel,
+                };
+                Pattern::Fractal(Fractal::new(kind, iterations))
+            }
+            Kw::Julia => {
+                let Some(c) = arg(0) else {
+                    return error("`julia` needs its complex constant", s.keyword_span.after(), "missing `<re, im>`");
+                };
+                let c = self.eval_vec3(c, "for `julia`")?;
+                let iterations = match arg(1) {
+                    Some(e) => self.iterations(e)?,
+                    None => 64,
+                };
+                let c = DVec2::new(c.x, c.y);
+                let kind = match draft.magnet {
+                    Some(t) => FractalKind::MagnetJulia(t, c),
+                    None => FractalKind::Julia(c),
+                };
+                Pattern::Fractal(Fractal::new(kind, iterations))
+            }
+            _ => return Ok(None),
+        }))
+    }
+
+    fn iterations(&mut self, e: &Expr) -> EvalResult<u32> {
+        let n = self.eval_float(e)?;
+        if !(1.0..=1e9).contains(&n) {
+            return error("the iteration count must be between 1 and 1000000000", e.span, "out of range");
+        }
+        Ok(n as u32)
+    }
+
+    /// A modifier of the pattern (or of the pattern named in `draft`); `false` if `s`
+    /// is none.
+    fn pattern_modifier(&mut self, draft: &mut PatternDraft, s: &Setting) -> EvalResult<bool> {
+        match s.kw {
+            Kw::Frequency => draft.frequency = Some(self.setting_float(s)?),
+            Kw::Phase => draft.phase = Some(self.setting_float(s)?),
+            Kw::RampWave => draft.wave = Some(Wave::Ramp),
+            Kw::TriangleWave => draft.wave = Some(Wave::Triangle),
+            Kw::SineWave => draft.wave = Some(Wave::Sine),
+            Kw::ScallopWave => draft.wave = Some(Wave::Scallop),
+            Kw::CubicWave => draft.wave = Some(Wave::Cubic),
+            Kw::PolyWave => {
+                let e = if s.args.is_empty() { 1.0 } else { self.setting_float(s)? };
+                draft.wave = Some(Wave::Poly(e));
+            }
+            Kw::Turbulence => draft.turbulence = Some(self.setting_vec3(s)?),
+            Kw::Octaves => {
+                let n = self.setting_float(s)?;
+                if !(1.0..=10.0).contains(&n) {
+                    return error("`octaves` must be between 1 and 10", s.args[0].span, "out of range");
+                }
+                draft.octaves = Some(n as u32);
+            }
+            Kw::Omega => draft.omega = Some(self.setting_float(s)?),
+            Kw::Lambda => draft.lambda = Some(self.setting_float(s)?),
+            Kw::NoiseGenerator => {
+                let n = self.setting_float(s)?;
+                if ![1.0, 2.0, 3.0].contains(&n) {
+                    return error("`noise_generator` is 1, 2 or 3", s.args[0].span, "not 1, 2 or 3");
+                }
+                draft.generator = Some(NoiseGenerator::from_number(n as i64));
+            }
+            Kw::Magnet => {
+                let n = self.setting_float(s)?;
+                draft.magnet = Some(if n == 2.0 { MagnetType::Two } else { MagnetType::One });
+            }
+            _ => return self.pattern_parameter(draft, s),
+        }
+        Ok(true)
+    }
+
+    /// A parameter of one particular pattern (`mortar`, `control0`, `metric`, ...).
+    fn pattern_parameter(&mut self, draft: &mut PatternDraft, s: &Setting) -> EvalResult<bool> {
+        let kw = s.kw;
+        let owner = match kw {
+            Kw::AgateTurb => "agate",
+            Kw::BrickSize | Kw::Mortar => "brick",
+            Kw::Control0 | Kw::Control1 => "quilted",
+            Kw::Metric | Kw::Form | Kw::Offset | Kw::Solid => "crackle",
+            Kw::Exponent | Kw::MaxIteration | Kw::Exterior | Kw::Interior => "mandel",
+            Kw::Coords | Kw::Size => "facets",
+            _ => return Ok(false),
+        };
+        let wrong = || {
+            error(
+                format!("`{}` belongs to the `{owner}` pattern", kw.text()),
+                s.keyword_span,
+                "no such pattern before it",
+            )
+        };
+        let Some(pattern) = draft.pattern.as_mut() else { return wrong() };
+        match (pattern, kw) {
+            (Pattern::Agate { turb }, Kw::AgateTurb) => *turb = self.setting_float(s)?,
+            (Pattern::Brick { size, .. }, Kw::BrickSize) => *size = self.setting_vec3(s)?,
+            (Pattern::Brick { mortar, .. }, Kw::Mortar) => *mortar = self.setting_float(s)?,
+            (Pattern::Quilted { control0, .. }, Kw::Control0) => *control0 = self.setting_float(s)?,
+            (Pattern::Quilted { control1, .. }, Kw::Control1) => *control1 = self.setting_float(s)?,
+            (Pattern::Crackle(c), Kw::Metric) => c.metric = self.setting_float(s)?,
+            (Pattern::Crackle(c), Kw::Form) => c.form = self.setting_vec3(s)?,
+            (Pattern::Crackle(c), Kw::Offset) => c.offset = self.setting_float(s)?,
+            (Pattern::Crackle(c), Kw::Solid) => c.solid = self.flag(s)?,
+            (Pattern::Fractal(f), Kw::Exponent) => f.exponent = self.setting_float(s)?.clamp(2.0, 33.0) as u32,
+            (Pattern::Fractal(f), Kw::MaxIteration) => f.max_iteration = self.iterations(self_arg(s)?)?,
+            (Pattern::Fractal(f), Kw::Exterior | Kw::Interior) => {
+                let [kind, factor] = s.args.as_slice() else {
+                    return error(format!("`{}` takes a type and a factor", kw.text()), s.keyword_span, "two values");
+                };
+                let pair = (self.eval_float(kind)?.clamp(0.0, 8.0) as u8, self.eval_float(factor)?);
+                if kw == Kw::Exterior { f.exterior = pair } else { f.interior = pair }
+            }
+            (Pattern::Facets(f), Kw::Coords) => *f = Facets::Coords(self.setting_float(s)?),
+            (Pattern::Facets(f), Kw::Size) => *f = Facets::Size(self.setting_float(s)?),
+            _ => return wrong(),
+        }
+        Ok(true)
+    }
+
+    /// `warp { ... }`.
+    pub(crate) fn warp_block(&mut self, b: &Block) -> EvalResult<Warp> {
+        let mut sink = WarpBody { warp: None, turbulence: Turbulence::default() };
+        self.run(&b.items, &mut sink)?;
+        match sink.warp {
+            Some(w) => Ok(w),
+            None => error("this `warp { }` names no warp", b.span, "empty warp")
+                .map_err(|e| e.with_help("write `warp { turbulence 0.5 }`, `warp { repeat x }`, ...")),
+        }
+    }
+}
+
+fn self_arg(s: &Setting) -> EvalResult<&Expr> {
+    match s.args.as_slice() {
+        [one] => Ok(one),
+        _ => error(format!("`{}` takes one value", s.kw.text()), s.keyword_span, "one value"),
+    }
+}
+
+/// How many of a pattern keyword's values are its own parameters.
+fn own_values(kw: Kw) -> usize {
+    match kw {
+        Kw::Gradient | Kw::Spiral1 | Kw::Spiral2 | Kw::Mandel => 1,
+        Kw::Julia => 2,
+        _ => 0,
+    }
+}
+
+struct WarpBody {
+    warp: Option<Warp>,
+    turbulence: Turbulence,
+}
+
+impl WarpBody {
+    fn set(&mut self, w: Warp, span: Span) -> EvalResult<()> {
+        if self.warp.is_some() {
+            return error("a `warp { }` holds one warp", span, "a second warp")
+                .map_err(|e| e.with_help("write each warp in its own `warp { }`, in the order they apply"));
+        }
+        self.warp = Some(w);
+        Ok(())
+    }
+
+    fn modify(&mut self, ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<bool> {
+        let f = |ev: &mut Evaluator<'_>| ev.setting_float(s);
+        match (&mut self.warp, s.kw) {
+            (Some(Warp::Turbulence(t)), Kw::Octaves) => t.octaves = f(ev)?.clamp(1.0, 10.0) as u32,
+            (Some(Warp::Turbulence(t)), Kw::Omega) => t.omega = f(ev)?,
+            (Some(Warp::Turbulence(t)), Kw::Lambda) => t.lambda = f(ev)?,
+            (Some(Warp::Repeat(r)), Kw::Offset) => r.offset = ev.setting_vec3(s)?,
+            (Some(Warp::Repeat(r)), Kw::Flip) => r.flip = ev.setting_vec3(s)?,
+            (Some(Warp::BlackHole(h)), Kw::Strength) => h.strength = f(ev)?,
+            (Some(Warp::BlackHole(h)), Kw::Falloff) => h.falloff = f(ev)?,
+            (Some(Warp::BlackHole(h)), Kw::Inverse) => h.inverse = true,
+            (Some(Warp::BlackHole(h)), Kw::Repeat) => h.repeat = ev.setting_vec3(s)?,
+            (Some(Warp::BlackHole(h)), Kw::Turbulence) => h.turbulence = ev.setting_vec3(s)?,
+            (Some(Warp::Mapping(m)), Kw::Orientation) => m.orientation = ev.setting_vec3(s)?,
+            (Some(Warp::Mapping(m)), Kw::DistExp) => m.dist_exp = f(ev)?,
+            (Some(Warp::Mapping(m)), Kw::MajorRadius) => m.major_radius = f(ev)?,
+            (None, Kw::Octaves) => self.turbulence.octaves = f(ev)?.clamp(1.0, 10.0) as u32,
+            (None, Kw::Omega) => self.turbulence.omega = f(ev)?,
+            (None, Kw::Lambda) => self.turbulence.lambda = f(ev)?,
+            _ => return Ok(false),
+        }
+        Ok(true)
+    }
+}
+
+impl Sink for WarpBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        let ItemKind::Setting(s) = &item.kind else {
+            return misplaced(item, &describe(item), "a `warp { }`");
+        };
+        let mapping = |kind| Mapping { kind, orientation: DVec3::Z, dist_exp: 0.0, major_radius: 1.0 };
+        let warp = match s.kw {
+            Kw::Turbulence => {
+                let amount = ev.setting_vec3(s)?;
+                Warp::Turbulence(Turbulence { amount, ..self.turbulence })
+            }
+            Kw::Repeat if self.warp.is_none() => {
+                Warp::Repeat(Repeat { direction: ev.setting_vec3(s)?, offset: DVec3::ZERO, flip: DVec3::ZERO })
+            }
+            Kw::BlackHole => {
+                let [c, r] = s.args.as_slice() else {
+                    return error("`black_hole` takes a centre and a radius", s.keyword_span, "two values");
+                };
+                Warp::BlackHole(BlackHole {
+                    center: ev.eval_vec3(c, "for the centre")?,
+                    radius: ev.eval_float(r)?,
+                    strength: 1.0,
+                    falloff: 2.0,
+                    inverse: false,
+                    repeat: DVec3::ZERO,
+                    turbulence: DVec3::ZERO,
+                })
+            }
+            Kw::Cylindrical => Warp::Mapping(mapping(MappingKind::Cylindrical)),
+            Kw::Spherical => Warp::Mapping(mapping(MappingKind::Spherical)),
+            Kw::Toroidal => Warp::Mapping(mapping(MappingKind::Toroidal)),
+            Kw::Cubic => Warp::Mapping(mapping(MappingKind::Cubic)),
+            Kw::Planar => {
+                let (normal, distance) = match s.args.as_slice() {
+                    [] => (DVec3::Z, 0.0),
+                    [n, d] => (ev.eval_vec3(n, "for the plane's normal")?, ev.eval_float(d)?),
+                    _ => return error("`planar` takes a normal and a distance", s.keyword_span, "two values"),
+                };
+                Warp::Planar { normal, distance }
+            }
+            _ => {
+                if self.modify(ev, s)? {
+                    return Ok(());
+                }
+                return misplaced(item, &describe(item), "a `warp { }`");
+            }
+        };
+        self.set(warp, s.keyword_span)
+    }
+}
+
+/// A map's entries as read: values with the items of each entry.
+pub(crate) struct MapEntries<'a> {
+    pub entries: Vec<(f64, &'a MapEntry, Span)>,
+}
+
+impl Evaluator<'_> {
+    /// The `[value ...]` entries of a map block, checked: values in 0..1 and in
+    /// increasing order (a `.pov` scene gets a warning instead, as in POV-Ray), and at
+    /// most [`MAX_MAP_ENTRIES`]. Anything else in the block is given to `other`.
+    pub(crate) fn map_entries<'a>(
+        &mut self,
+        b: &'a Block,
+        mut other: impl FnMut(&mut Evaluator<'_>, &'a Item) -> EvalResult<()>,
+    ) -> EvalResult<MapEntries<'a>> {
+        let mut entries: Vec<(f64, &'a MapEntry, Span)> = Vec::new();
+        for item in &b.items {
+            let ItemKind::MapEntry(e) = &item.kind else {
+                other(self, item)?;
+                continue;
+            };
+            if entries.len() == MAX_MAP_ENTRIES {
+                return error(
+                    format!("a `{}` holds at most {MAX_MAP_ENTRIES} entries", b.kw.text()),
+                    item.span,
+                    "one entry too many",
+                );
+            }
+            let v = self.eval_float(&e.key)?;
+            let out_of_order = entries.last().is_some_and(|last| v < last.0);
+            let out_of_range = !(0.0..=1.0).contains(&v);
+            if out_of_order || out_of_range {
+                let message = if out_of_range {
+                    format!("map values run from 0 to 1, this one is {v}")
+                } else {
+                    "map entries must be in increasing order".to_string()
+                };
+                let label = if out_of_range { "outside 0..1" } else { "smaller than the entry before" };
+                let d = Diagnostic::error("rayscene::map", message, e.key.span)
+                    .with_label(label)
+                    .with_help("write the entries with their values in increasing order, from 0 to 1");
+                if self.out.dialect == Some(Dialect::Pov) {
+                    self.warn(Diagnostic { severity: Severity::Warning, ..d });
+                } else {
+                    return Err(d.into());
+                }
+            }
+            entries.push((v, e, item.span));
+        }
+        if entries.is_empty() {
+            return error(format!("this `{}` has no entries", b.kw.text()), b.span, "empty map")
+                .map_err(|e| e.with_help("write entries as `[0.5 color rgb 1]`"));
+        }
+        Ok(MapEntries { entries })
+    }
+
+    /// `color_map { [v colour] ... }` (or a declared colour map inside it).
+    pub(crate) fn colour_map(&mut self, b: &Block) -> EvalResult<MapOf<crate::scene::graph::Pigment>> {
+        let mut declared = None;
+        let read = self.map_entries_or_declared(b, &mut declared)?;
+        if let Some(Value::Map(m)) = declared {
+            return match &*m {
+                super::value::MapValue::Pigments(p) => Ok(p.clone()),
+                other => error(format!("expected a colour map, found {}", other.name()), b.span, "not a colour map"),
+            };
+        }
+        let mut out = Vec::with_capacity(read.entries.len());
+        for (v, e, span) in read.entries {
+            let c = match e.items.as_slice() {
+                [item] => match &item.kind {
+                    ItemKind::Value(x) => self.eval_colour(x)?,
+                    _ => return error("a colour map entry holds a colour", item.span, "not a colour"),
+                },
+                _ => {
+                    return error("a colour map entry holds one colour", span, "expected `[value colour]`")
+                        .map_err(|e| e.with_help("write it as `[0.5 color rgb <1, 0.5, 0>]`"));
+                }
+            };
+            out.push((v, crate::scene::graph::Pigment::solid(c)));
+        }
+        Ok(out.into())
+    }
+
+    /// The entries of a map block, or a declared map written inside it.
+    pub(crate) fn map_entries_or_declared<'a>(
+        &mut self,
+        b: &'a Block,
+        declared: &mut Option<Value>,
+    ) -> EvalResult<MapEntries<'a>> {
+        if let [item] = b.items.as_slice()
+            && let ItemKind::Value(e) = &item.kind
+        {
+            let v = self.eval(e)?;
+            if let Value::Map(_) = v {
+                *declared = Some(v);
+                return Ok(MapEntries { entries: Vec::new() });
+            }
+            return error(format!("expected a map, found {}", v.type_name()), e.span, "not a map")
+                .map_err(|e| e.with_help("write entries as `[0.5 color rgb 1]`, or a declared map"));
+        }
+        self.map_entries(b, |_, item| misplaced(item, &describe(item), &format!("a `{}`", b.kw.text())))
+    }
+
+    /// `slope_map { [v <height, slope>] ... }`.
+    pub(crate) fn slope_map(&mut self, b: &Block) -> EvalResult<SlopeMap> {
+        let mut declared = None;
+        let read = self.map_entries_or_declared(b, &mut declared)?;
+        if let Some(Value::Map(m)) = declared {
+            return match &*m {
+                super::value::MapValue::Slopes(s) => Ok(s.clone()),
+                other => error(format!("expected a slope map, found {}", other.name()), b.span, "not a slope map"),
+            };
+        }
+        let mut out = Vec::new();
+        for (v, e, span) in read.entries {
+            let [item] = e.items.as_slice() else {
+                return error("a slope map entry holds `<height, slope>`", span, "expected `[value <h, s>]`");
+            };
+            let ItemKind::Value(x) = &item.kind else {
+                return error("a slope map entry holds `<height, slope>`", item.span, "not a vector");
+            };
+            let hs = self.eval_vec3(x, "for the height and slope")?;
+            out.push((v, [hs.x, hs.y]));
+        }
+        Ok(out.into())
+    }
+}

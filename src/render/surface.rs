@@ -1,0 +1,205 @@
+//! What a material looks like at a point: its texture layers, each with a pigment
+//! sample, a finish and a normal tilted by the layer's `normal { }`.
+//!
+//! A plain texture is one layer. Layered textures (`texture { A } texture { B }`) give
+//! B, then A weighted by the light B lets through (`C * filter + transmit`), as in
+//! POV-Ray. A `texture_map` blends the layers of the two textures around the pattern's
+//! value by their weights.
+
+use glam::DVec3;
+
+use super::pigment::{self, Pick, Sample};
+use crate::pattern::normals;
+use crate::scene::Scene;
+use crate::scene::flat::{Finish, FlatEntries, FlatNormal, FlatPigment, Material, NONE, PatternNode};
+
+/// Texture layers nest (maps of layered textures of maps ...) at most this deep;
+/// deeper ones are cut off, as the scene builder already refused deeper patterns.
+const MAX_LAYER_DEPTH: u32 = 64;
+
+/// The material tables of a flattened scene.
+pub struct Materials {
+    pub list: Vec<Material>,
+    pub finishes: Vec<Finish>,
+    pub patterns: Vec<PatternNode<FlatPigment>>,
+    pub normals: Vec<FlatNormal>,
+    pub texture_maps: Vec<PatternNode<u32>>,
+    /// `opaque[m]`: material m never lets light through, so a shadow ray can stop at it.
+    opaque: Vec<bool>,
+}
+
+/// One texture layer at a point.
+#[derive(Clone, Copy, Debug)]
+pub struct Layer<'a> {
+    /// How much of this layer's light is seen, per channel.
+    pub weight: DVec3,
+    pub pigment: Sample,
+    pub finish: &'a Finish,
+    /// The unit normal, facing the ray, tilted by the layer's normal pattern.
+    pub normal: DVec3,
+}
+
+impl Materials {
+    /// Moves the material tables out of `scene`.
+    pub fn take(scene: &mut Scene) -> Materials {
+        let mut m = Materials {
+            list: std::mem::take(&mut scene.materials),
+            finishes: std::mem::take(&mut scene.finishes),
+            patterns: std::mem::take(&mut scene.patterns),
+            normals: std::mem::take(&mut scene.normals),
+            texture_maps: std::mem::take(&mut scene.texture_maps),
+            opaque: Vec::new(),
+        };
+        m.opaque = (0..m.list.len() as u32).map(|i| m.opaque_material(i, 0)).collect();
+        m
+    }
+
+    pub fn is_opaque(&self, material: u32) -> bool {
+        self.opaque[material as usize]
+    }
+
+    fn opaque_material(&self, i: u32, depth: u32) -> bool {
+        if depth > MAX_LAYER_DEPTH {
+            return false;
+        }
+        let m = &self.list[i as usize];
+        let own = if m.texture_map != NONE {
+            let node = &self.texture_maps[m.texture_map as usize];
+            entries(&node.entries).all(|&e| self.opaque_material(e, depth + 1))
+        } else {
+            pigment::always_opaque(m.pigment, &self.patterns)
+        };
+        own || (m.under != NONE && self.opaque_material(m.under, depth + 1))
+    }
+
+    /// A material of one plain layer: the common case, shaded without a layer list.
+    pub fn single(&self, material: u32) -> Option<&Material> {
+        let m = &self.list[material as usize];
+        (m.under == NONE && m.texture_map == NONE).then_some(m)
+    }
+
+    /// The layers of `material` at `p`, top first, with `n` the unit normal facing the
+    /// ray; returns the light the whole surface lets through.
+    pub fn layers<'a>(&'a self, material: u32, p: DVec3, n: DVec3, out: &mut Vec<Layer<'a>>) -> DVec3 {
+        self.collect(material, p, Some((n, out)), DVec3::ONE, 0)
+    }
+
+    /// The light the surface of `material` lets through at `p` (for shadow rays).
+    pub fn transmittance(&self, material: u32, p: DVec3) -> DVec3 {
+        self.collect(material, p, None, DVec3::ONE, 0)
+    }
+
+    fn collect<'a>(
+        &'a self,
+        i: u32,
+        p: DVec3,
+        mut out: Option<(DVec3, &mut Vec<Layer<'a>>)>,
+        weight: DVec3,
+        depth: u32,
+    ) -> DVec3 {
+        if depth > MAX_LAYER_DEPTH {
+            return DVec3::ZERO;
+        }
+        let m = &self.list[i as usize];
+        let through = if m.texture_map != NONE {
+            match pigment::pick(&self.texture_maps[m.texture_map as usize], p) {
+                Pick::One(&e) => self.collect(e, p, out.as_mut().map(|(n, o)| (*n, &mut **o)), weight, depth + 1),
+                Pick::Blend(&a, &b, t) => {
+                    let mut sum = DVec3::ZERO;
+                    for (e, w) in [(a, 1.0 - t), (b, t)] {
+                        if w > 0.0 {
+                            let o = out.as_mut().map(|(n, o)| (*n, &mut **o));
+                            sum += w * self.collect(e, p, o, weight * w, depth + 1);
+                        }
+                    }
+                    sum
+                }
+            }
+        } else {
+            let sample = pigment::sample(m.pigment, p, &self.patterns);
+            if let Some((n, layers)) = out.as_mut() {
+                let normal = if m.normal == NONE { *n } else { perturb(&self.normals, m.normal, p, *n) };
+                layers.push(Layer { weight, pigment: sample, finish: &self.finishes[m.finish as usize], normal });
+            }
+            sample.transmitted()
+        };
+        if m.under == NONE || through == DVec3::ZERO {
+            return through;
+        }
+        through * self.collect(m.under, p, out, weight * through, depth + 1)
+    }
+}
+
+fn entries<T>(e: &FlatEntries<T>) -> Box<dyn Iterator<Item = &T> + '_> {
+    match e {
+        FlatEntries::Map(m) => Box::new(m.iter().map(|(_, t)| t)),
+        FlatEntries::List(l) => Box::new(l.iter()),
+    }
+}
+
+/// The normal `n` (unit, facing the ray) at `p` tilted by normal `i`.
+pub fn perturb(normals: &[FlatNormal], i: u32, p: DVec3, n: DVec3) -> DVec3 {
+    let normal = &normals[i as usize];
+    match &normal.entries {
+        None => {
+            let slope = normal.slope_map.as_deref().map(|m| move |v: f64| slope_lookup(m, v));
+            let slope = slope.as_ref().map(|f| f as &dyn Fn(f64) -> f64);
+            normals::perturb(&normal.spec, p, n, normal.amount, normal.accuracy, slope)
+        }
+        Some(FlatEntries::List(list)) => {
+            let e = list[normal.spec.block(p).min(list.len() - 1)];
+            perturb(normals, e, p, n)
+        }
+        Some(FlatEntries::Map(map)) => match pigment::map_lookup(map, normal.spec.evaluate(p)) {
+            Pick::One(&e) => perturb(normals, e, p, n),
+            Pick::Blend(&a, &b, t) => {
+                let blended = perturb(normals, a, p, n) * (1.0 - t) + perturb(normals, b, p, n) * t;
+                blended.normalize_or(n)
+            }
+        },
+    }
+}
+
+/// A `slope_map`: between two entries `[v <height, slope>]` the height follows the
+/// cubic with those end heights and slopes (per unit of the pattern value).
+pub fn slope_lookup(map: &[(f64, [f64; 2])], v: f64) -> f64 {
+    let first = map[0];
+    if v <= first.0 || map.len() == 1 {
+        return first.1[0];
+    }
+    for w in map.windows(2) {
+        let ((v0, [h0, s0]), (v1, [h1, s1])) = (w[0], w[1]);
+        if v <= v1 {
+            let span = v1 - v0;
+            if span <= 0.0 {
+                return h1;
+            }
+            let t = (v - v0) / span;
+            let (t2, t3) = (t * t, t * t * t);
+            return (2.0 * t3 - 3.0 * t2 + 1.0) * h0
+                + (t3 - 2.0 * t2 + t) * s0 * span
+                + (-2.0 * t3 + 3.0 * t2) * h1
+                + (t3 - t2) * s1 * span;
+        }
+    }
+    map[map.len() - 1].1[0]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn slope_map_meets_its_entries_with_their_slopes() {
+        let map = [(0.0, [0.0, 1.0]), (0.5, [1.0, 0.0]), (1.0, [0.0, -1.0])];
+        assert_eq!(slope_lookup(&map, 0.0), 0.0);
+        assert!((slope_lookup(&map, 0.5) - 1.0).abs() < 1e-12);
+        assert!((slope_lookup(&map, 1.0)).abs() < 1e-12);
+        // Slope 1 at the start: a small step rises by about the step.
+        let h = slope_lookup(&map, 1e-4);
+        assert!((h / 1e-4 - 1.0).abs() < 1e-3, "{h}");
+        // A straight line when the slopes agree with the chord.
+        let line = [(0.0, [0.0, 2.0]), (1.0, [2.0, 2.0])];
+        assert!((slope_lookup(&line, 0.3) - 0.6).abs() < 1e-12);
+    }
+}

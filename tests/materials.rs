@@ -1,0 +1,103 @@
+//! Patterns, maps, normals and textures against their formulas: 3x3 renders, centre
+//! pixel, linear output. The camera sits at z = -10 looking at a wall z = 0 lit head-on by
+//! a white light behind the camera, so with `ambient 0 diffuse 1` the pixel is the
+//! pigment's colour times N.L.
+
+mod common;
+
+use glam::DVec3;
+
+const CAMERA: &str = "camera { location <0, 0, -10> look_at <0, 0, 0> }";
+const LIGHT: &str = "light_source { <0, 0, -1000> color rgb 1 }";
+const MATTE: &str = "finish { ambient 0 diffuse 1 }";
+
+fn centre(wall_texture: &str) -> DVec3 {
+    let c = common::centre_pixel(CAMERA, &format!("{LIGHT} plane {{ -z, 0 {wall_texture} }}"));
+    DVec3::from_array(c)
+}
+
+#[track_caller]
+fn assert_near(got: DVec3, want: DVec3) {
+    assert!((got - want).abs().max_element() < 1e-4, "got {got}, expected {want}");
+}
+
+#[test]
+fn a_colour_map_blends_linearly_between_entries() {
+    // The pattern moved by -0.25 puts the wall's centre at x = 0.25 in pattern space,
+    // where gradient x is 0.25: a quarter of the way from red to blue.
+    let got = centre(&format!(
+        "pigment {{ gradient x color_map {{ [0 color rgb <1, 0, 0>] [1 color rgb <0, 0, 1>] }} translate x * -0.25 }} {MATTE}"
+    ));
+    assert_near(got, DVec3::new(0.75, 0.0, 0.25));
+}
+
+#[test]
+fn a_sharp_step_takes_the_later_entry_above_it() {
+    let map = "color_map { [0.5 color rgb <1, 0, 0>] [0.5 color rgb <0, 1, 0>] }";
+    let at = |x: f64| centre(&format!("pigment {{ gradient x {map} translate x * {} }} {MATTE}", -x));
+    assert_near(at(0.4), DVec3::new(1.0, 0.0, 0.0));
+    assert_near(at(0.6), DVec3::new(0.0, 1.0, 0.0));
+}
+
+#[test]
+fn a_pigment_map_blends_the_pigments_it_evaluates() {
+    // Half way between a checker (white at the centre's cell) and black.
+    let got = centre(&format!(
+        "pigment {{ gradient x pigment_map {{ [0 checker color rgb 1, color rgb 0] [1 color rgb 0] }} translate x * -0.5 }} {MATTE}"
+    ));
+    assert_near(got, DVec3::splat(0.5));
+}
+
+#[test]
+fn a_transparent_top_layer_shows_the_layer_under_it() {
+    // The top layer lets 0.75 through untinted: a quarter of its white, three quarters
+    // of the red below.
+    let got = centre(&format!(
+        "texture {{ pigment {{ color rgb <1, 0, 0> }} {MATTE} }} texture {{ pigment {{ color rgbt <1, 1, 1, 0.75> }} {MATTE} }}"
+    ));
+    assert_near(got, DVec3::new(1.0, 0.25, 0.25));
+    // An opaque top layer hides it.
+    let hidden = centre(&format!(
+        "texture {{ pigment {{ color rgb <1, 0, 0> }} {MATTE} }} texture {{ pigment {{ color rgb 0.5 }} {MATTE} }}"
+    ));
+    assert_near(hidden, DVec3::splat(0.5));
+}
+
+#[test]
+fn a_texture_map_blends_lit_textures() {
+    // A quarter of the way from a matte white texture to one with no diffuse light.
+    let got = centre(&format!(
+        "texture {{ gradient x texture_map {{ [0 pigment {{ color rgb 1 }} {MATTE}] [1 pigment {{ color rgb 1 }} finish {{ ambient 0 diffuse 0 }}] }} translate x * -0.25 }}"
+    ));
+    assert_near(got, DVec3::splat(0.75));
+}
+
+#[test]
+fn a_normal_tilts_the_shading() {
+    // A flat wall lit head-on is at full brightness; bumps tilt its normal away from the
+    // light somewhere, so a row of points cannot all stay at 1.
+    let flat = centre(&format!("pigment {{ color rgb 1 }} {MATTE}"));
+    assert_near(flat, DVec3::ONE);
+    let bumped: Vec<f64> = (0..8)
+        .map(|i| {
+            centre(&format!(
+                "pigment {{ color rgb 1 }} normal {{ bumps 1 scale 0.3 translate x * {} }} {MATTE}",
+                i as f64 * 0.37
+            ))
+            .x
+        })
+        .collect();
+    assert!(bumped.iter().all(|&v| v <= 1.0 + 1e-9), "{bumped:?}");
+    assert!(bumped.iter().any(|&v| v < 0.99), "{bumped:?}");
+}
+
+#[test]
+fn gradient_normal_follows_the_slope() {
+    // `normal { gradient x 1 }` has the same slope everywhere, so the wall's shading is
+    // uniform and dimmer than flat, and the same at two points a period apart.
+    let at =
+        |x: f64| centre(&format!("pigment {{ color rgb 1 }} normal {{ gradient x 1 translate x * {x} }} {MATTE}")).x;
+    let (a, b) = (at(0.3), at(1.3));
+    assert!(a < 1.0 - 1e-3, "{a}");
+    assert!((a - b).abs() < 1e-9, "{a} {b}");
+}
