@@ -69,7 +69,8 @@ fn load(input: &Input, options: &Options) -> Result<Loaded<Scene>, Failure> {
     let memory = builder.memory();
     let out = ev.out;
     let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
-    let scene = builder.finish(out.camera.as_ref(), out.background, out.settings, options.image, dialect);
+    let scene =
+        builder.finish(out.camera.as_ref(), out.background, out.settings, &out.atmosphere, options.image, dialect);
     let stats = LoadStats {
         table_bytes: memory.tables(),
         flatten: flatten_during_eval + flatten_start.elapsed(),

@@ -19,6 +19,8 @@ impl Sink for SceneItems {
                     Ok(())
                 }
                 Kw::Background => ev.background(b),
+                Kw::Fog => ev.fog(b),
+                Kw::SkySphere => ev.sky_sphere(b),
                 Kw::GlobalSettings => ev.global_settings(b),
                 kw if kw.is_object() => {
                     let mut node = ev.object(b)?;

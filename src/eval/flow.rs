@@ -5,6 +5,7 @@
 //! limit, a `#while` whose condition reads only variables its body never writes is
 //! stopped after one iteration, and macro calls nest only so deep.
 
+use std::rc::Rc;
 use std::sync::Arc;
 
 use super::context::ValueSink;
@@ -14,8 +15,8 @@ use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Note, Span};
 use crate::syntax::ast::{
-    ArrayInit, CaseTest, Declare, Expr, ExprKind, For, Ident, If, IfDef, Item, ItemKind, MacroDef, MessageKind, Switch,
-    While,
+    ArrayInit, Block, CaseTest, Declare, Expr, ExprKind, For, Ident, If, IfDef, Item, ItemKind, MacroDef, MessageKind,
+    Switch, While,
 };
 use crate::syntax::intern::Symbol;
 use crate::syntax::keywords::Builtin;
@@ -49,6 +50,9 @@ impl Evaluator<'_> {
             }
         };
         let needs_semicolon = matches!(value, Value::Float(_) | Value::Vector(_) | Value::Colour(_));
+        if matches!(value, Value::Texture(_)) && d.indices.is_empty() {
+            self.texture_declared = Some((d.name.sym, d.local));
+        }
         self.assign(d, value)?;
         if needs_semicolon && d.semicolon.is_none() {
             let name = self.name(d.name.sym).to_string();
@@ -61,6 +65,24 @@ impl Evaluator<'_> {
             .with_help("a `#declare` or `#local` of a float, vector or colour must end with `;`")
             .into());
         }
+        Ok(())
+    }
+
+    /// `#declare T = texture { A } texture { B }`: the texture block right after a
+    /// declared texture is a layer on top of it, as in POV-Ray.
+    pub(crate) fn layer_declared_texture(&mut self, b: &Block) -> EvalResult<()> {
+        let Some((sym, local)) = self.texture_declared else { return Ok(()) };
+        let mut top = self.texture(b)?;
+        if let Some(Value::Texture(below)) = self.scopes.get(sym) {
+            top.under = Some(below.clone());
+        }
+        let value = Value::Texture(Rc::new(top));
+        if local {
+            self.scopes.local(sym, value);
+        } else {
+            self.scopes.declare(sym, value);
+        }
+        self.texture_declared = Some((sym, local));
         Ok(())
     }
 

@@ -18,7 +18,7 @@ use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
 use crate::pattern::warp::Warp;
 use crate::scene::graph::{
-    Colour, Entries, Finish, Interior, MAX_PATTERN_DEPTH, MapOf, Mapped, Normal, Pattern, Pigment, Reflection,
+    Colour, Entries, Fade, Finish, Interior, MAX_PATTERN_DEPTH, MapOf, Mapped, Normal, Pattern, Pigment, Reflection,
     SlopeMap, Texture, Transform,
 };
 use crate::syntax::ast::{Block, Expr, ExprKind, Item, ItemKind, Setting};
@@ -796,6 +796,7 @@ impl FinishBody {
                 }
                 f.roughness = r;
             }
+            Kw::ConserveEnergy => f.conserve_energy = ev.flag(s)?,
             // A bare `metallic` means 1.
             Kw::Metallic => f.metallic = if s.args.is_empty() { 1.0 } else { ev.setting_float(s)? },
             Kw::Reflection => {
@@ -1002,6 +1003,17 @@ impl Sink for InteriorBody {
                 }
                 other => error(format!("expected an interior, found {}", other.type_name()), e.span, "not an interior"),
             },
+            ItemKind::Setting(s)
+                if matches!(s.kw, Kw::FadeDistance | Kw::FadePower | Kw::FadeColor | Kw::FadeColour) =>
+            {
+                let fade = self.interior.fade.get_or_insert(Fade { distance: 0.0, power: 0.0, colour: DVec3::ZERO });
+                match s.kw {
+                    Kw::FadeDistance => fade.distance = ev.setting_float(s)?,
+                    Kw::FadePower => fade.power = ev.setting_float(s)?,
+                    _ => fade.colour = ev.eval_colour(ev.one_arg(s)?)?.rgb,
+                }
+                Ok(())
+            }
             ItemKind::Setting(s) if s.kw == Kw::Ior => {
                 let ior = ev.setting_float(s)?;
                 if ior <= 0.0 {

@@ -42,7 +42,7 @@ use crate::scene::GraphSink;
 use crate::scene::graph::{CameraSpec, Colour, Finish, GlobalSettings, Texture};
 use crate::syntax::ast::{Ast, ExprKind, Item, ItemKind};
 use crate::syntax::intern::{Interner, Symbol};
-use crate::syntax::keywords;
+use crate::syntax::keywords::{self, Kw};
 use scope::Scopes;
 
 /// Limits that turn runaway scenes into errors instead of hangs or crashes.
@@ -142,6 +142,7 @@ pub struct Output {
     pub camera: Option<CameraSpec>,
     pub background: Colour,
     pub settings: GlobalSettings,
+    pub atmosphere: crate::scene::graph::Atmosphere,
     pub warnings: Vec<Diagnostic>,
     /// Text written by `#debug`.
     pub debug: String,
@@ -220,6 +221,8 @@ pub struct Evaluator<'a> {
     pub(crate) version: f64,
     /// What `#default` has made of the default texture so far.
     pub(crate) default_texture: Rc<Texture>,
+    /// The texture just declared, which a following `texture { }` layers onto.
+    pub(crate) texture_declared: Option<(Symbol, bool)>,
     /// Regions kept as text that are being read, innermost last, with their text as read
     /// (conditionals decided), for the regions nested in them.
     pub(crate) fragments: Vec<(Span, std::sync::Arc<str>)>,
@@ -255,6 +258,7 @@ impl<'a> Evaluator<'a> {
             rand_streams: Vec::new(),
             version: 3.7,
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
+            texture_declared: None,
             fragments: Vec::new(),
             memory,
             new_string_bytes: 0,
@@ -323,6 +327,14 @@ impl Evaluator<'_> {
     }
 
     fn run_item(&mut self, item: &Item, sink: &mut dyn Sink) -> EvalResult<()> {
+        if self.texture_declared.is_some() {
+            if let ItemKind::Block(b) = &item.kind
+                && b.kw == Kw::Texture
+            {
+                return self.layer_declared_texture(b);
+            }
+            self.texture_declared = None;
+        }
         match &item.kind {
             ItemKind::Declare(d) => self.declare(d),
             ItemKind::Undef(id) => {

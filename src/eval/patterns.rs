@@ -20,7 +20,7 @@ use crate::pattern::spec::PatternSpec;
 use crate::pattern::turbulence::Turbulence;
 use crate::pattern::warp::{BlackHole, Mapping, MappingKind, Repeat, Warp};
 use crate::pattern::wave::Wave;
-use crate::scene::graph::{MAX_MAP_ENTRIES, MapOf, SlopeMap};
+use crate::scene::graph::{MAX_MAP_ENTRIES, MapOf, Pigment, SlopeMap};
 use crate::syntax::ast::{Block, Expr, Item, ItemKind, MapEntry, Setting};
 use crate::syntax::keywords::Kw;
 
@@ -502,7 +502,7 @@ impl Evaluator<'_> {
     }
 
     /// `color_map { [v colour] ... }` (or a declared colour map inside it).
-    pub(crate) fn colour_map(&mut self, b: &Block) -> EvalResult<MapOf<crate::scene::graph::Pigment>> {
+    pub(crate) fn colour_map(&mut self, b: &Block) -> EvalResult<MapOf<Pigment>> {
         let mut declared = None;
         let read = self.map_entries_or_declared(b, &mut declared)?;
         if let Some(Value::Map(m)) = declared {
@@ -513,17 +513,36 @@ impl Evaluator<'_> {
         }
         let mut out = Vec::with_capacity(read.entries.len());
         for (v, e, span) in read.entries {
-            let c = match e.items.as_slice() {
-                [item] => match &item.kind {
-                    ItemKind::Value(x) => self.eval_colour(x)?,
-                    _ => return error("a colour map entry holds a colour", item.span, "not a colour"),
-                },
+            let values: Option<Vec<&Expr>> = e
+                .items
+                .iter()
+                .map(|item| match &item.kind {
+                    ItemKind::Value(x) => Some(x),
+                    _ => None,
+                })
+                .collect();
+            match values.as_deref() {
+                Some([c]) => out.push((v, Pigment::solid(self.eval_colour(c)?))),
+                // POV-Ray's older form `[v1, v2 colour1 colour2]`: two entries.
+                Some([v2, c1, c2]) => {
+                    let v2 = self.eval_float(v2)?;
+                    out.push((v, Pigment::solid(self.eval_colour(c1)?)));
+                    out.push((v2, Pigment::solid(self.eval_colour(c2)?)));
+                }
                 _ => {
-                    return error("a colour map entry holds one colour", span, "expected `[value colour]`")
+                    let bad = e.items.iter().find(|i| !matches!(i.kind, ItemKind::Value(_)));
+                    let (at, label) = bad.map_or((span, "expected `[value colour]`"), |i| (i.span, "not a colour"));
+                    return error("a colour map entry holds one colour", at, label)
                         .map_err(|e| e.with_help("write it as `[0.5 color rgb <1, 0.5, 0>]`"));
                 }
-            };
-            out.push((v, crate::scene::graph::Pigment::solid(c)));
+            }
+        }
+        if out.len() > MAX_MAP_ENTRIES {
+            return error(
+                format!("a `{}` holds at most {MAX_MAP_ENTRIES} entries", b.kw.text()),
+                b.span,
+                "too many entries",
+            );
         }
         Ok(out.into())
     }

@@ -1,13 +1,15 @@
 //! Camera, light sources, background and global settings.
 
-use glam::DAffine3;
+use glam::{DAffine3, DVec3};
 
 use super::context::{describe, misplaced};
 use super::params::Args;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
-use crate::scene::graph::{AreaSpec, CameraKind, CameraSpec, LightKind, LightSpec, ObjectKind, ObjectNode};
+use crate::scene::graph::{
+    AreaSpec, CameraKind, CameraSpec, Fog, GroundFog, LightKind, LightSpec, ObjectKind, ObjectNode, Pigment,
+};
 use crate::syntax::ast::{Block, Item, ItemKind, Setting};
 use crate::syntax::keywords::Kw;
 
@@ -360,5 +362,102 @@ impl Sink for GlobalBody {
             _ => return misplaced(item, &describe(item), "global_settings"),
         }
         Ok(())
+    }
+}
+
+impl Evaluator<'_> {
+    /// `fog { [fog_type 1|2] distance D colour [fog_offset O fog_alt A up V] }`.
+    pub(crate) fn fog(&mut self, b: &Block) -> EvalResult<()> {
+        let mut sink = FogBody { distance: None, colour: None, kind: 1.0, offset: 0.0, alt: 1.0, up: DVec3::Y };
+        self.run(&b.items, &mut sink)?;
+        let Some(distance) = sink.distance else {
+            return error("`fog { }` needs its `distance`", b.span, "no distance").map_err(|e| {
+                e.with_help("write `fog { distance 50 color rgb 0.8 }`: the distance light keeps 37% of itself")
+            });
+        };
+        if distance <= 0.0 {
+            return error("a fog's `distance` must be greater than 0", b.span, "not positive");
+        }
+        let ground = (sink.kind == 2.0).then(|| GroundFog {
+            offset: sink.offset,
+            alt: sink.alt,
+            up: sink.up.try_normalize().unwrap_or(DVec3::Y),
+        });
+        let colour = sink.colour.unwrap_or(crate::scene::graph::Colour::BLACK);
+        self.out.atmosphere.fogs.push(Fog { distance, colour, ground });
+        Ok(())
+    }
+
+    /// `sky_sphere { pigment { } ... transforms }`.
+    pub(crate) fn sky_sphere(&mut self, b: &Block) -> EvalResult<()> {
+        let mut sink = SkyBody { pigments: Vec::new() };
+        self.run(&b.items, &mut sink)?;
+        if sink.pigments.is_empty() {
+            return error("`sky_sphere { }` needs a pigment", b.span, "no pigment")
+                .map_err(|e| e.with_help("write `sky_sphere { pigment { gradient y color_map { ... } } }`"));
+        }
+        self.out.atmosphere.sky = sink.pigments;
+        Ok(())
+    }
+}
+
+struct FogBody {
+    distance: Option<f64>,
+    colour: Option<crate::scene::graph::Colour>,
+    kind: f64,
+    offset: f64,
+    alt: f64,
+    up: DVec3,
+}
+
+impl Sink for FogBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        match &item.kind {
+            ItemKind::Value(e) => self.colour = Some(ev.eval_colour(e)?),
+            ItemKind::Setting(s) => match s.kw {
+                Kw::Distance => self.distance = Some(ev.setting_float(s)?),
+                Kw::FogType => {
+                    let t = ev.setting_float(s)?;
+                    if t != 1.0 && t != 2.0 {
+                        return error("`fog_type` is 1 (constant) or 2 (ground fog)", s.args[0].span, "not 1 or 2");
+                    }
+                    self.kind = t;
+                }
+                Kw::FogOffset => self.offset = ev.setting_float(s)?,
+                Kw::FogAlt => {
+                    let a = ev.setting_float(s)?;
+                    if a <= 0.0 {
+                        return error("`fog_alt` must be greater than 0", s.args[0].span, "not positive");
+                    }
+                    self.alt = a;
+                }
+                Kw::Up => self.up = ev.setting_vec3(s)?,
+                _ => return misplaced(item, &describe(item), "a fog"),
+            },
+            _ => return misplaced(item, &describe(item), "a fog"),
+        }
+        Ok(())
+    }
+}
+
+struct SkyBody {
+    pigments: Vec<Pigment>,
+}
+
+impl Sink for SkyBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if let Some(m) = ev.transform_item(item)? {
+            for p in &mut self.pigments {
+                p.transform = p.transform.then(m);
+            }
+            return Ok(());
+        }
+        match &item.kind {
+            ItemKind::Block(b) if b.kw == Kw::Pigment => {
+                self.pigments.push(ev.pigment(b, Pigment::default())?);
+                Ok(())
+            }
+            _ => misplaced(item, &describe(item), "a sky_sphere"),
+        }
     }
 }

@@ -2,6 +2,7 @@
 //! depends only on its own coordinates, so the image is the same, bit for bit, for any
 //! number of threads.
 
+pub mod atmosphere;
 pub mod camera;
 pub mod lights;
 pub mod pigment;

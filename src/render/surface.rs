@@ -12,6 +12,7 @@ use super::pigment::{self, Pick, Sample};
 use crate::pattern::normals;
 use crate::scene::Scene;
 use crate::scene::flat::{Finish, FlatEntries, FlatNormal, FlatPigment, Material, NONE, PatternNode};
+use crate::scene::graph::Fade;
 
 /// Texture layers nest (maps of layered textures of maps ...) at most this deep;
 /// deeper ones are cut off, as the scene builder already refused deeper patterns.
@@ -24,6 +25,7 @@ pub struct Materials {
     pub patterns: Vec<PatternNode<FlatPigment>>,
     pub normals: Vec<FlatNormal>,
     pub texture_maps: Vec<PatternNode<u32>>,
+    pub fades: Vec<Fade>,
     /// `opaque[m]`: material m never lets light through, so a shadow ray can stop at it.
     opaque: Vec<bool>,
 }
@@ -48,10 +50,17 @@ impl Materials {
             patterns: std::mem::take(&mut scene.patterns),
             normals: std::mem::take(&mut scene.normals),
             texture_maps: std::mem::take(&mut scene.texture_maps),
+            fades: std::mem::take(&mut scene.fades),
             opaque: Vec::new(),
         };
         m.opaque = (0..m.list.len() as u32).map(|i| m.opaque_material(i, 0)).collect();
         m
+    }
+
+    /// How light fades inside objects of `material`, if it does.
+    pub fn fade(&self, material: u32) -> Option<&Fade> {
+        let i = self.list[material as usize].fade;
+        (i != NONE).then(|| &self.fades[i as usize])
     }
 
     pub fn is_opaque(&self, material: u32) -> bool {

@@ -8,6 +8,7 @@
 use glam::DVec3;
 
 use super::RayCounts;
+use super::atmosphere;
 use super::lights::{self, AreaSampler, Incidence};
 use super::pigment;
 use super::shading::{self, Surface};
@@ -16,7 +17,8 @@ use crate::geometry::bvh::Bvh;
 use crate::geometry::{Hit, Instance, Interval, Ray, ShapeStore};
 use crate::scene::Scene;
 use crate::scene::flat::NONE;
-use crate::scene::flat::{Camera, GlobalSettings, Light};
+use crate::scene::flat::{Camera, FlatPigment, GlobalSettings, Light};
+use crate::scene::graph::Fog;
 
 /// Straight passes through ior-1 surfaces allowed for one ray, a guard against rays
 /// that make no progress.
@@ -52,6 +54,8 @@ pub struct Tracer {
     materials: Materials,
     pub lights: Vec<Light>,
     pub background: DVec3,
+    fogs: Vec<Fog>,
+    sky: Vec<FlatPigment>,
     pub settings: GlobalSettings,
     pub camera: Camera,
 }
@@ -78,6 +82,8 @@ impl RayState {
 pub struct Media {
     ids: [u32; 16],
     iors: [f64; 16],
+    /// The material of each medium, for its fade.
+    materials: [u32; 16],
     len: usize,
     untracked: u32,
 }
@@ -88,10 +94,16 @@ impl Media {
         if self.len == 0 { 1.0 } else { self.iors[self.len - 1] }
     }
 
-    fn entered(mut self, id: u32, ior: f64) -> Media {
+    /// The material of the medium the ray travels in, if it is inside anything.
+    fn material(&self) -> Option<u32> {
+        (self.len > 0).then(|| self.materials[self.len - 1])
+    }
+
+    fn entered(mut self, id: u32, ior: f64, material: u32) -> Media {
         if self.len < self.ids.len() {
             self.ids[self.len] = id;
             self.iors[self.len] = ior;
+            self.materials[self.len] = material;
             self.len += 1;
         } else {
             self.untracked += 1;
@@ -103,6 +115,7 @@ impl Media {
         if let Some(i) = self.ids[..self.len].iter().rposition(|&x| x == id) {
             self.ids.copy_within(i + 1..self.len, i);
             self.iors.copy_within(i + 1..self.len, i);
+            self.materials.copy_within(i + 1..self.len, i);
             self.len -= 1;
         } else {
             self.untracked = self.untracked.saturating_sub(1);
@@ -125,8 +138,10 @@ impl Tracer {
             projectors: scene.projectors,
             store: scene.store,
             materials,
-            lights: scene.lights,
+            lights: std::mem::take(&mut scene.lights),
             background: scene.background,
+            fogs: std::mem::take(&mut scene.fogs),
+            sky: std::mem::take(&mut scene.sky),
             settings: scene.settings,
             camera: scene.camera,
         }
@@ -252,9 +267,18 @@ impl Tracer {
                 return total;
             }
             counts.pixel_rays += 1;
-            let Some(hit) = self.nearest(&ray, Interval::RAY) else {
-                return total + through * self.background;
+            let hit = self.nearest(&ray, Interval::RAY);
+            if !self.fogs.is_empty() {
+                let (kept, added) = atmosphere::through_fogs(&self.fogs, &ray, hit.map_or(f64::INFINITY, |h| h.t));
+                total += through * added;
+                through *= kept;
+            }
+            let Some(hit) = hit else {
+                return total + through * self.sky(ray.dir);
             };
+            if let Some(fade) = state.media.material().and_then(|m| self.materials.fade(m)) {
+                through *= fade.keep(hit.t);
+            }
             let (colour, onward) = self.shade(&ray, &hit, state, counts);
             total += through * colour;
             match onward {
@@ -265,6 +289,14 @@ impl Tracer {
                 None => return total,
             }
         }
+    }
+
+    /// What a ray that hits nothing sees: the sky sphere over the background.
+    fn sky(&self, dir: DVec3) -> DVec3 {
+        if self.sky.is_empty() {
+            return self.background;
+        }
+        atmosphere::sky(&self.sky, &self.materials.patterns, dir, self.background)
     }
 
     /// The colour at a hit, and the straight continuation through it if there is one.
@@ -319,13 +351,21 @@ impl Tracer {
         }
         let material = &self.materials.list[at.hit.material as usize];
         let (ior_from, ior_to, media_after) = if at.entering {
-            (state.media.current(), f64::from(material.ior), state.media.entered(at.hit.medium, material.ior.into()))
+            (
+                state.media.current(),
+                f64::from(material.ior),
+                state.media.entered(at.hit.medium, material.ior.into(), at.hit.material),
+            )
         } else {
             let after = state.media.left(at.hit.medium);
             (f64::from(material.ior), after.current(), after)
         };
         let top = surface(&layers[0]);
         let crossing = Crossing { cos_i: -d.dot(top.normal), surface: top, ior_from, ior_to, media_after };
+        let (refl, exponent) = reflectivity(&crossing, layers);
+        // Under conserve_energy, what the surface reflects it does not also let through.
+        let through =
+            if layers[0].finish.conserve_energy { through * (DVec3::ONE - refl).max(DVec3::ZERO) } else { through };
         let mut onward = None;
         match self.transmit(&crossing, through, &state, counts) {
             Transmission::TotalInternal => {
@@ -336,11 +376,11 @@ impl Tracer {
             }
             Transmission::Refracted(c) => {
                 colour += c;
-                colour += self.reflect(&crossing, layers, &state, counts);
+                colour += self.reflect(&crossing, refl, exponent, &state, counts);
             }
             Transmission::Straight(straight_on) => {
                 onward = straight_on;
-                colour += self.reflect(&crossing, layers, &state, counts);
+                colour += self.reflect(&crossing, refl, exponent, &state, counts);
             }
         }
         (colour, onward)
@@ -378,16 +418,14 @@ impl Tracer {
 
     /// The light the layers' `reflection` mirrors, one level deeper.
     #[inline(always)]
-    fn reflect(&self, x: &Crossing<'_>, layers: &[Layer<'_>], state: &RayState, counts: &mut RayCounts) -> DVec3 {
-        let mut refl = DVec3::ZERO;
-        let mut exponent = None;
-        for l in layers {
-            let reflection = &l.finish.reflection;
-            if !reflection.is_none() {
-                refl += l.weight * shading::reflectivity(reflection, x.cos_i, x.ior_to / x.ior_from, l.pigment.rgb);
-                exponent.get_or_insert(reflection.exponent);
-            }
-        }
+    fn reflect(
+        &self,
+        x: &Crossing<'_>,
+        refl: DVec3,
+        exponent: Option<f64>,
+        state: &RayState,
+        counts: &mut RayCounts,
+    ) -> DVec3 {
         let strongest = refl.max_element();
         let Some(e) = exponent.filter(|_| strongest > 0.0) else { return DVec3::ZERO };
         counts.reflected += 1;
@@ -395,6 +433,21 @@ impl Tracer {
         let seen = self.trace(&x.mirror(), next, counts);
         refl * if e == 1.0 { seen } else { seen.max(DVec3::ZERO).powf(1.0 / e) }
     }
+}
+
+/// The layers' reflectivity at a crossing, and the exponent of the first that reflects.
+#[inline(always)]
+fn reflectivity(x: &Crossing<'_>, layers: &[Layer<'_>]) -> (DVec3, Option<f64>) {
+    let mut refl = DVec3::ZERO;
+    let mut exponent = None;
+    for l in layers {
+        let reflection = &l.finish.reflection;
+        if !reflection.is_none() {
+            refl += l.weight * shading::reflectivity(reflection, x.cos_i, x.ior_to / x.ior_from, l.pigment.rgb);
+            exponent.get_or_insert(reflection.exponent);
+        }
+    }
+    (refl, exponent)
 }
 
 /// Where a ray hit, for shading.

@@ -14,8 +14,8 @@ use super::camera;
 use super::flat::{Camera, FlatEntries, FlatNormal, FlatPigment, Light, Material, NONE, PatternNode, Scene};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
 use super::graph::{
-    CameraSpec, Colour, Entries, Finish, GlobalSettings, Interior, Nested, Normal, ObjectNode, Pattern, Pigment,
-    Texture,
+    Atmosphere, CameraSpec, Colour, Entries, Fade, Finish, GlobalSettings, Interior, Nested, Normal, ObjectNode,
+    Pattern, Pigment, Texture,
 };
 use crate::budget::{self, Account, Memory, OverBudget};
 use crate::diag::{Diagnostic, Span};
@@ -117,12 +117,21 @@ impl SceneBuilder {
         camera: Option<&CameraSpec>,
         background: Colour,
         settings: GlobalSettings,
+        atmosphere: &Atmosphere,
         image: (u32, u32),
         dialect: crate::eval::Dialect,
     ) -> Result<Scene, Diagnostic> {
         self.flush()?;
         let camera: Camera = camera::resolve(camera.unwrap_or(&CameraSpec::default()), image, dialect)?;
-        let Materials { list, finishes, patterns, normals, texture_maps, .. } = self.materials;
+        let mut sky = Vec::with_capacity(atmosphere.sky.len());
+        for p in &atmosphere.sky {
+            sky.push(
+                self.materials
+                    .pigment(p, DAffine3::IDENTITY, &self.memory)
+                    .map_err(|e| over_budget(e, Span::default()))?,
+            );
+        }
+        let Materials { list, finishes, patterns, normals, texture_maps, fades, .. } = self.materials;
         Ok(Scene {
             camera,
             lights: self.lights,
@@ -139,6 +148,9 @@ impl SceneBuilder {
             patterns,
             normals,
             texture_maps,
+            fades,
+            fogs: atmosphere.fogs.clone(),
+            sky,
         })
     }
 }
@@ -324,8 +336,9 @@ struct Materials {
     patterns: Vec<PatternNode<FlatPigment>>,
     normals: Vec<FlatNormal>,
     texture_maps: Vec<PatternNode<u32>>,
+    fades: Vec<Fade>,
     /// Equal finishes are stored once.
-    finish_ids: HashMap<[u64; 24], u32>,
+    finish_ids: HashMap<[u64; 25], u32>,
     /// The finish of the previous object, which the next one very often shares; the
     /// `Rc` keeps its address from being reused.
     last_finish: Option<(Rc<Finish>, u32)>,
@@ -359,13 +372,18 @@ impl Materials {
         let nodes = o.texture.map_or(0, |t| t.nodes());
         memory.check(nodes.saturating_mul(std::mem::size_of::<PatternNode<FlatPigment>>() as u64))?;
         let ior = o.interior.map_or(1.0, |i| i.ior) as f32;
-        match o.texture {
-            Some(t) => self.texture(t, o.texture_frame, ior, memory),
+        let id = match o.texture {
+            Some(t) => self.texture(t, o.texture_frame, ior, memory)?,
             None => {
                 let finish = self.default_finish(memory)?;
-                self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)
+                self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)?
             }
+        };
+        if let Some(fade) = o.interior.and_then(|i| i.fade).filter(|f| f.distance > 0.0 && f.power > 0.0) {
+            budget::push(&mut self.fades, fade, memory)?;
+            self.list[id as usize].fade = (self.fades.len() - 1) as u32;
         }
+        Ok(id)
     }
 
     fn add(&mut self, m: Material, memory: &Memory) -> Result<u32, OverBudget> {
@@ -446,7 +464,7 @@ impl Materials {
         let id = self.finishes.len() as u32;
         budget::push(&mut self.finishes, *f, memory)?;
         // The map's entry: the key and the id, and about as much again for the table.
-        memory.grow(Account::Tables, 2 * std::mem::size_of::<([u64; 24], u32)>() as u64)?;
+        memory.grow(Account::Tables, 2 * std::mem::size_of::<([u64; 25], u32)>() as u64)?;
         self.finish_ids.insert(key, id);
         Ok(id)
     }

@@ -64,12 +64,14 @@ pub struct Material {
     /// Index into `Scene::texture_maps`, or [`NONE`]: when set, it decides the
     /// surface instead of this material's pigment, finish and normal.
     pub texture_map: u32,
+    /// Index into `Scene::fades`, or [`NONE`]: how light fades inside the object.
+    pub fade: u32,
 }
 
 impl Material {
     /// A plain material of one texture layer.
     pub fn plain(pigment: FlatPigment, finish: u32, ior: f32) -> Material {
-        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE }
+        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, fade: NONE }
     }
 }
 
@@ -168,6 +170,12 @@ pub struct Scene {
     pub normals: Vec<FlatNormal>,
     /// Texture maps; entries are indices into `materials`.
     pub texture_maps: Vec<PatternNode<u32>>,
+    /// The interiors' fades.
+    pub fades: Vec<super::graph::Fade>,
+    /// Fogs in the order written.
+    pub fogs: Vec<super::graph::Fog>,
+    /// The sky sphere's pigments, bottom first.
+    pub sky: Vec<FlatPigment>,
 }
 
 impl Scene {
@@ -184,6 +192,6 @@ mod tests {
     #[test]
     fn instances_stay_small() {
         assert!(std::mem::size_of::<Instance>() <= 56, "{}", std::mem::size_of::<Instance>());
-        assert_eq!(std::mem::size_of::<Material>(), 44);
+        assert_eq!(std::mem::size_of::<Material>(), 48);
     }
 }

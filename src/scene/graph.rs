@@ -246,6 +246,8 @@ pub struct Finish {
     pub roughness: f64,
     pub metallic: f64,
     pub reflection: Reflection,
+    /// `conserve_energy`: light a surface reflects is not also let through.
+    pub conserve_energy: bool,
 }
 
 impl Default for Finish {
@@ -262,13 +264,14 @@ impl Default for Finish {
             roughness: 0.05,
             metallic: 0.0,
             reflection: Reflection::default(),
+            conserve_energy: false,
         }
     }
 }
 
 impl Finish {
     /// The finish's exact bit pattern, for sharing equal finishes between objects.
-    pub fn key(&self) -> [u64; 24] {
+    pub fn key(&self) -> [u64; 25] {
         let r = &self.reflection;
         let v = [
             self.ambient.x,
@@ -295,6 +298,7 @@ impl Finish {
             r.falloff,
             r.exponent,
             r.metallic,
+            f64::from(u8::from(self.conserve_energy)),
         ];
         v.map(f64::to_bits)
     }
@@ -364,11 +368,33 @@ impl Nested for Rc<Texture> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Interior {
     pub ior: f64,
+    /// `fade_distance`, `fade_power` and `fade_color`: light travelling `s` inside keeps
+    /// `F + (1 - F) / (1 + (s / distance)^power)` of itself (POV_REFERENCE §4).
+    pub fade: Option<Fade>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fade {
+    pub distance: f64,
+    pub power: f64,
+    pub colour: DVec3,
+}
+
+impl Fade {
+    /// What light keeps of itself over `s` inside.
+    pub fn keep(&self, s: f64) -> DVec3 {
+        let f = self.colour;
+        if self.power >= 1000.0 {
+            ((DVec3::ONE - f) * (-s / self.distance)).exp()
+        } else {
+            f + (DVec3::ONE - f) / (1.0 + (s / self.distance).powf(self.power))
+        }
+    }
 }
 
 impl Default for Interior {
     fn default() -> Interior {
-        Interior { ior: 1.0 }
+        Interior { ior: 1.0, fade: None }
     }
 }
 
@@ -591,4 +617,33 @@ impl Default for GlobalSettings {
     fn default() -> GlobalSettings {
         GlobalSettings { ambient_light: DVec3::ONE, max_trace_level: 5, adc_bailout: 1.0 / 255.0, assumed_gamma: 1.0 }
     }
+}
+
+/// `fog { }` and `sky_sphere { }`: what rays meet on their way and where they go to.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Atmosphere {
+    /// Applied in the order written.
+    pub fogs: Vec<Fog>,
+    /// The sky's pigments, bottom first; each is evaluated at the ray's direction.
+    pub sky: Vec<Pigment>,
+}
+
+/// A fog: light along a ray of length d keeps `k = exp(-d / distance)` of itself and
+/// takes `1 - k` of the fog's colour (POV-Ray's constant fog); a ground fog thins out
+/// above `offset` along `up`, its density falling as `1 / (1 + (h / alt)^2)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fog {
+    pub distance: f64,
+    /// rgb, with filter and transmit: transmit is the least of the light the fog lets
+    /// through, however far; filter tints the light it lets through.
+    pub colour: Colour,
+    pub ground: Option<GroundFog>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroundFog {
+    pub offset: f64,
+    pub alt: f64,
+    /// The unit direction height is measured along.
+    pub up: DVec3,
 }
