@@ -18,6 +18,7 @@ mod functions;
 mod include;
 mod kernels;
 mod materials;
+mod meshes;
 mod modifiers;
 mod objects;
 mod params;

@@ -8,6 +8,8 @@ use std::sync::Arc;
 use glam::DVec3;
 
 use super::disc::Disc;
+use super::height_field::HeightField;
+use super::mesh::Mesh;
 use super::ovus::Ovus;
 use super::poly::Poly;
 use super::polygon::Polygon;
@@ -50,6 +52,10 @@ pub enum Shape {
     Poly(Arc<Poly>),
     Superellipsoid(Arc<Superellipsoid>),
     Ovus(Arc<Ovus>),
+    /// `mesh` and `mesh2`: shared triangles with their own tree.
+    Mesh(Arc<Mesh>),
+    /// `height_field`: a grid of heights over the unit square.
+    HeightField(Arc<HeightField>),
 }
 
 impl Shape {
@@ -69,6 +75,8 @@ impl Shape {
             Shape::Poly(_) => "poly",
             Shape::Superellipsoid(_) => "superellipsoid",
             Shape::Ovus(_) => "ovus",
+            Shape::Mesh(_) => "mesh",
+            Shape::HeightField(_) => "height_field",
         }
     }
 
@@ -88,6 +96,8 @@ impl Shape {
             Shape::Poly(s) => s.bounds(),
             Shape::Superellipsoid(s) => s.bounds(),
             Shape::Ovus(s) => s.bounds(),
+            Shape::Mesh(s) => s.bounds(),
+            Shape::HeightField(s) => s.bounds(),
         }
     }
 
@@ -99,6 +109,8 @@ impl Shape {
             Shape::Cube => cube::intersect(ray, range),
             Shape::Cylinder { open } => cylinder::intersect(ray, range, open),
             Shape::Cone { open, cut } => cone::intersect(ray, range, open, cut),
+            Shape::Mesh(ref s) => s.intersect(ray, range),
+            Shape::HeightField(ref s) => s.intersect(ray, range),
             _ => super::instance::with_scratch(|xs| {
                 self.crossings(ray, range, xs);
                 xs.first().map(|c| LocalHit { t: c.t, normal: c.normal })
@@ -124,6 +136,8 @@ impl Shape {
             Shape::Poly(s) => s.crossings(ray, range, out),
             Shape::Superellipsoid(s) => s.crossings(ray, range, out),
             Shape::Ovus(s) => s.crossings(ray, range, out),
+            Shape::Mesh(s) => s.crossings(ray, range, out),
+            Shape::HeightField(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -144,12 +158,17 @@ impl Shape {
             Shape::Poly(s) => s.inside(p),
             Shape::Superellipsoid(s) => s.inside(p),
             Shape::Ovus(s) => s.inside(p),
+            Shape::Mesh(s) => s.inside(p),
+            Shape::HeightField(s) => s.inside(p),
         }
     }
 
     /// Whether the shape has an inside at all (a triangle has none), for `inverse` and
     /// CSG.
     pub fn is_solid(&self) -> bool {
+        if let Shape::Mesh(m) = self {
+            return m.is_solid();
+        }
         !matches!(self, Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_))
     }
 }

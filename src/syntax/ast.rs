@@ -64,6 +64,27 @@ pub enum ItemKind {
     /// after them (`#if (A) merge { #else union { #end ... }`); it is read once the
     /// conditions are known.
     Deferred(Span),
+    /// A mesh2 list of plain numbers (`vertex_vectors { 3, <0,0,0>, ... }`), read
+    /// without building an expression per number.
+    NumberList(Box<NumberList>),
+}
+
+/// `vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }` written with plain numbers only.
+#[derive(Debug)]
+pub struct NumberList {
+    pub kw: Kw,
+    pub keyword: Span,
+    pub elems: Vec<ListElem>,
+}
+
+/// One entry of a mesh2 list: a number (`len` 0, in `v[0]`) or a vector of `len`
+/// components; `start..end` is where it is written.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ListElem {
+    pub v: [f64; 3],
+    pub len: u8,
+    pub start: u32,
+    pub end: u32,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

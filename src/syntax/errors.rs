@@ -142,6 +142,14 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::scene | Rule::item => "an object, modifier or directive",
         Rule::value_item | Rule::value_start => "a value",
         Rule::block => "a block",
+        Rule::number_list
+        | Rule::list_kw
+        | Rule::list_body
+        | Rule::list_sep
+        | Rule::list_elem
+        | Rule::list_vec
+        | Rule::list_num
+        | Rule::list_ws => "a list of numbers",
         Rule::setting | Rule::setting_arg => "a keyword",
         Rule::map_entry => "a map entry `[value ...]`",
         Rule::albedo => "`albedo`",

@@ -122,6 +122,7 @@ impl Lowerer<'_> {
             Rule::write_dir => ItemKind::Write(Box::new(self.write_dir(pair))),
             Rule::map_entry => ItemKind::MapEntry(Box::new(self.map_entry(pair))),
             Rule::block => ItemKind::Block(self.block(pair)?),
+            Rule::number_list => ItemKind::NumberList(Box::new(self.number_list(pair))),
             Rule::setting => ItemKind::Setting(self.setting(pair)?),
             Rule::value_item => ItemKind::Value(self.expr(first(pair.into_inner()))),
             Rule::unknown_block => return self.unknown_block(pair),
@@ -368,6 +369,17 @@ impl Lowerer<'_> {
         Some(Block { kw, keyword, items, span })
     }
 
+    /// A list the grammar matched as plain numbers: read here by hand.
+    fn number_list(&mut self, pair: Pair<'_, Rule>) -> NumberList {
+        let mut inner = pair.into_inner();
+        let kw_pair = inner.next().expect("number_list: keyword");
+        let keyword = self.span(&kw_pair);
+        let kw = Kw::from_text(kw_pair.as_str()).expect("list_kw text is a keyword");
+        let body = inner.next().expect("number_list: body");
+        let base = (body.as_span().start() + self.offset) as u32;
+        NumberList { kw, keyword, elems: read_number_list(body.as_str(), base) }
+    }
+
     fn setting(&mut self, pair: Pair<'_, Rule>) -> Option<Setting> {
         let mut inner = pair.into_inner();
         let kw_pair = inner.next().expect("setting: keyword");
@@ -522,4 +534,53 @@ pub(super) fn first<'i>(mut pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Pair
 
 fn first_rule(pairs: &mut Pairs<'_, Rule>) -> Rule {
     pairs.next().expect("grammar guarantees a leading keyword").as_rule()
+}
+
+/// The entries of a list body the `list_body` rule matched; `base` is where it starts
+/// in the file.
+fn read_number_list(text: &str, base: u32) -> Vec<ListElem> {
+    let b = text.as_bytes();
+    let mut out = Vec::with_capacity(text.len() / 24);
+    let mut i = 0;
+    let skip = |i: &mut usize| {
+        while *i < b.len() && matches!(b[*i], b' ' | b'\t' | b'\r' | b'\n' | b',') {
+            *i += 1;
+        }
+    };
+    let number = |i: &mut usize| -> f64 {
+        let start = *i;
+        while *i < b.len() && matches!(b[*i], b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-') {
+            *i += 1;
+        }
+        // The grammar matched the text as a number, which Rust reads the same way.
+        text[start..*i].parse().unwrap_or(f64::NAN)
+    };
+    loop {
+        skip(&mut i);
+        if i >= b.len() {
+            break;
+        }
+        let start = i;
+        let mut e = ListElem { v: [0.0; 3], len: 0, start: 0, end: 0 };
+        if b[i] == b'<' {
+            i += 1;
+            while e.len < 3 {
+                skip(&mut i);
+                if b[i] == b'>' {
+                    break;
+                }
+                e.v[e.len as usize] = number(&mut i);
+                e.len += 1;
+            }
+            skip(&mut i);
+            i += 1; // The `>`.
+        } else {
+            e.v[0] = number(&mut i);
+        }
+        e.start = base + start as u32;
+        e.end = base + i as u32;
+        out.push(e);
+    }
+    out.shrink_to_fit();
+    out
 }

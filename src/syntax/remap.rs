@@ -128,6 +128,8 @@ impl Remap<'_> {
             }
             ItemKind::Block(b) => self.block(b),
             ItemKind::Deferred(_) => {}
+            // Numbers only: no names.
+            ItemKind::NumberList(_) => {}
             ItemKind::Setting(s) => {
                 let Setting { kw: _, keyword_span: _, albedo: _, args } = s;
                 self.exprs(args);
