@@ -371,7 +371,8 @@ impl<'b> MeshBody<'b> {
                     );
                 }
             };
-            let span = Span::new(file, e.start as usize, entries[k + scalars.max(1) - 1].end.max(e.end) as usize);
+            let end = if scalars > 0 { entries[k + scalars - 1].end } else { e.end };
+            let span = Span::new(file, e.start as usize, end as usize);
             k += scalars;
             faces.push(Face { v, n: [FLAT; 3], texture, span });
         }
@@ -720,7 +721,9 @@ impl HfBody<'_> {
         Ok(())
     }
 
-    /// `function W, H { f(x, y, z) }`: sample (i, j) is f(i / (W - 1), j / (H - 1), 0).
+    /// `function W, H { f(x, y, z) }`: the function makes a W x H image whose row y = 0
+    /// is the top, at z = 1, as with an image file: sample (i, j) is
+    /// f(i / (W - 1), 1 - j / (H - 1), 0).
     fn function_grid(&mut self, ev: &mut Evaluator<'_>, e: &crate::syntax::ast::Expr) -> EvalResult<()> {
         let crate::syntax::ast::ExprKind::Function(def) = &e.kind else { unreachable!("checked by the caller") };
         let Some((w, h)) = &def.size else {
@@ -756,7 +759,8 @@ impl HfBody<'_> {
         let mut heights = Vec::with_capacity(width * depth);
         for j in 0..depth {
             for i in 0..width {
-                let v = f.eval(&[i as f64 / (width - 1) as f64, j as f64 / (depth - 1) as f64, 0.0]);
+                let y = (depth - 1 - j) as f64 / (depth - 1) as f64;
+                let v = f.eval(&[i as f64 / (width - 1) as f64, y, 0.0]);
                 heights.push(if v.is_finite() { v.clamp(0.0, 1.0) as f32 } else { 0.0 });
             }
         }
