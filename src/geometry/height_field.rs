@@ -1,7 +1,7 @@
 //! `height_field`: a grid of heights over the unit square, x and z in [0, 1], heights
 //! in [0, 1] along y. Sample (i, j) of a W x H grid sits at x = i / (W - 1),
 //! z = j / (H - 1); each cell between four samples is two triangles, split along the
-//! diagonal from (i, j) to (i + 1, j + 1).
+//! diagonal from (i + 1, j) to (i, j + 1), as POV-Ray splits them.
 //!
 //! A ray is intersected on the grid, not as a list of triangles: it is clipped to the
 //! field's box, then walks the cells under it in order (a 2D DDA), and only the cells
@@ -101,7 +101,7 @@ impl HeightField {
         let start = out.len();
         let corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
         let p = corners.map(|(a, b)| self.point(a, b));
-        for tri in [[0, 2, 1], [0, 3, 2]] {
+        for tri in [[0, 3, 1], [1, 3, 2]] {
             let [a, b, c] = tri;
             let Some(h) = w.hit(p[a], p[b], p[c]) else { continue };
             if !range.surrounds(h.t) {
@@ -204,7 +204,11 @@ impl HeightField {
         let (u, v) = (gx - i as f64, gz - j as f64);
         let h = |a: usize, b: usize| f64::from(self.heights[b * self.width + a]);
         let (h00, h10, h11, h01) = (h(i, j), h(i + 1, j), h(i + 1, j + 1), h(i, j + 1));
-        if u >= v { h00 + (h10 - h00) * u + (h11 - h10) * v } else { h00 + (h11 - h01) * u + (h01 - h00) * v }
+        if u + v <= 1.0 {
+            h00 + (h10 - h00) * u + (h01 - h00) * v
+        } else {
+            h11 + (h01 - h11) * (1.0 - u) + (h10 - h11) * (1.0 - v)
+        }
     }
 
     /// Below the surface, over the unit square.

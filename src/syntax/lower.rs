@@ -584,3 +584,47 @@ fn read_number_list(text: &str, base: u32) -> Vec<ListElem> {
     out.shrink_to_fit();
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::syntax::{ReadPlan, parse};
+
+    /// The body of the one mesh2 in `text`.
+    fn mesh2_items(text: &str) -> Vec<Item> {
+        let mut names = Interner::default();
+        let ast = parse(text, FileId(0), &mut names, ReadPlan::SEQUENTIAL).expect("parses");
+        let mut items = ast.items;
+        match items.pop().map(|i| i.kind) {
+            Some(ItemKind::Block(b)) => b.items,
+            other => panic!("not a block: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn plain_number_lists_are_read_by_hand() {
+        let text = "mesh2 { vertex_vectors { 2, <1, -2.5, 3e2> <.5,+4,5.> } uv_vectors { 1, <0.25, 1> } }";
+        let items = mesh2_items(text);
+        let ItemKind::NumberList(l) = &items[0].kind else { panic!("{:?}", items[0].kind) };
+        assert_eq!(l.kw, Kw::VertexVectors);
+        let e = &l.elems;
+        assert_eq!(e.len(), 3);
+        assert_eq!((e[0].len, e[0].v[0]), (0, 2.0));
+        assert_eq!((e[1].len, e[1].v), (3, [1.0, -2.5, 300.0]));
+        assert_eq!((e[2].len, e[2].v), (3, [0.5, 4.0, 5.0]));
+        assert_eq!(&text[e[1].start as usize..e[1].end as usize], "<1, -2.5, 3e2>");
+        assert_eq!(&text[e[2].start as usize..e[2].end as usize], "<.5,+4,5.>");
+        let ItemKind::NumberList(uv) = &items[1].kind else { panic!("{:?}", items[1].kind) };
+        assert_eq!((uv.elems[1].len, uv.elems[1].v), (2, [0.25, 1.0, 0.0]));
+    }
+
+    /// Names, expressions, comments and bare numbers without commas fall back to the
+    /// ordinary block, so that they mean what they mean anywhere else.
+    #[test]
+    fn anything_else_is_an_ordinary_block() {
+        for body in ["2, <1,2,3>, V", "1, <1,2,3>*2", "1, <1,2,3> /* c */", "2, 1 -2", "1, <1,2,3,4>", "1, <1 2 3>"] {
+            let items = mesh2_items(&format!("mesh2 {{ face_indices {{ {body} }} }}"));
+            assert!(matches!(&items[0].kind, ItemKind::Block(b) if b.kw == Kw::FaceIndices), "{body}");
+        }
+    }
+}
