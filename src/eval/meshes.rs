@@ -425,6 +425,76 @@ impl<'b> MeshBody<'b> {
         Ok(())
     }
 
+    /// `import "model.obj"` (rayscene's own): the file's vertices, normals and faces
+    /// stand for `vertex_vectors`, `normal_vectors` and `face_indices`.
+    fn import(&mut self, ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
+        let e = ev.one_arg(s)?;
+        let name = ev.eval_string(e, "a model file name")?;
+        if ev.out.dialect == Some(super::Dialect::Pov) {
+            ev.warn(
+                Diagnostic::warning("rayscene::extension", "`import` is a rayscene extension", s.keyword_span)
+                    .with_label("POV-Ray cannot read this")
+                    .with_help("to render the scene in POV-Ray, convert the model to `mesh2` lists"),
+            );
+        }
+        if !self.read.is_empty() {
+            return error(
+                "`import` replaces the mesh2's lists, so it must be the only one",
+                s.keyword_span,
+                "lists before it",
+            )
+            .map_err(|e| e.with_help("write either `import \"file.obj\"` or the lists, not both"));
+        }
+        let Some(path) = find_file(ev, &name, e.span) else {
+            return error(format!("cannot find model file `{name}`"), e.span, "not found").map_err(|e| {
+                e.with_help("the file is looked for next to the scene, in the current folder and in `-I` folders")
+            });
+        };
+        let options = tobj::LoadOptions { single_index: true, triangulate: true, ..Default::default() };
+        let (models, _materials) = tobj::load_obj(&path, &options).map_err(|err| {
+            Diagnostic::error("rayscene::import", format!("cannot read `{name}` as an OBJ model: {err}"), e.span)
+                .with_label("here")
+                .with_help("`import` reads Wavefront OBJ files")
+        })?;
+        let with_normals = models.iter().all(|m| !m.mesh.normals.is_empty());
+        let (mut vertices, mut normals, mut faces) = (Vec::new(), Vec::new(), Vec::new());
+        for m in &models {
+            let base = vertices.len() as u32;
+            let mesh = &m.mesh;
+            vertices.extend(mesh.positions.chunks_exact(3).map(|p| DVec3::new(p[0].into(), p[1].into(), p[2].into())));
+            if with_normals {
+                for (i, n) in mesh.normals.chunks_exact(3).enumerate() {
+                    let Some(n) = DVec3::new(n[0].into(), n[1].into(), n[2].into()).try_normalize() else {
+                        return error(
+                            format!("normal {} of `{name}` is the zero vector", normals.len() + i),
+                            e.span,
+                            "a zero normal in this file",
+                        );
+                    };
+                    normals.push(n);
+                }
+            }
+            for f in mesh.indices.chunks_exact(3) {
+                let v = [f[0] + base, f[1] + base, f[2] + base];
+                if let Some(&bad) = v.iter().find(|&&i| i as usize >= vertices.len()) {
+                    return error(
+                        format!("a face of `{name}` names vertex {bad}, but the file has {}", vertices.len()),
+                        e.span,
+                        "index out of range in this file",
+                    );
+                }
+                faces.push(Face { v, n: [FLAT; 3], texture: FLAT, span: e.span });
+            }
+        }
+        self.vertices = vertices;
+        if with_normals && normals.len() == self.vertices.len() {
+            self.normals = normals;
+        }
+        self.faces = faces;
+        self.read = vec![Kw::VertexVectors, Kw::NormalVectors, Kw::UvVectors, Kw::TextureList, Kw::FaceIndices];
+        Ok(())
+    }
+
     /// `texture_list { n, texture { }, ... }`.
     fn texture_list(&mut self, ev: &mut Evaluator<'_>, b: &Block) -> EvalResult<()> {
         let mut sink = TextureList { count: None, textures: Vec::new() };
@@ -461,6 +531,10 @@ impl<'b> MeshBody<'b> {
                         .map_err(|e| e.with_help("give a direction, such as `inside_vector y`"));
                 }
                 self.inside_vector = Some(v);
+            }
+            Kw::Import if self.kw() == Kw::Mesh2 => {
+                self.before_modifiers(item, "`import`")?;
+                self.import(ev, s)?;
             }
             // The triangles always get a bounding hierarchy; `hierarchy off` changes only
             // the speed in POV-Ray.

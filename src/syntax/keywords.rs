@@ -468,6 +468,7 @@ kw_table! {
     ImageMap "image_map" Info::part("`pigment { }`");
     ImagePattern "image_pattern" Info::part(PATTERN);
     ImageWidth "image_width" Info::expr();
+    Import "import" Info::set(1, 1, MESH);
     Importance "importance" Info::unsupported();
     Include "include" Info::directive();
     InitialClock "initial_clock" Info::expr();
