@@ -122,6 +122,7 @@ impl Lowerer<'_> {
             Rule::write_dir => ItemKind::Write(Box::new(self.write_dir(pair))),
             Rule::map_entry => ItemKind::MapEntry(Box::new(self.map_entry(pair))),
             Rule::block => ItemKind::Block(self.block(pair)?),
+            Rule::number_list => ItemKind::NumberList(Box::new(self.number_list(pair))),
             Rule::setting => ItemKind::Setting(self.setting(pair)?),
             Rule::value_item => ItemKind::Value(self.expr(first(pair.into_inner()))),
             Rule::unknown_block => return self.unknown_block(pair),
@@ -368,6 +369,17 @@ impl Lowerer<'_> {
         Some(Block { kw, keyword, items, span })
     }
 
+    /// A list the grammar matched as plain numbers: read here by hand.
+    fn number_list(&mut self, pair: Pair<'_, Rule>) -> NumberList {
+        let mut inner = pair.into_inner();
+        let kw_pair = inner.next().expect("number_list: keyword");
+        let keyword = self.span(&kw_pair);
+        let kw = Kw::from_text(kw_pair.as_str()).expect("list_kw text is a keyword");
+        let body = inner.next().expect("number_list: body");
+        let base = (body.as_span().start() + self.offset) as u32;
+        NumberList { kw, keyword, elems: read_number_list(body.as_str(), base) }
+    }
+
     fn setting(&mut self, pair: Pair<'_, Rule>) -> Option<Setting> {
         let mut inner = pair.into_inner();
         let kw_pair = inner.next().expect("setting: keyword");
@@ -522,4 +534,97 @@ pub(super) fn first<'i>(mut pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Pair
 
 fn first_rule(pairs: &mut Pairs<'_, Rule>) -> Rule {
     pairs.next().expect("grammar guarantees a leading keyword").as_rule()
+}
+
+/// The entries of a list body the `list_body` rule matched; `base` is where it starts
+/// in the file.
+fn read_number_list(text: &str, base: u32) -> Vec<ListElem> {
+    let b = text.as_bytes();
+    let mut out = Vec::with_capacity(text.len() / 24);
+    let mut i = 0;
+    let skip = |i: &mut usize| {
+        while *i < b.len() && matches!(b[*i], b' ' | b'\t' | b'\r' | b'\n' | b',') {
+            *i += 1;
+        }
+    };
+    let number = |i: &mut usize| -> f64 {
+        let start = *i;
+        while *i < b.len() && matches!(b[*i], b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-') {
+            *i += 1;
+        }
+        // The grammar matched the text as a number, which Rust reads the same way.
+        text[start..*i].parse().unwrap_or(f64::NAN)
+    };
+    loop {
+        skip(&mut i);
+        if i >= b.len() {
+            break;
+        }
+        let start = i;
+        let mut e = ListElem { v: [0.0; 3], len: 0, start: 0, end: 0 };
+        if b[i] == b'<' {
+            i += 1;
+            while e.len < 3 {
+                skip(&mut i);
+                if b[i] == b'>' {
+                    break;
+                }
+                e.v[e.len as usize] = number(&mut i);
+                e.len += 1;
+            }
+            skip(&mut i);
+            i += 1; // The `>`.
+        } else {
+            e.v[0] = number(&mut i);
+        }
+        e.start = base + start as u32;
+        e.end = base + i as u32;
+        out.push(e);
+    }
+    out.shrink_to_fit();
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::syntax::{ReadPlan, parse};
+
+    /// The body of the one mesh2 in `text`.
+    fn mesh2_items(text: &str) -> Vec<Item> {
+        let mut names = Interner::default();
+        let ast = parse(text, FileId(0), &mut names, ReadPlan::SEQUENTIAL).expect("parses");
+        let mut items = ast.items;
+        match items.pop().map(|i| i.kind) {
+            Some(ItemKind::Block(b)) => b.items,
+            other => panic!("not a block: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn plain_number_lists_are_read_by_hand() {
+        let text = "mesh2 { vertex_vectors { 2, <1, -2.5, 3e2> <.5,+4,5.> } uv_vectors { 1, <0.25, 1> } }";
+        let items = mesh2_items(text);
+        let ItemKind::NumberList(l) = &items[0].kind else { panic!("{:?}", items[0].kind) };
+        assert_eq!(l.kw, Kw::VertexVectors);
+        let e = &l.elems;
+        assert_eq!(e.len(), 3);
+        assert_eq!((e[0].len, e[0].v[0]), (0, 2.0));
+        assert_eq!((e[1].len, e[1].v), (3, [1.0, -2.5, 300.0]));
+        assert_eq!((e[2].len, e[2].v), (3, [0.5, 4.0, 5.0]));
+        assert_eq!(&text[e[1].start as usize..e[1].end as usize], "<1, -2.5, 3e2>");
+        assert_eq!(&text[e[2].start as usize..e[2].end as usize], "<.5,+4,5.>");
+        let ItemKind::NumberList(uv) = &items[1].kind else { panic!("{:?}", items[1].kind) };
+        assert_eq!((uv.elems[1].len, uv.elems[1].v), (2, [0.25, 1.0, 0.0]));
+    }
+
+    /// Names, expressions, comments and bare numbers without commas fall back to the
+    /// ordinary block, so that they mean what they mean anywhere else.
+    #[test]
+    fn anything_else_is_an_ordinary_block() {
+        for body in ["2, <1,2,3>, V", "1, <1,2,3>*2", "1, <1,2,3> /* c */", "2, 1 -2", "1, <1,2,3,4>", "1, <1 2 3>"] {
+            let items = mesh2_items(&format!("mesh2 {{ face_indices {{ {body} }} }}"));
+            assert!(matches!(&items[0].kind, ItemKind::Block(b) if b.kw == Kw::FaceIndices), "{body}");
+        }
+    }
 }
