@@ -40,6 +40,8 @@ pub struct Loaded<T> {
     /// `#debug` output.
     pub debug: String,
     pub stats: LoadStats,
+    /// Isosurfaces to check against their `max_gradient` once rendered.
+    pub gradient_checks: Vec<eval::GradientCheck>,
 }
 
 /// A failed load: the diagnostics, and the sources they point into.
@@ -77,7 +79,8 @@ fn load(input: &Input, options: &Options) -> Result<Loaded<Scene>, Failure> {
         evaluate: ev.stats.evaluate.saturating_sub(flatten_during_eval),
         ..ev.stats
     };
-    finish(ev.sources, out.warnings, out.debug, stats, scene)
+    let checks = out.gradient_checks;
+    finish(ev.sources, out.warnings, out.debug, stats, scene).map(|l| Loaded { gradient_checks: checks, ..l })
 }
 
 /// Loads a scene from text; `name` is shown in diagnostics, and includes are searched
@@ -116,7 +119,14 @@ pub fn dump_ast(path: &Path) -> Result<Loaded<String>, Failure> {
         let parse = start.elapsed();
         let text = syntax::printer::print(&ast, &names);
         let stats = LoadStats { parse, ..LoadStats::default() };
-        Ok(Loaded { value: text, sources, warnings: Vec::new(), debug: String::new(), stats })
+        Ok(Loaded {
+            value: text,
+            sources,
+            warnings: Vec::new(),
+            debug: String::new(),
+            stats,
+            gradient_checks: Vec::new(),
+        })
     })
 }
 
@@ -128,7 +138,7 @@ fn finish<T>(
     result: Result<T, Diagnostic>,
 ) -> Result<Loaded<T>, Failure> {
     match result {
-        Ok(value) => Ok(Loaded { value, sources, warnings, debug, stats }),
+        Ok(value) => Ok(Loaded { value, sources, warnings, debug, stats, gradient_checks: Vec::new() }),
         Err(d) => {
             warnings.push(d);
             Err(Failure { sources, diagnostics: warnings, debug })

@@ -275,6 +275,7 @@ fn render_and_write(a: &RenderArgs, loaded: Loaded<Scene>, output: &Path, format
             render::trace::MAX_RAYS_PER_SAMPLE
         ))?;
     }
+    print_diagnostics(&rayscene::eval::gradient_warnings(&loaded.gradient_checks), &loaded.sources)?;
     let write_start = Instant::now();
     let bytes = image::encode(&image, gamma);
     drop(image);

@@ -54,7 +54,21 @@ impl Evaluator<'_> {
         };
         let n = self.eval_float(id)?;
         let Some(arity) = (n >= 0.0 && n <= f64::from(u16::MAX)).then(|| internal::arity(n as u16)).flatten() else {
-            return Err(crate::syntax::unsupported(&format!("internal({n})"), id.span).into());
+            let known =
+                (n >= 0.0 && n.fract() == 0.0 && n <= f64::from(u16::MAX)).then(|| internal::name(n as u16)).flatten();
+            let what = match known {
+                Some(name) => {
+                    format!("`internal({n})` (`{name}` of functions.inc) is not one of rayscene's built-in functions")
+                }
+                None => format!("`internal({n})` is not one of rayscene's built-in functions"),
+            };
+            return Err(crate::diag::Diagnostic::error("rayscene::unsupported", what, id.span)
+                .with_label("no such built-in function")
+                .with_help(format!(
+                    "rayscene has {}; write the function out with `function {{ ... }}`",
+                    internal::AVAILABLE
+                ))
+                .into());
         };
         let mut b = Builder::default();
         for i in 0..arity {

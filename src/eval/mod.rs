@@ -15,6 +15,7 @@ mod deferred;
 mod expr;
 mod flow;
 mod functions;
+mod implicit;
 mod include;
 mod kernels;
 mod materials;
@@ -32,6 +33,7 @@ use std::path::PathBuf;
 use std::rc::Rc;
 use std::time::Duration;
 
+pub use implicit::{GradientCheck, gradient_warnings};
 pub use include::BUILTIN_INCLUDES;
 pub use value::Value;
 
@@ -149,6 +151,8 @@ pub struct Output {
     pub loop_iterations: u64,
     /// The rules the scene was read with.
     pub dialect: Option<Dialect>,
+    /// Isosurfaces whose gradient is checked against their `max_gradient` after a render.
+    pub gradient_checks: Vec<GradientCheck>,
 }
 
 /// Why evaluation of an item stopped early.

@@ -61,6 +61,9 @@ impl Evaluator<'_> {
         if b.kw == Kw::Object {
             return self.object_reference(b);
         }
+        if matches!(b.kw, Kw::Blob | Kw::Isosurface) {
+            return self.implicit_object(b);
+        }
         let mut body = ObjectBody::new(b);
         if let Some(kind) = group_kind(b.kw) {
             body.node = Some(ObjectNode::new(kind, b.span));

@@ -13,6 +13,7 @@
 //! path for the nearest crossing alone.
 
 mod aabb;
+pub mod blob;
 pub mod bvh;
 mod cone;
 pub mod crossing;
@@ -22,6 +23,7 @@ mod cylinder;
 pub mod disc;
 pub mod instance;
 mod interval;
+pub mod isosurface;
 pub mod ovus;
 mod plane;
 pub mod poly;

@@ -7,7 +7,9 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
+use super::blob::Blob;
 use super::disc::Disc;
+use super::isosurface::Isosurface;
 use super::ovus::Ovus;
 use super::poly::Poly;
 use super::polygon::Polygon;
@@ -50,6 +52,8 @@ pub enum Shape {
     Poly(Arc<Poly>),
     Superellipsoid(Arc<Superellipsoid>),
     Ovus(Arc<Ovus>),
+    Blob(Arc<Blob>),
+    Isosurface(Arc<Isosurface>),
 }
 
 impl Shape {
@@ -69,6 +73,8 @@ impl Shape {
             Shape::Poly(_) => "poly",
             Shape::Superellipsoid(_) => "superellipsoid",
             Shape::Ovus(_) => "ovus",
+            Shape::Blob(_) => "blob",
+            Shape::Isosurface(s) => s.name(),
         }
     }
 
@@ -88,6 +94,8 @@ impl Shape {
             Shape::Poly(s) => s.bounds(),
             Shape::Superellipsoid(s) => s.bounds(),
             Shape::Ovus(s) => s.bounds(),
+            Shape::Blob(s) => s.bounds(),
+            Shape::Isosurface(s) => s.bounds(),
         }
     }
 
@@ -99,6 +107,7 @@ impl Shape {
             Shape::Cube => cube::intersect(ray, range),
             Shape::Cylinder { open } => cylinder::intersect(ray, range, open),
             Shape::Cone { open, cut } => cone::intersect(ray, range, open, cut),
+            Shape::Isosurface(ref s) => s.first_hit(ray, range),
             _ => super::instance::with_scratch(|xs| {
                 self.crossings(ray, range, xs);
                 xs.first().map(|c| LocalHit { t: c.t, normal: c.normal })
@@ -124,6 +133,8 @@ impl Shape {
             Shape::Poly(s) => s.crossings(ray, range, out),
             Shape::Superellipsoid(s) => s.crossings(ray, range, out),
             Shape::Ovus(s) => s.crossings(ray, range, out),
+            Shape::Blob(s) => s.crossings(ray, range, out),
+            Shape::Isosurface(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -144,6 +155,8 @@ impl Shape {
             Shape::Poly(s) => s.inside(p),
             Shape::Superellipsoid(s) => s.inside(p),
             Shape::Ovus(s) => s.inside(p),
+            Shape::Blob(s) => s.inside(p),
+            Shape::Isosurface(s) => s.inside(p),
         }
     }
 

@@ -1,0 +1,430 @@
+//! The implicit shapes, whose bodies hold more than positional values: `blob` with its
+//! components, and `isosurface` with its function and container.
+//!
+//! Their own items (components, `threshold`, `function { }`, `contained_by { }`, ...)
+//! may be written anywhere in the body; every other item is an object modifier, applied
+//! in order. The shape is built when the body ends.
+
+use std::sync::Arc;
+
+use glam::{DAffine3, DVec3};
+
+use super::context::{describe, misplaced};
+use super::value::Value;
+use super::{EvalResult, Evaluator, Sink, Stop, error};
+use crate::diag::{Diagnostic, Span};
+use crate::geometry::crossing::{Param, ShapeParamError};
+use crate::geometry::isosurface::{self, Container, GradientMonitor, IsoParams, Isosurface};
+use crate::geometry::{Aabb, Shape, blob};
+use crate::scene::graph::{ObjectKind, ObjectNode, Primitive};
+use crate::syntax::ast::{Block, Item, ItemKind, Setting};
+use crate::syntax::keywords::Kw;
+
+/// An isosurface whose measured gradient is to be compared with its `max_gradient`
+/// once the render is done.
+#[derive(Clone, Debug)]
+pub struct GradientCheck {
+    pub monitor: Arc<GradientMonitor>,
+    pub max_gradient: f64,
+    /// The `max_gradient` setting, or the isosurface's keyword when it has none.
+    pub span: Span,
+}
+
+impl GradientCheck {
+    /// POV-Ray's warning after a render, if the surface was steeper than promised.
+    pub fn warning(&self) -> Option<Diagnostic> {
+        let found = self.monitor.found();
+        (found > self.max_gradient).then(|| {
+            Diagnostic::warning(
+                "rayscene::max_gradient",
+                format!(
+                    "the steepest gradient found on this isosurface was {found:.3}, but its max_gradient is {:.3}",
+                    self.max_gradient
+                ),
+                self.span,
+            )
+            .with_label("max_gradient too low")
+            .with_help(format!("the surface may have holes; set max_gradient to {found:.3} or more"))
+        })
+    }
+}
+
+/// The warnings of all checks, one per place, with the steepest gradient found there.
+pub fn gradient_warnings(checks: &[GradientCheck]) -> Vec<Diagnostic> {
+    let mut worst: Vec<GradientCheck> = Vec::new();
+    for c in checks {
+        match worst.iter_mut().find(|w| w.span == c.span) {
+            Some(w) if c.monitor.found() > w.monitor.found() => *w = c.clone(),
+            Some(_) => {}
+            None => worst.push(c.clone()),
+        }
+    }
+    worst.iter().filter_map(GradientCheck::warning).collect()
+}
+
+impl Evaluator<'_> {
+    /// `blob { }` or `isosurface { }`.
+    pub(crate) fn implicit_object(&mut self, b: &Block) -> EvalResult<ObjectNode> {
+        let mut body = ImplicitBody {
+            kw: b.kw,
+            // The shape is put in when the body ends; modifiers before then only need a
+            // solid to apply to.
+            node: ObjectNode::new(
+                ObjectKind::Primitive(Primitive { shape: Shape::Sphere, base: DAffine3::IDENTITY }),
+                b.span,
+            ),
+            threshold: None,
+            components: Vec::new(),
+            sturm: false,
+            iso: IsoBody::default(),
+        };
+        self.run(&b.items, &mut body)?;
+        let shape = match b.kw {
+            Kw::Blob => self.finish_blob(&body, b)?,
+            _ => self.finish_isosurface(&body, b)?,
+        };
+        let mut node = body.node;
+        node.kind = ObjectKind::Primitive(Primitive { shape, base: DAffine3::IDENTITY });
+        Ok(node)
+    }
+
+    fn finish_blob(&mut self, body: &ImplicitBody, b: &Block) -> EvalResult<Shape> {
+        if body.components.is_empty() {
+            return Err(Diagnostic::error("rayscene::degenerate", "this blob has no components", b.keyword)
+                .with_label("empty blob")
+                .with_help("add components: `sphere { <centre>, radius, strength }` or `cylinder { <a>, <b>, radius, strength }`")
+                .into());
+        }
+        let (threshold, span) = body.threshold.unwrap_or((1.0, b.keyword));
+        let comps = body.components.iter().map(|(c, _)| c.clone()).collect();
+        let blob = blob::Blob::new(threshold, comps, body.sturm).map_err(|e| param_error(Kw::Blob, &e, span))?;
+        Ok(Shape::Blob(Arc::new(blob)))
+    }
+
+    fn finish_isosurface(&mut self, body: &ImplicitBody, b: &Block) -> EvalResult<Shape> {
+        let iso = &body.iso;
+        let Some((function, _)) = iso.function.clone() else {
+            return Err(Diagnostic::error("rayscene::parameters", "this isosurface has no function", b.keyword)
+                .with_label("no `function { }`")
+                .with_help("write e.g. `isosurface { function { x*x + y*y + z*z - 1 } }`")
+                .into());
+        };
+        let get = |v: Option<(f64, Span)>, default: f64| v.map_or(default, |(f, _)| f);
+        let params = IsoParams {
+            function,
+            container: iso.container.unwrap_or(Container::Box(Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0)))),
+            threshold: get(iso.threshold, 0.0),
+            accuracy: get(iso.accuracy, isosurface::DEFAULT_ACCURACY),
+            max_gradient: get(iso.max_gradient, isosurface::DEFAULT_MAX_GRADIENT),
+            evaluate: iso.evaluate.map(|(e, _)| e),
+            open: iso.open,
+            max_trace: iso.max_trace,
+            all_intersections: iso.all_intersections,
+        };
+        let span_of = |p: &ShapeParamError| {
+            let named = match p {
+                ShapeParamError::NotFinite { param } | ShapeParamError::NotPositive { param, .. } => Some(*param),
+                _ => None,
+            };
+            let s = match named {
+                Some(Param::Named("accuracy")) => iso.accuracy.map(|(_, s)| s),
+                Some(Param::Named("max_gradient")) => iso.max_gradient.map(|(_, s)| s),
+                Some(Param::Named("threshold")) => iso.threshold.map(|(_, s)| s),
+                Some(Param::Named("evaluate")) => iso.evaluate.map(|(_, s)| s),
+                Some(Param::Named("container radius")) => iso.container_span,
+                _ => None,
+            };
+            s.unwrap_or(b.keyword)
+        };
+        let max_gradient = params.max_gradient;
+        let shape = Isosurface::new(params).map_err(|e| param_error(Kw::Isosurface, &e, span_of(&e)))?;
+        if iso.evaluate.is_none() {
+            self.out.gradient_checks.push(GradientCheck {
+                monitor: shape.monitor.clone(),
+                max_gradient,
+                span: iso.max_gradient.map_or(b.keyword, |(_, s)| s),
+            });
+        }
+        Ok(Shape::Isosurface(Arc::new(shape)))
+    }
+
+    /// `sphere { <c>, r, [strength] s }` or `cylinder { <a>, <b>, r, [strength] s }` in a
+    /// blob, with its own transforms.
+    fn blob_component(&mut self, b: &Block) -> EvalResult<blob::Component> {
+        let mut c = ComponentBody { values: Vec::new(), strength: None, transform: DAffine3::IDENTITY, kw: b.kw };
+        self.run(&b.items, &mut c)?;
+        let n = if b.kw == Kw::Sphere { 2 } else { 3 };
+        let usage = if b.kw == Kw::Sphere {
+            "`sphere { <centre>, radius, strength }`"
+        } else {
+            "`cylinder { <base>, <cap>, radius, strength }`"
+        };
+        let mut values = c.values;
+        let strength = match (c.strength, values.len()) {
+            (Some(s), _) => Some(s),
+            (None, k) if k == n + 1 => values.pop(),
+            _ => None,
+        };
+        let Some((strength, strength_span)) = strength else {
+            let at = values.last().map_or(b.keyword, |(_, s)| s.after());
+            return Err(Diagnostic::error(
+                "rayscene::parameters",
+                format!("this blob {} has no strength", b.kw.text()),
+                at,
+            )
+            .with_label("the strength goes here")
+            .with_help(format!("write it as {usage}"))
+            .into());
+        };
+        if values.len() != n {
+            let at = values.get(n).map_or(b.keyword, |(_, s)| *s);
+            return Err(Diagnostic::error(
+                "rayscene::parameters",
+                format!("a blob {} takes {} values before its strength, found {}", b.kw.text(), n, values.len()),
+                at,
+            )
+            .with_label("wrong number of values")
+            .with_help(format!("write it as {usage}"))
+            .into());
+        }
+        let args = self.positional(b.kw, &values, b.keyword)?;
+        let strength = {
+            let v = super::expr::expect_float(&strength, strength_span, format_args!("a float strength"))?;
+            super::expr::finite(&[v], strength_span)?;
+            v
+        };
+        let (field, radius, radius_span) = if b.kw == Kw::Sphere {
+            (blob::Field::Sphere { centre: args.vec3(0) }, args.float(1), args.span(1))
+        } else {
+            (blob::Field::Cylinder { a: args.vec3(0), b: args.vec3(1) }, args.float(2), args.span(2))
+        };
+        blob::Component::new(field, radius, strength, c.transform).map_err(|e| {
+            let span = match e {
+                ShapeParamError::ZeroVector { .. } => args.span(0).to(args.span(1)),
+                ShapeParamError::NotPositive { .. } => radius_span,
+                _ => args.span(0).to(strength_span),
+            };
+            param_error(Kw::Blob, &e, span)
+        })
+    }
+
+    /// `contained_by { box { a, b } }` or `contained_by { sphere { c, r } }`.
+    fn container(&mut self, b: &Block) -> EvalResult<(Container, Span)> {
+        let shapes: Vec<&Block> = b
+            .items
+            .iter()
+            .filter_map(|i| match &i.kind {
+                ItemKind::Block(inner) => Some(inner),
+                _ => None,
+            })
+            .collect();
+        let inner = match (shapes.as_slice(), b.items.len()) {
+            ([one], 1) if matches!(one.kw, Kw::Box | Kw::Sphere) => *one,
+            _ => {
+                return error("`contained_by` takes one box or sphere", b.span, "expected `box { }` or `sphere { }`")
+                    .map_err(|e| e.with_help("write `contained_by { box { <-1, -1, -1>, <1, 1, 1> } }`"));
+            }
+        };
+        let mut values = Vec::new();
+        for item in &inner.items {
+            match &item.kind {
+                ItemKind::Value(e) => values.push((self.eval(e)?, e.span)),
+                _ => return misplaced(item, &describe(item), "a container"),
+            }
+        }
+        let args = self.positional(inner.kw, &values, inner.keyword.after())?;
+        Ok(if inner.kw == Kw::Box {
+            let (a, c) = (args.vec3(0), args.vec3(1));
+            let bx = Aabb::new(a.min(c), a.max(c));
+            if (bx.max - bx.min).min_element() <= 0.0 {
+                return error("this container box has no thickness", inner.span, "flat box")
+                    .map_err(|e| e.with_help("a box needs two corners that differ in x, y and z"));
+            }
+            (Container::Box(bx), inner.span)
+        } else {
+            (Container::Sphere { centre: args.vec3(0), radius: args.float(1) }, args.span(1))
+        })
+    }
+}
+
+/// What an isosurface body has said so far.
+#[derive(Default)]
+struct IsoBody {
+    function: Option<(Arc<crate::function::Function>, Span)>,
+    container: Option<Container>,
+    container_span: Option<Span>,
+    threshold: Option<(f64, Span)>,
+    accuracy: Option<(f64, Span)>,
+    max_gradient: Option<(f64, Span)>,
+    evaluate: Option<([f64; 3], Span)>,
+    open: bool,
+    max_trace: u32,
+    all_intersections: bool,
+}
+
+struct ImplicitBody {
+    kw: Kw,
+    node: ObjectNode,
+    threshold: Option<(f64, Span)>,
+    components: Vec<(blob::Component, Span)>,
+    sturm: bool,
+    iso: IsoBody,
+}
+
+impl Sink for ImplicitBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        match (&item.kind, self.kw) {
+            (ItemKind::Block(b), Kw::Blob) if matches!(b.kw, Kw::Sphere | Kw::Cylinder) => {
+                let c = ev.blob_component(b)?;
+                self.components.push((c, b.span));
+                Ok(())
+            }
+            (ItemKind::Setting(s), Kw::Blob) if s.kw == Kw::Threshold => {
+                self.threshold = Some((ev.setting_float(s)?, arg_span(s)));
+                Ok(())
+            }
+            (ItemKind::Setting(s), Kw::Blob) if s.kw == Kw::Sturm => {
+                self.sturm = ev.flag(s)?;
+                Ok(())
+            }
+            (ItemKind::Value(e), Kw::Isosurface) => match ev.eval(e)? {
+                Value::Function(f) => {
+                    if f.arity != 3 {
+                        return error(
+                            format!(
+                                "an isosurface's function takes x, y and z, but this one takes {} parameter{}",
+                                f.arity,
+                                if f.arity == 1 { "" } else { "s" }
+                            ),
+                            e.span,
+                            "wrong number of parameters",
+                        )
+                        .map_err(|d| d.with_help("write `function { f(x, y, z) }`, or name three parameters"));
+                    }
+                    self.iso.function = Some((f, e.span));
+                    Ok(())
+                }
+                Value::Poison => Err(Stop::Poisoned),
+                other => error(
+                    format!("an isosurface needs a function, found {}", other.type_name()),
+                    e.span,
+                    "not a function",
+                )
+                .map_err(|d| d.with_help("write `function { x*x + y*y + z*z - 1 }`")),
+            },
+            (ItemKind::Block(b), Kw::Isosurface) if b.kw == Kw::ContainedBy => {
+                let (c, span) = ev.container(b)?;
+                self.iso.container = Some(c);
+                self.iso.container_span = Some(span);
+                Ok(())
+            }
+            (ItemKind::Setting(s), Kw::Isosurface) if iso_setting(s.kw) => self.iso_setting(ev, s),
+            _ => ev.object_modifier(&mut self.node, item),
+        }
+    }
+}
+
+fn iso_setting(kw: Kw) -> bool {
+    matches!(
+        kw,
+        Kw::Threshold | Kw::Accuracy | Kw::MaxGradient | Kw::Evaluate | Kw::Open | Kw::MaxTrace | Kw::AllIntersections
+    )
+}
+
+fn arg_span(s: &Setting) -> Span {
+    s.args.first().map_or(s.keyword_span, |a| a.span)
+}
+
+impl ImplicitBody {
+    fn iso_setting(&mut self, ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
+        let iso = &mut self.iso;
+        match s.kw {
+            Kw::Threshold => iso.threshold = Some((ev.setting_float(s)?, arg_span(s))),
+            Kw::Accuracy => iso.accuracy = Some((ev.setting_float(s)?, arg_span(s))),
+            Kw::MaxGradient => iso.max_gradient = Some((ev.setting_float(s)?, arg_span(s))),
+            Kw::Evaluate => {
+                let mut e = [0.0; 3];
+                for (slot, arg) in e.iter_mut().zip(&s.args) {
+                    *slot = ev.eval_float(arg)?;
+                }
+                let span = s
+                    .args
+                    .first()
+                    .map_or(s.keyword_span, |a| a.span)
+                    .to(s.args.last().map_or(s.keyword_span, |a| a.span));
+                iso.evaluate = Some((e, span));
+            }
+            Kw::Open => iso.open = ev.flag(s)?,
+            Kw::MaxTrace => {
+                let n = ev.setting_float(s)?;
+                if n < 1.0 || n.fract() != 0.0 {
+                    return error(
+                        format!("`max_trace` must be a whole number of 1 or more, found {n}"),
+                        arg_span(s),
+                        "not a count",
+                    );
+                }
+                iso.max_trace = n.min(f64::from(u32::MAX)) as u32;
+            }
+            _ => {
+                ev.no_args(s)?;
+                iso.all_intersections = true;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The body of one blob component: its values, strength and transforms.
+struct ComponentBody {
+    values: Vec<(Value, Span)>,
+    strength: Option<(Value, Span)>,
+    transform: DAffine3,
+    kw: Kw,
+}
+
+impl Sink for ComponentBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if let Some(m) = ev.transform_item(item)? {
+            self.transform = m * self.transform;
+            return Ok(());
+        }
+        match &item.kind {
+            ItemKind::Value(e) if self.strength.is_none() => {
+                let v = ev.eval(e)?;
+                self.values.push((v, e.span));
+                Ok(())
+            }
+            ItemKind::Setting(s) if s.kw == Kw::Strength => {
+                let e = ev.one_arg(s)?;
+                let v = ev.eval(e)?;
+                self.strength = Some((v, e.span));
+                Ok(())
+            }
+            ItemKind::Block(b) if matches!(b.kw, Kw::Texture | Kw::Pigment | Kw::Finish | Kw::Normal) => {
+                ev.warn(
+                    Diagnostic::warning(
+                        "rayscene::blob_texture",
+                        format!("a blob {}'s own `{}` is not used", self.kw.text(), b.kw.text()),
+                        b.span,
+                    )
+                    .with_label("ignored")
+                    .with_help("rayscene gives a blob one texture: put it on the blob itself"),
+                );
+                Ok(())
+            }
+            _ => misplaced(item, &describe(item), "a blob component"),
+        }
+    }
+}
+
+fn param_error(kw: Kw, e: &ShapeParamError, span: Span) -> Stop {
+    let usage = match kw {
+        Kw::Blob => "`blob { threshold T sphere { <c>, r, strength } ... }`",
+        _ => "`isosurface { function { ... } contained_by { box { <a>, <b> } } }`",
+    };
+    Diagnostic::error("rayscene::degenerate", format!("this {}: {e}", kw.text()), span)
+        .with_label("here")
+        .with_help(format!("write it as {usage}"))
+        .into()
+}
