@@ -15,6 +15,7 @@ use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::crossing::{Param, ShapeParamError};
 use crate::geometry::isosurface::{self, Container, GradientMonitor, IsoParams, Isosurface};
+use crate::geometry::parametric::{self, Parametric, ParametricParams};
 use crate::geometry::{Aabb, Shape, blob};
 use crate::scene::graph::{ObjectKind, ObjectNode, Primitive};
 use crate::syntax::ast::{Block, Item, ItemKind, Setting};
@@ -77,10 +78,14 @@ impl Evaluator<'_> {
             components: Vec::new(),
             sturm: false,
             iso: IsoBody::default(),
+            functions: Vec::new(),
+            uv: Vec::new(),
+            precompute: None,
         };
         self.run(&b.items, &mut body)?;
         let shape = match b.kw {
             Kw::Blob => self.finish_blob(&body, b)?,
+            Kw::Parametric => self.finish_parametric(&body, b)?,
             _ => self.finish_isosurface(&body, b)?,
         };
         let mut node = body.node;
@@ -146,6 +151,62 @@ impl Evaluator<'_> {
             });
         }
         Ok(Shape::Isosurface(Arc::new(shape)))
+    }
+
+    fn finish_parametric(&mut self, body: &ImplicitBody, b: &Block) -> EvalResult<Shape> {
+        let usage = "write it as `parametric { function { x(u, v) }, function { y(u, v) }, function { z(u, v) } <u1, v1>, <u2, v2> }`";
+        let iso = &body.iso;
+        let [fx, fy, fz] = match body.functions.as_slice() {
+            [a, b, c] => [a.0.clone(), b.0.clone(), c.0.clone()],
+            other => {
+                let at = other.last().map_or(b.keyword, |(_, s)| s.after());
+                return Err(Diagnostic::error(
+                    "rayscene::parameters",
+                    format!("a parametric needs three functions, for x, y and z; found {}", other.len()),
+                    at,
+                )
+                .with_label("expected a function here")
+                .with_help(usage)
+                .into());
+            }
+        };
+        let [(uv_min, _), (uv_max, _)] = match body.uv.as_slice() {
+            [a, c] => [*a, *c],
+            other => {
+                let at = other
+                    .last()
+                    .map_or(body.functions.last().map_or(b.keyword, |(_, s)| s.after()), |(_, s)| s.after());
+                return Err(Diagnostic::error(
+                    "rayscene::parameters",
+                    format!("a parametric needs the two corners of its (u, v) range; found {}", other.len()),
+                    at,
+                )
+                .with_label("expected `<u, v>` here")
+                .with_help(usage)
+                .into());
+            }
+        };
+        let get = |v: Option<(f64, Span)>, default: f64| v.map_or(default, |(f, _)| f);
+        let params = ParametricParams {
+            functions: [fx, fy, fz],
+            uv_min,
+            uv_max,
+            container: iso.container.unwrap_or(Container::Box(Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0)))),
+            max_gradient: get(iso.max_gradient, parametric::DEFAULT_MAX_GRADIENT),
+            accuracy: get(iso.accuracy, parametric::DEFAULT_ACCURACY),
+            precompute: body.precompute,
+        };
+        let shape = Parametric::new(params).map_err(|e| {
+            let span = match e {
+                ShapeParamError::NotPositive { param: Param::Named("accuracy"), .. } => iso.accuracy.map(|(_, s)| s),
+                ShapeParamError::NotPositive { param: Param::Named("max_gradient"), .. } => {
+                    iso.max_gradient.map(|(_, s)| s)
+                }
+                _ => None,
+            };
+            param_error(Kw::Parametric, &e, span.unwrap_or(b.keyword))
+        })?;
+        Ok(Shape::Parametric(Arc::new(shape)))
     }
 
     /// `sphere { <c>, r, [strength] s }` or `cylinder { <a>, <b>, r, [strength] s }` in a
@@ -269,6 +330,10 @@ struct ImplicitBody {
     components: Vec<(blob::Component, Span)>,
     sturm: bool,
     iso: IsoBody,
+    /// A parametric's functions, its (u, v) corners and `precompute` depth.
+    functions: Vec<(Arc<crate::function::Function>, Span)>,
+    uv: Vec<((f64, f64), Span)>,
+    precompute: Option<u32>,
 }
 
 impl Sink for ImplicitBody {
@@ -319,6 +384,34 @@ impl Sink for ImplicitBody {
                 Ok(())
             }
             (ItemKind::Setting(s), Kw::Isosurface) if iso_setting(s.kw) => self.iso_setting(ev, s),
+            (ItemKind::Value(e), Kw::Parametric) => self.parametric_value(ev, e),
+            (ItemKind::Block(b), Kw::Parametric) if b.kw == Kw::ContainedBy => {
+                let (c, span) = ev.container(b)?;
+                self.iso.container = Some(c);
+                self.iso.container_span = Some(span);
+                Ok(())
+            }
+            (ItemKind::Setting(s), Kw::Parametric) if matches!(s.kw, Kw::Accuracy | Kw::MaxGradient) => {
+                self.iso_setting(ev, s)
+            }
+            (ItemKind::Setting(s), Kw::Parametric) if s.kw == Kw::Precompute => {
+                let depth = match s.args.first() {
+                    Some(e) => ev.eval_float(e)?,
+                    None => return error("`precompute` needs a depth", s.keyword_span.after(), "depth missing"),
+                };
+                if !(0.0..=20.0).contains(&depth) || depth.fract() != 0.0 {
+                    return error(
+                        format!("`precompute`'s depth must be a whole number from 0 to 20, found {depth}"),
+                        s.args[0].span,
+                        "not a depth",
+                    );
+                }
+                for a in &s.args[1..] {
+                    ev.eval(a)?;
+                }
+                self.precompute = Some(depth as u32);
+                Ok(())
+            }
             _ => ev.object_modifier(&mut self.node, item),
         }
     }
@@ -336,6 +429,51 @@ fn arg_span(s: &Setting) -> Span {
 }
 
 impl ImplicitBody {
+    /// A parametric's functions, then its two (u, v) corners.
+    fn parametric_value(&mut self, ev: &mut Evaluator<'_>, e: &crate::syntax::ast::Expr) -> EvalResult<()> {
+        match ev.eval(e)? {
+            Value::Function(f) if self.uv.is_empty() && self.functions.len() < 3 => {
+                if !(f.arity == 2 || f.arity == 3) {
+                    return error(
+                        format!(
+                            "a parametric's function takes u and v, but this one takes {} parameter{}",
+                            f.arity,
+                            if f.arity == 1 { "" } else { "s" }
+                        ),
+                        e.span,
+                        "wrong number of parameters",
+                    )
+                    .map_err(|d| d.with_help("write `function { u * v }`, or `function(u, v) { ... }`"));
+                }
+                self.functions.push((f, e.span));
+                Ok(())
+            }
+            Value::Vector(v) if self.functions.len() == 3 && self.uv.len() < 2 && v.len <= 2 => {
+                let p = v.vec3();
+                super::expr::finite(&[p.x, p.y], e.span)?;
+                self.uv.push(((p.x, p.y), e.span));
+                Ok(())
+            }
+            Value::Poison => Err(Stop::Poisoned),
+            Value::Vector(_) if self.functions.len() < 3 => error(
+                format!(
+                    "a parametric needs three functions, for x, y and z, before its (u, v) corners; found {}",
+                    self.functions.len()
+                ),
+                e.span,
+                "a corner before the third function",
+            )
+            .map_err(|d| d.with_help("write `parametric { function { x(u, v) }, function { y(u, v) }, function { z(u, v) } <u1, v1>, <u2, v2> }`")),
+            other => {
+                let expected = if self.functions.len() < 3 { "a function" } else { "a `<u, v>` corner" };
+                error(format!("expected {expected} here, found {}", other.type_name()), e.span, "unexpected value")
+                    .map_err(|d| {
+                        d.with_help("write `parametric { function { x(u, v) }, function { y(u, v) }, function { z(u, v) } <u1, v1>, <u2, v2> }`")
+                    })
+            }
+        }
+    }
+
     fn iso_setting(&mut self, ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
         let iso = &mut self.iso;
         match s.kw {
@@ -421,6 +559,7 @@ impl Sink for ComponentBody {
 fn param_error(kw: Kw, e: &ShapeParamError, span: Span) -> Stop {
     let usage = match kw {
         Kw::Blob => "`blob { threshold T sphere { <c>, r, strength } ... }`",
+        Kw::Parametric => "`parametric { function { }, function { }, function { } <u1, v1>, <u2, v2> }`",
         _ => "`isosurface { function { ... } contained_by { box { <a>, <b> } } }`",
     };
     Diagnostic::error("rayscene::degenerate", format!("this {}: {e}", kw.text()), span)

@@ -61,7 +61,7 @@ impl Evaluator<'_> {
         if b.kw == Kw::Object {
             return self.object_reference(b);
         }
-        if matches!(b.kw, Kw::Blob | Kw::Isosurface) {
+        if matches!(b.kw, Kw::Blob | Kw::Isosurface | Kw::Parametric) {
             return self.implicit_object(b);
         }
         let mut body = ObjectBody::new(b);

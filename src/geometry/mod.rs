@@ -25,6 +25,7 @@ pub mod instance;
 mod interval;
 pub mod isosurface;
 pub mod ovus;
+pub mod parametric;
 mod plane;
 pub mod poly;
 pub mod polygon;

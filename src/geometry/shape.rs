@@ -11,6 +11,7 @@ use super::blob::Blob;
 use super::disc::Disc;
 use super::isosurface::Isosurface;
 use super::ovus::Ovus;
+use super::parametric::Parametric;
 use super::poly::Poly;
 use super::polygon::Polygon;
 use super::quadric::Quadric;
@@ -54,6 +55,7 @@ pub enum Shape {
     Ovus(Arc<Ovus>),
     Blob(Arc<Blob>),
     Isosurface(Arc<Isosurface>),
+    Parametric(Arc<Parametric>),
 }
 
 impl Shape {
@@ -75,6 +77,7 @@ impl Shape {
             Shape::Ovus(_) => "ovus",
             Shape::Blob(_) => "blob",
             Shape::Isosurface(s) => s.name(),
+            Shape::Parametric(_) => "parametric",
         }
     }
 
@@ -96,6 +99,7 @@ impl Shape {
             Shape::Ovus(s) => s.bounds(),
             Shape::Blob(s) => s.bounds(),
             Shape::Isosurface(s) => s.bounds(),
+            Shape::Parametric(s) => s.bounds(),
         }
     }
 
@@ -108,6 +112,7 @@ impl Shape {
             Shape::Cylinder { open } => cylinder::intersect(ray, range, open),
             Shape::Cone { open, cut } => cone::intersect(ray, range, open, cut),
             Shape::Isosurface(ref s) => s.first_hit(ray, range),
+            Shape::Parametric(ref s) => s.first_hit(ray, range),
             _ => super::instance::with_scratch(|xs| {
                 self.crossings(ray, range, xs);
                 xs.first().map(|c| LocalHit { t: c.t, normal: c.normal })
@@ -135,6 +140,7 @@ impl Shape {
             Shape::Ovus(s) => s.crossings(ray, range, out),
             Shape::Blob(s) => s.crossings(ray, range, out),
             Shape::Isosurface(s) => s.crossings(ray, range, out),
+            Shape::Parametric(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -157,12 +163,13 @@ impl Shape {
             Shape::Ovus(s) => s.inside(p),
             Shape::Blob(s) => s.inside(p),
             Shape::Isosurface(s) => s.inside(p),
+            Shape::Parametric(s) => s.inside(p),
         }
     }
 
     /// Whether the shape has an inside at all (a triangle has none), for `inverse` and
     /// CSG.
     pub fn is_solid(&self) -> bool {
-        !matches!(self, Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_))
+        !matches!(self, Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_) | Shape::Parametric(_))
     }
 }
