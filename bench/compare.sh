@@ -27,6 +27,7 @@ cases=(
   "spheres1M|spheres1M.pov|800|600|-D N=100|-A Declare=N=100"
   "whitted-aa|whitted.pov|800|600|--aa-threshold 0.3|+A0.3"
   "csg10k|csg10k.pov|800|600||-A"
+  "isosurface|isosurface.pov|640|480||-A"
 )
 
 # Runs a command, appending "seconds kilobytes" to the file $1.

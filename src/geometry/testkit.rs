@@ -235,6 +235,54 @@ fn no_kernel_panics_on_degenerate_rays() {
     quartic[34] = -1.0;
     let (x, y, z) = (DVec3::X, DVec3::Y, DVec3::Z);
     let polygon = Polygon::new(&[DVec3::ZERO, x, x + y, y]).unwrap();
+    let blob = super::blob::Blob::new(
+        0.5,
+        vec![
+            super::blob::Component::new(
+                super::blob::Field::Sphere { centre: DVec3::ZERO },
+                1.0,
+                1.0,
+                glam::DAffine3::IDENTITY,
+            )
+            .unwrap(),
+            super::blob::Component::new(
+                super::blob::Field::Cylinder { a: x, b: y },
+                0.5,
+                -0.5,
+                glam::DAffine3::IDENTITY,
+            )
+            .unwrap(),
+        ],
+        false,
+    )
+    .unwrap();
+    let sphere_fn = {
+        use crate::function::{BinOp, Builder, Op};
+        let mut b = Builder::default();
+        for i in 0..3 {
+            b.push(Op::Arg(i));
+            b.push(Op::Arg(i));
+            b.push(Op::Bin(BinOp::Mul));
+        }
+        b.push(Op::Bin(BinOp::Add));
+        b.push(Op::Bin(BinOp::Add));
+        std::sync::Arc::new(b.finish(3))
+    };
+    let iso = std::rc::Rc::new(
+        super::isosurface::Isosurface::new(super::isosurface::IsoParams {
+            function: sphere_fn,
+            container: super::isosurface::Container::Box(Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0))),
+            threshold: 0.5,
+            accuracy: 0.001,
+            max_gradient: 2.0,
+            evaluate: None,
+            open: false,
+            max_trace: 1,
+            all_intersections: false,
+        })
+        .unwrap(),
+    );
+    let iso2 = iso.clone();
     type Kernel = Box<dyn Fn(&Ray, Interval, &mut Vec<Crossing>)>;
     let shapes: Vec<Kernel> = vec![
         Box::new(move |r, i, o| Torus::new(1.0, 0.3, true).unwrap().crossings(r, i, o)),
@@ -248,6 +296,13 @@ fn no_kernel_panics_on_degenerate_rays() {
         Box::new(move |r, i, o| Superellipsoid::new(0.3, 3.0).unwrap().crossings(r, i, o)),
         Box::new(move |r, i, o| Superellipsoid::new(1e-6, 1e-6).unwrap().crossings(r, i, o)),
         Box::new(move |r, i, o| Ovus::new(1.0, 0.5).unwrap().crossings(r, i, o)),
+        Box::new(move |r, i, o| blob.crossings(r, i, o)),
+        Box::new(move |r, i, o| iso.crossings(r, i, o)),
+        Box::new(move |r, i, o| {
+            if let Some(h) = iso2.first_hit(r, i) {
+                o.push(Crossing { t: h.t, normal: h.normal });
+            }
+        }),
     ];
     let values = [0.0, 1e-300, -1e-300, 1e-8, 1.0, -3.0, 1e150, -1e300, f64::INFINITY, f64::NAN];
     let ranges = [Interval::RAY, Interval::new(f64::NEG_INFINITY, f64::INFINITY), Interval::new(1.0, 0.0)];
