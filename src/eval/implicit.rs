@@ -88,6 +88,14 @@ impl Evaluator<'_> {
             Kw::Parametric => self.finish_parametric(&body, b)?,
             _ => self.finish_isosurface(&body, b)?,
         };
+        if body.node.inverse && !shape.is_solid() {
+            return error(
+                format!("`inverse` has no effect on a {}, which has no inside", shape.name()),
+                b.keyword,
+                "this surface is never inside anything",
+            )
+            .map_err(|e| e.with_help("only solid shapes can be inverted; remove `inverse`"));
+        }
         let mut node = body.node;
         node.kind = ObjectKind::Primitive(Primitive { shape, base: DAffine3::IDENTITY });
         Ok(node)
@@ -348,6 +356,8 @@ impl Sink for ImplicitBody {
                 self.threshold = Some((ev.setting_float(s)?, arg_span(s)));
                 Ok(())
             }
+            // POV-Ray's bounding hierarchy for the components: ours needs no switch.
+            (ItemKind::Setting(s), Kw::Blob) if s.kw == Kw::Hierarchy => ev.flag(s).map(|_| ()),
             (ItemKind::Setting(s), Kw::Blob) if s.kw == Kw::Sturm => {
                 self.sturm = ev.flag(s)?;
                 Ok(())
