@@ -68,6 +68,9 @@ impl Evaluator<'_> {
         if matches!(b.kw, Kw::Mesh | Kw::Mesh2 | Kw::HeightField) {
             return self.mesh_object(b);
         }
+        if matches!(b.kw, Kw::Blob | Kw::Isosurface | Kw::Parametric) {
+            return self.implicit_object(b);
+        }
         let mut body = ObjectBody::new(b);
         if let Some(kind) = group_kind(b.kw) {
             body.node = Some(ObjectNode::new(kind, b.span));

@@ -13,6 +13,7 @@
 //! path for the nearest crossing alone.
 
 mod aabb;
+pub mod blob;
 pub mod bvh;
 mod cone;
 pub mod crossing;
@@ -24,7 +25,9 @@ pub mod height_field;
 pub mod instance;
 mod interval;
 pub mod mesh;
+pub mod isosurface;
 pub mod ovus;
+pub mod parametric;
 mod plane;
 pub mod poly;
 pub mod polygon;

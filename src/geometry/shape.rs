@@ -7,10 +7,13 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
+use super::blob::Blob;
 use super::disc::Disc;
 use super::height_field::HeightField;
 use super::mesh::Mesh;
+use super::isosurface::Isosurface;
 use super::ovus::Ovus;
+use super::parametric::Parametric;
 use super::poly::Poly;
 use super::polygon::Polygon;
 use super::quadric::Quadric;
@@ -56,6 +59,9 @@ pub enum Shape {
     Mesh(Arc<Mesh>),
     /// `height_field`: a grid of heights over the unit square.
     HeightField(Arc<HeightField>),
+    Blob(Arc<Blob>),
+    Isosurface(Arc<Isosurface>),
+    Parametric(Arc<Parametric>),
 }
 
 impl Shape {
@@ -77,6 +83,9 @@ impl Shape {
             Shape::Ovus(_) => "ovus",
             Shape::Mesh(_) => "mesh",
             Shape::HeightField(_) => "height_field",
+            Shape::Blob(_) => "blob",
+            Shape::Isosurface(s) => s.name(),
+            Shape::Parametric(_) => "parametric",
         }
     }
 
@@ -98,6 +107,9 @@ impl Shape {
             Shape::Ovus(s) => s.bounds(),
             Shape::Mesh(s) => s.bounds(),
             Shape::HeightField(s) => s.bounds(),
+            Shape::Blob(s) => s.bounds(),
+            Shape::Isosurface(s) => s.bounds(),
+            Shape::Parametric(s) => s.bounds(),
         }
     }
 
@@ -111,6 +123,8 @@ impl Shape {
             Shape::Cone { open, cut } => cone::intersect(ray, range, open, cut),
             Shape::Mesh(ref s) => s.intersect(ray, range),
             Shape::HeightField(ref s) => s.intersect(ray, range),
+            Shape::Isosurface(ref s) => s.first_hit(ray, range),
+            Shape::Parametric(ref s) => s.first_hit(ray, range),
             _ => super::instance::with_scratch(|xs| {
                 self.crossings(ray, range, xs);
                 xs.first().map(|c| LocalHit { t: c.t, normal: c.normal })
@@ -138,6 +152,9 @@ impl Shape {
             Shape::Ovus(s) => s.crossings(ray, range, out),
             Shape::Mesh(s) => s.crossings(ray, range, out),
             Shape::HeightField(s) => s.crossings(ray, range, out),
+            Shape::Blob(s) => s.crossings(ray, range, out),
+            Shape::Isosurface(s) => s.crossings(ray, range, out),
+            Shape::Parametric(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -160,6 +177,9 @@ impl Shape {
             Shape::Ovus(s) => s.inside(p),
             Shape::Mesh(s) => s.inside(p),
             Shape::HeightField(s) => s.inside(p),
+            Shape::Blob(s) => s.inside(p),
+            Shape::Isosurface(s) => s.inside(p),
+            Shape::Parametric(s) => s.inside(p),
         }
     }
 
@@ -169,6 +189,6 @@ impl Shape {
         if let Shape::Mesh(m) = self {
             return m.is_solid();
         }
-        !matches!(self, Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_))
+        !matches!(self, Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_) | Shape::Parametric(_))
     }
 }
