@@ -28,6 +28,7 @@ cases=(
   "whitted-aa|whitted.pov|800|600|--aa-threshold 0.3|+A0.3"
   "csg10k|csg10k.pov|800|600||-A"
   "isosurface|isosurface.pov|640|480||-A"
+  "patterns|patterns.pov|1920|1080||-A"
 )
 
 # Runs a command, appending "seconds kilobytes" to the file $1.

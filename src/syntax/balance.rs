@@ -232,11 +232,19 @@ impl Scanner<'_> {
 
     /// The stack is empty again: the top-level item ends here.
     fn top_level_ends(&mut self) {
-        self.structure.resume_points.push(self.pos);
         if self.top_loose {
+            // The `;` ending a `#declare` belongs to the region.
+            let mut end = self.pos;
+            while end < self.src.len() && (self.src[end] == b' ' || self.src[end] == b'\t') {
+                end += 1;
+            }
+            if self.src.get(end) == Some(&b';') {
+                self.pos = end + 1;
+            }
             self.structure.loose_regions.push((self.top_start, self.pos));
             self.top_loose = false;
         }
+        self.structure.resume_points.push(self.pos);
     }
 
     fn close(&mut self, closer: Opener, len: usize) {
@@ -273,6 +281,13 @@ impl Scanner<'_> {
         let word = std::str::from_utf8(&self.src[word_start..p]).unwrap_or("");
         let span = self.span(start, p);
         self.pos = p.max(start + 1);
+        // A conditional inside parentheses or brackets (`(#if (M) a #else b #end)`, as in
+        // `math.inc`) splits an expression, which only reads once the branch is chosen:
+        // the item holding it is kept as text.
+        let inside_expression = self.stack.iter().any(|(o, _)| matches!(o, Opener::Paren | Opener::Bracket));
+        if inside_expression && matches!(word, "if" | "ifdef" | "ifndef" | "else" | "elseif" | "end" | "switch") {
+            self.top_loose = true;
+        }
         match word {
             "if" => self.open_directive("if", span),
             "ifdef" => self.open_directive("ifdef", span),
@@ -576,6 +591,10 @@ mod tests {
         let s = check(tokens, FileId(0)).unwrap();
         assert_eq!(s.loose_regions, vec![(0, tokens.find("\nbox").unwrap())]);
         assert_eq!(check("#if (1) box { 0, 1 } #end", FileId(0)).unwrap().loose_regions, vec![]);
+        // A conditional inside an expression.
+        let split = "#macro I(M)\n (#if (M) 1 #else 2 #end)\n#end\nbox { 0, 1 }\n";
+        let s = check(split, FileId(0)).unwrap();
+        assert_eq!(s.loose_regions, vec![(0, split.find("\nbox").unwrap())]);
     }
 
     #[test]
