@@ -4,19 +4,53 @@
 
 use std::sync::Arc;
 
-use glam::{DAffine3, DVec3};
+use glam::{DAffine3, DVec2, DVec3};
 
 use super::params::Args;
 use super::{EvalResult, Evaluator, Stop};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
 use crate::geometry::crossing::{Param, ShapeParamError};
-use crate::geometry::{disc, ovus, poly, polygon, quadric, smooth_triangle, superellipsoid, torus, triangle};
+use crate::geometry::spline2d::SplineKind;
+use crate::geometry::{disc, lathe, ovus, poly, polygon, quadric, smooth_triangle, superellipsoid, torus, triangle};
 use crate::scene::graph::Primitive;
 use crate::syntax::keywords::Kw;
 
+/// The keywords written before a swept shape's values: its spline kind and, for a
+/// prism, its sweep, with where each was written.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct CurveOptions {
+    pub spline: Option<(Kw, Span)>,
+    pub conic: Option<Span>,
+}
+
+/// Whether `kw` is one of the keywords [`CurveOptions`] holds.
+pub(crate) fn is_curve_option(kw: Kw) -> bool {
+    matches!(
+        kw,
+        Kw::LinearSpline
+            | Kw::QuadraticSpline
+            | Kw::CubicSpline
+            | Kw::BezierSpline
+            | Kw::BSpline
+            | Kw::CbSpline
+            | Kw::LinearSweep
+            | Kw::ConicSweep
+    )
+}
+
+/// The shapes that take [`CurveOptions`].
+pub(crate) fn takes_curve_options(kw: Kw) -> bool {
+    matches!(kw, Kw::Lathe | Kw::Prism | Kw::SphereSweep)
+}
+
 /// The primitive of `kw` from its parameters, or `None` if `kw` is not one of these.
-pub(crate) fn primitive(ev: &mut Evaluator<'_>, kw: Kw, a: &Args) -> EvalResult<Option<Primitive>> {
+pub(crate) fn primitive(
+    ev: &mut Evaluator<'_>,
+    kw: Kw,
+    a: &Args,
+    opts: &CurveOptions,
+) -> EvalResult<Option<Primitive>> {
     let at = |e: ShapeParamError| located(kw, e, a);
     let local = |shape: Shape| Primitive { shape, base: DAffine3::IDENTITY };
     let prim = match kw {
@@ -68,9 +102,110 @@ pub(crate) fn primitive(ev: &mut Evaluator<'_>, kw: Kw, a: &Args) -> EvalResult<
             }
             local(Shape::Ovus(Arc::new(o)))
         }
+        Kw::Lathe => {
+            let kind =
+                spline_kind(kw, opts, &[Kw::LinearSpline, Kw::QuadraticSpline, Kw::CubicSpline, Kw::BezierSpline])?;
+            let points = counted_points(kw, a, 0, lathe::min_points, kind)?;
+            local(Shape::Lathe(Arc::new(
+                lathe::Lathe::new(kind, &points).map_err(|e| curve_error(kw, e, a, 1, lathe::min_points))?,
+            )))
+        }
         _ => return Ok(None),
     };
     Ok(Some(prim))
+}
+
+/// The spline kind the options name, checked against those `kw` takes; linear by default.
+fn spline_kind(kw: Kw, opts: &CurveOptions, allowed: &[Kw]) -> EvalResult<SplineKind> {
+    let Some((skw, span)) = opts.spline else { return Ok(SplineKind::Linear) };
+    if !allowed.contains(&skw) {
+        let names: Vec<&str> = allowed.iter().map(|k| k.text()).collect();
+        return Err(Diagnostic::error(
+            "rayscene::parameters",
+            format!("a {} cannot use `{}`", kw.text(), skw.text()),
+            span,
+        )
+        .with_label("not a spline this shape takes")
+        .with_help(format!("a {} takes {}", kw.text(), names.join(", ")))
+        .into());
+    }
+    Ok(match skw {
+        Kw::QuadraticSpline => SplineKind::Quadratic,
+        Kw::CubicSpline | Kw::CbSpline => SplineKind::Cubic,
+        Kw::BezierSpline => SplineKind::Bezier,
+        _ => SplineKind::Linear,
+    })
+}
+
+/// The fewest points per spline kind, for help lines.
+fn minimums(min: impl Fn(SplineKind) -> usize) -> String {
+    let kinds = [SplineKind::Linear, SplineKind::Quadratic, SplineKind::Cubic, SplineKind::Bezier];
+    let parts: Vec<String> = kinds
+        .iter()
+        .map(|&k| match k {
+            SplineKind::Bezier => format!("{} {} per segment", k.keyword(), min(k)),
+            _ => format!("{} {}", k.keyword(), min(k)),
+        })
+        .collect();
+    format!("the fewest points are: {}", parts.join(", "))
+}
+
+/// The 2D points after the count at `count_at`, checking that the count matches them and
+/// is enough for the spline kind.
+fn counted_points(
+    kw: Kw,
+    a: &Args,
+    count_at: usize,
+    min: impl Fn(SplineKind) -> usize,
+    kind: SplineKind,
+) -> EvalResult<Vec<DVec2>> {
+    let n = a.float(count_at);
+    let given = a.len() - count_at - 1;
+    if n.fract() != 0.0 || n < 0.0 || n as usize != given {
+        return Err(Diagnostic::error(
+            "rayscene::parameters",
+            format!("this {} says it has {n} points, but {given} follow", kw.text()),
+            a.span(count_at),
+        )
+        .with_label("the number of points")
+        .with_help(format!("the number before the points must be how many points follow; {}", minimums(&min)))
+        .into());
+    }
+    if given < min(kind) {
+        let at = if given == 0 { a.span(count_at) } else { a.span(count_at + 1).to(a.span(a.len() - 1)) };
+        return Err(Diagnostic::error(
+            "rayscene::parameters",
+            format!("a {} with {} needs at least {} points, but it has {given}", kw.text(), kind.keyword(), min(kind)),
+            at,
+        )
+        .with_label("too few points")
+        .with_help(minimums(&min))
+        .into());
+    }
+    Ok((count_at + 1..a.len()).map(|i| a.vec3(i).truncate()).collect())
+}
+
+/// A kernel's error about a curve's points, located at the point it names; `first` is
+/// the index of the first point among the block's values.
+fn curve_error(kw: Kw, e: ShapeParamError, a: &Args, first: usize, min: fn(SplineKind) -> usize) -> Stop {
+    let span = match &e {
+        ShapeParamError::NotFinite { param: Param::Point(i) }
+        | ShapeParamError::Negative { param: Param::Point(i), .. }
+        | ShapeParamError::NotIncreasing { param: Param::Point(i) }
+        | ShapeParamError::LevelSlope { param: Param::Point(i) } => a.span((first + i).min(a.len() - 1)),
+        _ => a.span(first.min(a.len() - 1)).to(a.span(a.len() - 1)),
+    };
+    let usage = kw.info().params.map_or("", |p| p.usage);
+    let help = match e {
+        ShapeParamError::TooFewSplinePoints { .. } | ShapeParamError::BezierPointCount { .. } => {
+            format!("{}; write it as {usage}", minimums(min))
+        }
+        _ => format!("write it as {usage}"),
+    };
+    Diagnostic::error("rayscene::degenerate", format!("this {}: {e}", kw.text()), span)
+        .with_label("here")
+        .with_help(help)
+        .into()
 }
 
 /// `polygon { N, P1, ..., PN }`: the count must match the points given.

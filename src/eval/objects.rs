@@ -94,7 +94,12 @@ impl Evaluator<'_> {
     }
 
     /// Builds the object of `b` from its positional parameters.
-    fn build_object(&mut self, b: &BlockHead, values: &[(Value, Span)]) -> EvalResult<ObjectNode> {
+    fn build_object(
+        &mut self,
+        b: &BlockHead,
+        values: &[(Value, Span)],
+        opts: &super::kernels::CurveOptions,
+    ) -> EvalResult<ObjectNode> {
         if b.kw.info().params.is_none() {
             return Err(crate::syntax::unsupported(b.kw.text(), b.keyword).into());
         }
@@ -102,7 +107,7 @@ impl Evaluator<'_> {
         if b.kw == Kw::LightSource {
             return Ok(self.light_node(&args, b.span));
         }
-        if let Some(prim) = super::kernels::primitive(self, b.kw, &args)? {
+        if let Some(prim) = super::kernels::primitive(self, b.kw, &args, opts)? {
             return Ok(ObjectNode::new(ObjectKind::Primitive(prim), b.span));
         }
         match primitive(b.kw, &args) {
@@ -242,12 +247,22 @@ pub(crate) struct ObjectBody {
     open: Option<Span>,
     /// `split_union off`: a union that stays one object.
     merged_union: bool,
+    /// The spline and sweep keywords written before a swept shape's values.
+    curve: super::kernels::CurveOptions,
 }
 
 impl ObjectBody {
     fn new(b: &Block) -> ObjectBody {
         let head = BlockHead { kw: b.kw, keyword: b.keyword, span: b.span };
-        ObjectBody { head, node: None, params: Vec::new(), children: Vec::new(), open: None, merged_union: false }
+        ObjectBody {
+            head,
+            node: None,
+            params: Vec::new(),
+            children: Vec::new(),
+            open: None,
+            merged_union: false,
+            curve: Default::default(),
+        }
     }
 
     /// An object that already exists (the object of `object { Name ... }`).
@@ -262,7 +277,7 @@ impl ObjectBody {
     fn node(&mut self, ev: &mut Evaluator<'_>) -> EvalResult<&mut ObjectNode> {
         if self.node.is_none() {
             let params = std::mem::take(&mut self.params);
-            self.node = Some(ev.build_object(&self.head, &params)?);
+            self.node = Some(ev.build_object(&self.head, &params, &self.curve)?);
         }
         Ok(self.node.as_mut().expect("built above"))
     }
@@ -301,7 +316,11 @@ impl ObjectBody {
                 _ => false,
             };
             if !opened {
-                return error("`open` only applies to a cylinder or a cone", span, "not a cylinder or cone");
+                return error(
+                    "`open` only applies to a cylinder, a cone, a lathe, a sor or a prism",
+                    span,
+                    "not a shape with ends to open",
+                );
             }
         }
         let node = self.node.take().expect("built above");
@@ -323,6 +342,27 @@ impl Sink for ObjectBody {
             return Ok(());
         }
         match &item.kind {
+            ItemKind::Setting(s)
+                if super::kernels::is_curve_option(s.kw) && super::kernels::takes_curve_options(self.head.kw) =>
+            {
+                ev.no_args(s)?;
+                if self.node.is_some() || !self.params.is_empty() {
+                    return error(
+                        format!("`{}` must come before the {}'s values", s.kw.text(), self.head.kw.text()),
+                        s.keyword_span,
+                        "too late here",
+                    )
+                    .map_err(|e| {
+                        e.with_help(&format!("write it first: `{} {{ {} ...`", self.head.kw.text(), s.kw.text()))
+                    });
+                }
+                match s.kw {
+                    Kw::LinearSweep => self.curve.conic = None,
+                    Kw::ConicSweep => self.curve.conic = Some(s.keyword_span),
+                    _ => self.curve.spline = Some((s.kw, s.keyword_span)),
+                }
+                Ok(())
+            }
             ItemKind::Block(b) if b.kw.is_object() => {
                 if group_kind(self.head.kw).is_none() {
                     return misplaced(item, &format!("`{}`", b.kw.text()), "this object")

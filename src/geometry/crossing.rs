@@ -74,6 +74,16 @@ pub enum ShapeParamError {
     PolyOrder { order: usize, max: usize },
     #[error("a poly of order {order} has {expected} coefficients, but {found} were given")]
     CoefficientCount { order: usize, expected: usize, found: usize },
+    #[error("a {kind} needs at least {min} points, but {found} were given")]
+    TooFewSplinePoints { kind: &'static str, min: usize, found: usize },
+    #[error("a bezier_spline takes four points per segment, but {found} is not a multiple of 4")]
+    BezierPointCount { found: usize },
+    #[error("{param} is not higher than the point before it, but the heights must increase")]
+    NotIncreasing { param: Param },
+    #[error("{param} is level with the point two before it, so the slope there is undefined")]
+    LevelSlope { param: Param },
+    #[error("a sphere_sweep with {kind} needs at least {min} spheres, but {found} were given")]
+    TooFewSpheres { kind: &'static str, min: usize, found: usize },
 }
 
 /// Sorts the crossings a shape appended to `out` from index `start` on by `t`.

@@ -8,6 +8,7 @@ use std::sync::Arc;
 use glam::DVec3;
 
 use super::disc::Disc;
+use super::lathe::Lathe;
 use super::ovus::Ovus;
 use super::poly::Poly;
 use super::polygon::Polygon;
@@ -50,6 +51,8 @@ pub enum Shape {
     Poly(Arc<Poly>),
     Superellipsoid(Arc<Superellipsoid>),
     Ovus(Arc<Ovus>),
+    /// A curve in (r, y) spun about the y axis.
+    Lathe(Arc<Lathe>),
 }
 
 impl Shape {
@@ -69,6 +72,7 @@ impl Shape {
             Shape::Poly(_) => "poly",
             Shape::Superellipsoid(_) => "superellipsoid",
             Shape::Ovus(_) => "ovus",
+            Shape::Lathe(_) => "lathe",
         }
     }
 
@@ -88,6 +92,7 @@ impl Shape {
             Shape::Poly(s) => s.bounds(),
             Shape::Superellipsoid(s) => s.bounds(),
             Shape::Ovus(s) => s.bounds(),
+            Shape::Lathe(s) => s.bounds(),
         }
     }
 
@@ -124,6 +129,7 @@ impl Shape {
             Shape::Poly(s) => s.crossings(ray, range, out),
             Shape::Superellipsoid(s) => s.crossings(ray, range, out),
             Shape::Ovus(s) => s.crossings(ray, range, out),
+            Shape::Lathe(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -144,6 +150,7 @@ impl Shape {
             Shape::Poly(s) => s.inside(p),
             Shape::Superellipsoid(s) => s.inside(p),
             Shape::Ovus(s) => s.inside(p),
+            Shape::Lathe(s) => s.inside(p),
         }
     }
 

@@ -78,6 +78,8 @@ pub fn open(p: &mut Primitive) -> bool {
             *open = true;
             true
         }
+        // A lathe has no caps to drop.
+        Shape::Lathe(_) => true,
         _ => false,
     }
 }

@@ -137,6 +137,11 @@ const POLY: Params = Params {
     rest: None,
     usage: "`poly { order, <a1, a2, ...> }`",
 };
+const LATHE: Params = Params {
+    list: &[p("number of points", F)],
+    rest: Some(p("point", V)),
+    usage: "`lathe { [linear_spline | quadratic_spline | cubic_spline | bezier_spline] N, <r1, y1>, ..., <rN, yN> }`",
+};
 const OVUS: Params =
     Params { list: &[p("bottom radius", F), p("top radius", F)], rest: None, usage: "`ovus { bottom_r, top_r }`" };
 
@@ -335,6 +340,7 @@ kw_table! {
     Camera "camera" Info::scene();
     Case "case" Info::directive();
     Caustics "caustics" Info::set(1, 1, INTERIOR);
+    CbSpline "cb_spline" Info::set(0, 0, SPLINE);
     Ceil "ceil" Info::expr();
     Cells "cells" Info::set(0, 0, PATTERN);
     Charset "charset" Info::set(1, 1, GLOBAL);
@@ -492,7 +498,7 @@ kw_table! {
     Julia "julia" Info::set(1, 2, PATTERN).absorbing();
     JuliaFractal "julia_fractal" Info::object();
     Lambda "lambda" Info::set(1, 1, PATTERN);
-    Lathe "lathe" Info::object();
+    Lathe "lathe" Info::shape(&LATHE);
     Leopard "leopard" Info::set(0, 0, PATTERN);
     LightGroup "light_group" Info::unsupported();
     LightSource "light_source" Info::shape(&LIGHT_SOURCE);
