@@ -12,7 +12,9 @@ use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
 use crate::geometry::crossing::{Param, ShapeParamError};
 use crate::geometry::spline2d::SplineKind;
-use crate::geometry::{disc, lathe, ovus, poly, polygon, quadric, smooth_triangle, superellipsoid, torus, triangle};
+use crate::geometry::{
+    disc, lathe, ovus, poly, polygon, quadric, smooth_triangle, sor, superellipsoid, torus, triangle,
+};
 use crate::scene::graph::Primitive;
 use crate::syntax::keywords::Kw;
 
@@ -105,9 +107,16 @@ pub(crate) fn primitive(
         Kw::Lathe => {
             let kind =
                 spline_kind(kw, opts, &[Kw::LinearSpline, Kw::QuadraticSpline, Kw::CubicSpline, Kw::BezierSpline])?;
-            let points = counted_points(kw, a, 0, lathe::min_points, kind)?;
+            let with = format!(" with {}", kind.keyword());
+            let points = counted_points(kw, a, 0, lathe::min_points(kind), &with, &minimums(lathe::min_points))?;
             local(Shape::Lathe(Arc::new(
                 lathe::Lathe::new(kind, &points).map_err(|e| curve_error(kw, e, a, 1, lathe::min_points))?,
+            )))
+        }
+        Kw::Sor => {
+            let points = counted_points(kw, a, 0, sor::MIN_POINTS, "", SOR_HELP)?;
+            local(Shape::Sor(Arc::new(
+                sor::Sor::new(&points, false).map_err(|e| curve_error(kw, e, a, 1, |_| sor::MIN_POINTS))?,
             )))
         }
         _ => return Ok(None),
@@ -151,14 +160,9 @@ fn minimums(min: impl Fn(SplineKind) -> usize) -> String {
 }
 
 /// The 2D points after the count at `count_at`, checking that the count matches them and
-/// is enough for the spline kind.
-fn counted_points(
-    kw: Kw,
-    a: &Args,
-    count_at: usize,
-    min: impl Fn(SplineKind) -> usize,
-    kind: SplineKind,
-) -> EvalResult<Vec<DVec2>> {
+/// that there are at least `min` (`kind` names the spline kind for the message, `help`
+/// lists the minimums).
+fn counted_points(kw: Kw, a: &Args, count_at: usize, min: usize, kind: &str, help: &str) -> EvalResult<Vec<DVec2>> {
     let n = a.float(count_at);
     let given = a.len() - count_at - 1;
     if n.fract() != 0.0 || n < 0.0 || n as usize != given {
@@ -168,18 +172,18 @@ fn counted_points(
             a.span(count_at),
         )
         .with_label("the number of points")
-        .with_help(format!("the number before the points must be how many points follow; {}", minimums(&min)))
+        .with_help(format!("the number before the points must be how many points follow; {help}"))
         .into());
     }
-    if given < min(kind) {
+    if given < min {
         let at = if given == 0 { a.span(count_at) } else { a.span(count_at + 1).to(a.span(a.len() - 1)) };
         return Err(Diagnostic::error(
             "rayscene::parameters",
-            format!("a {} with {} needs at least {} points, but it has {given}", kw.text(), kind.keyword(), min(kind)),
+            format!("a {}{kind} needs at least {min} points, but it has {given}", kw.text()),
             at,
         )
         .with_label("too few points")
-        .with_help(minimums(&min))
+        .with_help(help.to_string())
         .into());
     }
     Ok((count_at + 1..a.len()).map(|i| a.vec3(i).truncate()).collect())
@@ -187,6 +191,9 @@ fn counted_points(
 
 /// A kernel's error about a curve's points, located at the point it names; `first` is
 /// the index of the first point among the block's values.
+/// What the fewest points of a sor are.
+const SOR_HELP: &str = "a sor needs at least 4 points: the first and the last only steer the slopes at the ends";
+
 fn curve_error(kw: Kw, e: ShapeParamError, a: &Args, first: usize, min: fn(SplineKind) -> usize) -> Stop {
     let span = match &e {
         ShapeParamError::NotFinite { param: Param::Point(i) }

@@ -32,6 +32,7 @@ mod ray;
 mod shape;
 pub mod smooth_triangle;
 pub mod solve;
+pub mod sor;
 mod sphere;
 pub mod spline2d;
 pub mod superellipsoid;

@@ -14,6 +14,7 @@ use super::poly::Poly;
 use super::polygon::Polygon;
 use super::quadric::Quadric;
 use super::smooth_triangle::SmoothTriangle;
+use super::sor::Sor;
 use super::superellipsoid::Superellipsoid;
 use super::torus::Torus;
 use super::triangle::Triangle;
@@ -53,6 +54,8 @@ pub enum Shape {
     Ovus(Arc<Ovus>),
     /// A curve in (r, y) spun about the y axis.
     Lathe(Arc<Lathe>),
+    /// A surface of revolution: r^2 a cubic in y.
+    Sor(Arc<Sor>),
 }
 
 impl Shape {
@@ -73,6 +76,7 @@ impl Shape {
             Shape::Superellipsoid(_) => "superellipsoid",
             Shape::Ovus(_) => "ovus",
             Shape::Lathe(_) => "lathe",
+            Shape::Sor(_) => "sor",
         }
     }
 
@@ -93,6 +97,7 @@ impl Shape {
             Shape::Superellipsoid(s) => s.bounds(),
             Shape::Ovus(s) => s.bounds(),
             Shape::Lathe(s) => s.bounds(),
+            Shape::Sor(s) => s.bounds(),
         }
     }
 
@@ -130,6 +135,7 @@ impl Shape {
             Shape::Superellipsoid(s) => s.crossings(ray, range, out),
             Shape::Ovus(s) => s.crossings(ray, range, out),
             Shape::Lathe(s) => s.crossings(ray, range, out),
+            Shape::Sor(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -151,6 +157,7 @@ impl Shape {
             Shape::Superellipsoid(s) => s.inside(p),
             Shape::Ovus(s) => s.inside(p),
             Shape::Lathe(s) => s.inside(p),
+            Shape::Sor(s) => s.inside(p),
         }
     }
 

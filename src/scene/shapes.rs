@@ -80,6 +80,10 @@ pub fn open(p: &mut Primitive) -> bool {
         }
         // A lathe has no caps to drop.
         Shape::Lathe(_) => true,
+        Shape::Sor(s) => {
+            std::sync::Arc::make_mut(s).open = true;
+            true
+        }
         _ => false,
     }
 }

@@ -142,6 +142,11 @@ const LATHE: Params = Params {
     rest: Some(p("point", V)),
     usage: "`lathe { [linear_spline | quadratic_spline | cubic_spline | bezier_spline] N, <r1, y1>, ..., <rN, yN> }`",
 };
+const SOR: Params = Params {
+    list: &[p("number of points", F)],
+    rest: Some(p("point", V)),
+    usage: "`sor { N, <r1, y1>, ..., <rN, yN> [open] }`",
+};
 const OVUS: Params =
     Params { list: &[p("bottom radius", F), p("top radius", F)], rest: None, usage: "`ovus { bottom_r, top_r }`" };
 
@@ -672,7 +677,7 @@ kw_table! {
     Smooth "smooth" Info::set(0, 1, HF);
     SmoothTriangle "smooth_triangle" Info::shape(&SMOOTH_TRIANGLE);
     Solid "solid" Info::set(0, 1, CRACKLE);
-    Sor "sor" Info::object();
+    Sor "sor" Info::shape(&SOR);
     Spacing "spacing" Info::unsupported();
     Specular "specular" Info::set(1, 1, FINISH);
     Sphere "sphere" Info::shape(&SPHERE);
