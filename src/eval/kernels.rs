@@ -13,7 +13,7 @@ use crate::geometry::Shape;
 use crate::geometry::crossing::{Param, ShapeParamError};
 use crate::geometry::spline2d::SplineKind;
 use crate::geometry::{
-    disc, lathe, ovus, poly, polygon, quadric, smooth_triangle, sor, superellipsoid, torus, triangle,
+    disc, lathe, ovus, poly, polygon, prism, quadric, smooth_triangle, sor, superellipsoid, torus, triangle,
 };
 use crate::scene::graph::Primitive;
 use crate::syntax::keywords::Kw;
@@ -119,6 +119,7 @@ pub(crate) fn primitive(
                 sor::Sor::new(&points, false).map_err(|e| curve_error(kw, e, a, 1, |_| sor::MIN_POINTS))?,
             )))
         }
+        Kw::Prism => local(Shape::Prism(Arc::new(prism_of(ev, a, opts)?))),
         _ => return Ok(None),
     };
     Ok(Some(prim))
@@ -191,6 +192,35 @@ fn counted_points(kw: Kw, a: &Args, count_at: usize, min: usize, kind: &str, hel
 
 /// A kernel's error about a curve's points, located at the point it names; `first` is
 /// the index of the first point among the block's values.
+/// `prism { [sweep] [spline] h1, h2, N, points }`, warning where POV-Ray does about an
+/// outline that does not close.
+fn prism_of(ev: &mut Evaluator<'_>, a: &Args, opts: &CurveOptions) -> EvalResult<prism::Prism> {
+    let kw = Kw::Prism;
+    let kind = spline_kind(kw, opts, &[Kw::LinearSpline, Kw::QuadraticSpline, Kw::CubicSpline, Kw::BezierSpline])?;
+    let with = format!(" with {}", kind.keyword());
+    let points = counted_points(kw, a, 2, prism::min_points(kind), &with, &minimums(prism::min_points))?;
+    let (p, closure) = prism::Prism::new(kind, opts.conic.is_some(), a.float(0), a.float(1), &points)
+        .map_err(|e| curve_error(kw, e, a, 3, prism::min_points))?;
+    let last = a.span(a.len() - 1);
+    match closure {
+        prism::Closure::Closed => {}
+        prism::Closure::AutoClosed => ev.warn(
+            Diagnostic::warning("rayscene::prism", "this prism's last outline is not closed", last)
+                .with_label("the outline ends here")
+                .with_help("repeat the outline's first point at its end; it was closed for you, as POV-Ray does"),
+        ),
+        prism::Closure::NotClosed => ev.warn(
+            Diagnostic::warning("rayscene::prism", "this prism's outline is not closed, so it is not drawn", last)
+                .with_label("the outline ends here")
+                .with_help(
+                    "end each sub-polygon at its first point (for quadratic and cubic splines, the point after the \
+                     steering one), as POV-Ray requires; POV-Ray ignores such a prism too",
+                ),
+        ),
+    }
+    Ok(p)
+}
+
 /// What the fewest points of a sor are.
 const SOR_HELP: &str = "a sor needs at least 4 points: the first and the last only steer the slopes at the ends";
 

@@ -27,6 +27,7 @@ pub mod ovus;
 mod plane;
 pub mod poly;
 pub mod polygon;
+pub mod prism;
 pub mod quadric;
 mod ray;
 mod shape;

@@ -12,6 +12,7 @@ use super::lathe::Lathe;
 use super::ovus::Ovus;
 use super::poly::Poly;
 use super::polygon::Polygon;
+use super::prism::Prism;
 use super::quadric::Quadric;
 use super::smooth_triangle::SmoothTriangle;
 use super::sor::Sor;
@@ -56,6 +57,8 @@ pub enum Shape {
     Lathe(Arc<Lathe>),
     /// A surface of revolution: r^2 a cubic in y.
     Sor(Arc<Sor>),
+    /// An outline in the xz plane swept along y (also `text`).
+    Prism(Arc<Prism>),
 }
 
 impl Shape {
@@ -77,6 +80,7 @@ impl Shape {
             Shape::Ovus(_) => "ovus",
             Shape::Lathe(_) => "lathe",
             Shape::Sor(_) => "sor",
+            Shape::Prism(_) => "prism",
         }
     }
 
@@ -98,6 +102,7 @@ impl Shape {
             Shape::Ovus(s) => s.bounds(),
             Shape::Lathe(s) => s.bounds(),
             Shape::Sor(s) => s.bounds(),
+            Shape::Prism(s) => s.bounds(),
         }
     }
 
@@ -136,6 +141,7 @@ impl Shape {
             Shape::Ovus(s) => s.crossings(ray, range, out),
             Shape::Lathe(s) => s.crossings(ray, range, out),
             Shape::Sor(s) => s.crossings(ray, range, out),
+            Shape::Prism(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -158,6 +164,7 @@ impl Shape {
             Shape::Ovus(s) => s.inside(p),
             Shape::Lathe(s) => s.inside(p),
             Shape::Sor(s) => s.inside(p),
+            Shape::Prism(s) => s.inside(p),
         }
     }
 

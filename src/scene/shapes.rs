@@ -84,6 +84,10 @@ pub fn open(p: &mut Primitive) -> bool {
             std::sync::Arc::make_mut(s).open = true;
             true
         }
+        Shape::Prism(s) => {
+            std::sync::Arc::make_mut(s).open = true;
+            true
+        }
         _ => false,
     }
 }

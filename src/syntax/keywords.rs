@@ -147,6 +147,11 @@ const SOR: Params = Params {
     rest: Some(p("point", V)),
     usage: "`sor { N, <r1, y1>, ..., <rN, yN> [open] }`",
 };
+const PRISM: Params = Params {
+    list: &[p("height 1", F), p("height 2", F), p("number of points", F)],
+    rest: Some(p("point", V)),
+    usage: "`prism { [linear_sweep | conic_sweep] [linear_spline | quadratic_spline | cubic_spline | bezier_spline] h1, h2, N, <x1, z1>, ..., <xN, zN> [open] }`",
+};
 const OVUS: Params =
     Params { list: &[p("bottom radius", F), p("top radius", F)], rest: None, usage: "`ovus { bottom_r, top_r }`" };
 
@@ -614,7 +619,7 @@ kw_table! {
     Premultiplied "premultiplied" Info::set(0, 1, IMAGE);
     PretraceEnd "pretrace_end" Info::unsupported();
     PretraceStart "pretrace_start" Info::unsupported();
-    Prism "prism" Info::object();
+    Prism "prism" Info::shape(&PRISM);
     Prod "prod" Info::expr();
     ProjectedThrough "projected_through" Info::part(LIGHT);
     Pwr "pwr" Info::set(0, 1, JULIA);
