@@ -24,6 +24,7 @@ mod params;
 mod scope;
 mod settings;
 mod splines;
+mod text;
 mod value;
 
 use std::borrow::Cow;

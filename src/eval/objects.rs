@@ -103,6 +103,16 @@ impl Evaluator<'_> {
         if b.kw.info().params.is_none() {
             return Err(crate::syntax::unsupported(b.kw.text(), b.keyword).into());
         }
+        if b.kw == Kw::Text {
+            return Err(Diagnostic::error(
+                "rayscene::parameters",
+                "a text object starts with its `ttf` font and string",
+                self.body_start(b),
+            )
+            .with_label("`ttf` goes here")
+            .with_help("write it as `text { ttf \"font.ttf\" \"string\" thickness, offset ... }`")
+            .into());
+        }
         let args = self.positional(b.kw, values, self.body_start(b))?;
         if b.kw == Kw::LightSource {
             return Ok(self.light_node(&args, b.span));
@@ -342,6 +352,11 @@ impl Sink for ObjectBody {
             return Ok(());
         }
         match &item.kind {
+            ItemKind::Setting(s) if s.kw == Kw::Ttf && self.head.kw == Kw::Text && self.node.is_none() => {
+                let prim = ev.text_primitive(s)?;
+                self.node = Some(ObjectNode::new(ObjectKind::Primitive(prim), self.head.span));
+                Ok(())
+            }
             ItemKind::Setting(s)
                 if super::kernels::is_curve_option(s.kw) && super::kernels::takes_curve_options(self.head.kw) =>
             {

@@ -38,6 +38,7 @@ mod sphere;
 pub mod spline2d;
 pub mod superellipsoid;
 pub mod testkit;
+pub mod text;
 pub mod torus;
 pub mod triangle;
 mod xform;

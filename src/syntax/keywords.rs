@@ -152,6 +152,8 @@ const PRISM: Params = Params {
     rest: Some(p("point", V)),
     usage: "`prism { [linear_sweep | conic_sweep] [linear_spline | quadratic_spline | cubic_spline | bezier_spline] h1, h2, N, <x1, z1>, ..., <xN, zN> [open] }`",
 };
+const TEXT_PARAMS: Params =
+    Params { list: &[], rest: None, usage: "`text { ttf \"font.ttf\" \"string\" thickness, offset }`" };
 const OVUS: Params =
     Params { list: &[p("bottom radius", F), p("top radius", F)], rest: None, usage: "`ovus { bottom_r, top_r }`" };
 
@@ -719,7 +721,7 @@ kw_table! {
     Tan "tan" Info::expr().and_set(0, 0);
     Tanh "tanh" Info::expr().and_set(0, 0);
     Target "target" Info::unsupported();
-    Text "text" Info::object();
+    Text "text" Info::shape(&TEXT_PARAMS);
     Texture "texture" Info::part(OBJECT);
     TextureList "texture_list" Info::part(MESH);
     TextureMap "texture_map" Info::part("`texture { }`");

@@ -6,6 +6,6 @@ here=$(cd "$(dirname "$0")" && pwd)
 cd "$here"
 for scene in *.pov; do
   name=${scene%.pov}
-  povray +I"$scene" +O"ref/$name.png" +FN +W160 +H120 -D -A +WT2 -GA >/dev/null 2>&1
+  povray +I"$scene" +O"ref/$name.png" +FN +W160 +H120 -D -A +WT2 -GA +L/usr/share/fonts/truetype/dejavu >/dev/null 2>&1
   echo "rendered ref/$name.png"
 done
