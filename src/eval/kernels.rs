@@ -13,7 +13,8 @@ use crate::geometry::Shape;
 use crate::geometry::crossing::{Param, ShapeParamError};
 use crate::geometry::spline2d::SplineKind;
 use crate::geometry::{
-    disc, lathe, ovus, poly, polygon, prism, quadric, smooth_triangle, sor, superellipsoid, torus, triangle,
+    disc, lathe, ovus, poly, polygon, prism, quadric, smooth_triangle, sor, sphere_sweep, superellipsoid, torus,
+    triangle,
 };
 use crate::scene::graph::Primitive;
 use crate::syntax::keywords::Kw;
@@ -120,6 +121,7 @@ pub(crate) fn primitive(
             )))
         }
         Kw::Prism => local(Shape::Prism(Arc::new(prism_of(ev, a, opts)?))),
+        Kw::SphereSweep => local(Shape::SphereSweep(Arc::new(sphere_sweep_of(a, opts)?))),
         _ => return Ok(None),
     };
     Ok(Some(prim))
@@ -219,6 +221,65 @@ fn prism_of(ev: &mut Evaluator<'_>, a: &Args, opts: &CurveOptions) -> EvalResult
         ),
     }
     Ok(p)
+}
+
+/// `sphere_sweep { spline N, <c1>, r1, ... }`: the count must match the pairs given.
+fn sphere_sweep_of(a: &Args, opts: &CurveOptions) -> EvalResult<sphere_sweep::SphereSweep> {
+    use sphere_sweep::SweepKind;
+    let kind = match opts.spline {
+        None => SweepKind::Linear,
+        Some((Kw::LinearSpline, _)) => SweepKind::Linear,
+        Some((Kw::BSpline, _)) => SweepKind::BSpline,
+        Some((Kw::CubicSpline | Kw::CbSpline, _)) => SweepKind::CatmullRom,
+        Some((other, span)) => {
+            return Err(Diagnostic::error(
+                "rayscene::parameters",
+                format!("a sphere_sweep cannot use `{}`", other.text()),
+                span,
+            )
+            .with_label("not a spline this shape takes")
+            .with_help("a sphere_sweep takes linear_spline, b_spline or cubic_spline (also written cb_spline)")
+            .into());
+        }
+    };
+    let help = "the fewest spheres are: linear_spline 2, b_spline 4, cubic_spline 4";
+    let n = a.float(0);
+    let given = a.len() - 1;
+    if n.fract() != 0.0 || n < 0.0 || 2.0 * n != given as f64 {
+        return Err(Diagnostic::error(
+            "rayscene::parameters",
+            format!("this sphere_sweep says it has {n} spheres, but {given} values follow"),
+            a.span(0),
+        )
+        .with_label("the number of spheres")
+        .with_help(format!("each sphere is a centre and a radius: N spheres take 2N values; {help}"))
+        .into());
+    }
+    let mut spheres = Vec::with_capacity(given / 2);
+    for i in 0..given / 2 {
+        let r = a.vec3(2 + 2 * i);
+        if r.x != r.y || r.y != r.z {
+            return Err(Diagnostic::error(
+                "rayscene::parameters",
+                "expected a radius, found a vector",
+                a.span(2 + 2 * i),
+            )
+            .with_label("a sphere's radius")
+            .with_help(format!("write the spheres as <centre>, radius; {help}"))
+            .into());
+        }
+        spheres.push((a.vec3(1 + 2 * i), r.x));
+    }
+    sphere_sweep::SphereSweep::new(kind, &spheres).map_err(|e| {
+        let span = match e {
+            ShapeParamError::TooFewSpheres { .. } => a.span(0).to(a.span(a.len() - 1)),
+            _ => a.span(0),
+        };
+        Diagnostic::error("rayscene::degenerate", format!("this sphere_sweep: {e}"), span)
+            .with_label("here")
+            .with_help(help)
+            .into()
+    })
 }
 
 /// What the fewest points of a sor are.

@@ -393,6 +393,18 @@ impl Sink for ObjectBody {
                 self.node(ev)?;
                 ev.flag(s).map(|_| ())
             }
+            ItemKind::Setting(s) if s.kw == Kw::Tolerance && self.head.kw == Kw::SphereSweep => {
+                let t = ev.setting_float(s)?;
+                if t <= 0.0 {
+                    return error("a sphere_sweep's tolerance must be greater than 0", s.keyword_span, "not positive");
+                }
+                if let ObjectKind::Primitive(p) = &mut self.node(ev)?.kind
+                    && let crate::geometry::Shape::SphereSweep(sw) = &mut p.shape
+                {
+                    std::sync::Arc::make_mut(sw).tolerance = t;
+                }
+                Ok(())
+            }
             ItemKind::Setting(s) if s.kw == Kw::SplitUnion && self.head.kw == Kw::Union => {
                 self.merged_union = !ev.flag(s)?;
                 Ok(())

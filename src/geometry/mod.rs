@@ -35,6 +35,7 @@ pub mod smooth_triangle;
 pub mod solve;
 pub mod sor;
 mod sphere;
+pub mod sphere_sweep;
 pub mod spline2d;
 pub mod superellipsoid;
 pub mod testkit;

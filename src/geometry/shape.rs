@@ -16,6 +16,7 @@ use super::prism::Prism;
 use super::quadric::Quadric;
 use super::smooth_triangle::SmoothTriangle;
 use super::sor::Sor;
+use super::sphere_sweep::SphereSweep;
 use super::superellipsoid::Superellipsoid;
 use super::torus::Torus;
 use super::triangle::Triangle;
@@ -59,6 +60,8 @@ pub enum Shape {
     Sor(Arc<Sor>),
     /// An outline in the xz plane swept along y (also `text`).
     Prism(Arc<Prism>),
+    /// The volume a sphere sweeps along a spline.
+    SphereSweep(Arc<SphereSweep>),
 }
 
 impl Shape {
@@ -81,6 +84,7 @@ impl Shape {
             Shape::Lathe(_) => "lathe",
             Shape::Sor(_) => "sor",
             Shape::Prism(_) => "prism",
+            Shape::SphereSweep(_) => "sphere_sweep",
         }
     }
 
@@ -103,6 +107,7 @@ impl Shape {
             Shape::Lathe(s) => s.bounds(),
             Shape::Sor(s) => s.bounds(),
             Shape::Prism(s) => s.bounds(),
+            Shape::SphereSweep(s) => s.bounds(),
         }
     }
 
@@ -142,6 +147,7 @@ impl Shape {
             Shape::Lathe(s) => s.crossings(ray, range, out),
             Shape::Sor(s) => s.crossings(ray, range, out),
             Shape::Prism(s) => s.crossings(ray, range, out),
+            Shape::SphereSweep(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -165,6 +171,7 @@ impl Shape {
             Shape::Lathe(s) => s.inside(p),
             Shape::Sor(s) => s.inside(p),
             Shape::Prism(s) => s.inside(p),
+            Shape::SphereSweep(s) => s.inside(p),
         }
     }
 

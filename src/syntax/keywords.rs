@@ -154,6 +154,11 @@ const PRISM: Params = Params {
 };
 const TEXT_PARAMS: Params =
     Params { list: &[], rest: None, usage: "`text { ttf \"font.ttf\" \"string\" thickness, offset }`" };
+const SPHERE_SWEEP: Params = Params {
+    list: &[p("number of spheres", F)],
+    rest: Some(p("centre or radius", V)),
+    usage: "`sphere_sweep { linear_spline | b_spline | cubic_spline N, <c1>, r1, ..., <cN>, rN [tolerance t] }`",
+};
 const OVUS: Params =
     Params { list: &[p("bottom radius", F), p("top radius", F)], rest: None, usage: "`ovus { bottom_r, top_r }`" };
 
@@ -688,7 +693,7 @@ kw_table! {
     Spacing "spacing" Info::unsupported();
     Specular "specular" Info::set(1, 1, FINISH);
     Sphere "sphere" Info::shape(&SPHERE);
-    SphereSweep "sphere_sweep" Info::object();
+    SphereSweep "sphere_sweep" Info::shape(&SPHERE_SWEEP);
     Spherical "spherical" Info::set(0, 0, PATTERN).and_part();
     Spiral1 "spiral1" Info::set(1, 1, PATTERN);
     Spiral2 "spiral2" Info::set(1, 1, PATTERN);
