@@ -27,6 +27,7 @@ mod patterns;
 mod scope;
 mod settings;
 mod splines;
+mod text;
 mod value;
 
 use std::borrow::Cow;

@@ -10,14 +10,18 @@ use glam::DVec3;
 use super::blob::Blob;
 use super::disc::Disc;
 use super::height_field::HeightField;
-use super::mesh::Mesh;
 use super::isosurface::Isosurface;
+use super::lathe::Lathe;
+use super::mesh::Mesh;
 use super::ovus::Ovus;
 use super::parametric::Parametric;
 use super::poly::Poly;
 use super::polygon::Polygon;
+use super::prism::Prism;
 use super::quadric::Quadric;
 use super::smooth_triangle::SmoothTriangle;
+use super::sor::Sor;
+use super::sphere_sweep::SphereSweep;
 use super::superellipsoid::Superellipsoid;
 use super::torus::Torus;
 use super::triangle::Triangle;
@@ -62,6 +66,14 @@ pub enum Shape {
     Blob(Arc<Blob>),
     Isosurface(Arc<Isosurface>),
     Parametric(Arc<Parametric>),
+    /// A curve in (r, y) spun about the y axis.
+    Lathe(Arc<Lathe>),
+    /// A surface of revolution: r^2 a cubic in y.
+    Sor(Arc<Sor>),
+    /// An outline in the xz plane swept along y (also `text`).
+    Prism(Arc<Prism>),
+    /// The volume a sphere sweeps along a spline.
+    SphereSweep(Arc<SphereSweep>),
 }
 
 impl Shape {
@@ -86,6 +98,10 @@ impl Shape {
             Shape::Blob(_) => "blob",
             Shape::Isosurface(s) => s.name(),
             Shape::Parametric(_) => "parametric",
+            Shape::Lathe(_) => "lathe",
+            Shape::Sor(_) => "sor",
+            Shape::Prism(_) => "prism",
+            Shape::SphereSweep(_) => "sphere_sweep",
         }
     }
 
@@ -110,6 +126,10 @@ impl Shape {
             Shape::Blob(s) => s.bounds(),
             Shape::Isosurface(s) => s.bounds(),
             Shape::Parametric(s) => s.bounds(),
+            Shape::Lathe(s) => s.bounds(),
+            Shape::Sor(s) => s.bounds(),
+            Shape::Prism(s) => s.bounds(),
+            Shape::SphereSweep(s) => s.bounds(),
         }
     }
 
@@ -155,6 +175,10 @@ impl Shape {
             Shape::Blob(s) => s.crossings(ray, range, out),
             Shape::Isosurface(s) => s.crossings(ray, range, out),
             Shape::Parametric(s) => s.crossings(ray, range, out),
+            Shape::Lathe(s) => s.crossings(ray, range, out),
+            Shape::Sor(s) => s.crossings(ray, range, out),
+            Shape::Prism(s) => s.crossings(ray, range, out),
+            Shape::SphereSweep(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -180,6 +204,10 @@ impl Shape {
             Shape::Blob(s) => s.inside(p),
             Shape::Isosurface(s) => s.inside(p),
             Shape::Parametric(s) => s.inside(p),
+            Shape::Lathe(s) => s.inside(p),
+            Shape::Sor(s) => s.inside(p),
+            Shape::Prism(s) => s.inside(p),
+            Shape::SphereSweep(s) => s.inside(p),
         }
     }
 

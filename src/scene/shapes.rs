@@ -78,6 +78,16 @@ pub fn open(p: &mut Primitive) -> bool {
             *open = true;
             true
         }
+        // A lathe has no caps to drop.
+        Shape::Lathe(_) => true,
+        Shape::Sor(s) => {
+            std::sync::Arc::make_mut(s).open = true;
+            true
+        }
+        Shape::Prism(s) => {
+            std::sync::Arc::make_mut(s).open = true;
+            true
+        }
         _ => false,
     }
 }

@@ -137,6 +137,28 @@ const POLY: Params = Params {
     rest: None,
     usage: "`poly { order, <a1, a2, ...> }`",
 };
+const LATHE: Params = Params {
+    list: &[p("number of points", F)],
+    rest: Some(p("point", V)),
+    usage: "`lathe { [linear_spline | quadratic_spline | cubic_spline | bezier_spline] N, <r1, y1>, ..., <rN, yN> }`",
+};
+const SOR: Params = Params {
+    list: &[p("number of points", F)],
+    rest: Some(p("point", V)),
+    usage: "`sor { N, <r1, y1>, ..., <rN, yN> [open] }`",
+};
+const PRISM: Params = Params {
+    list: &[p("height 1", F), p("height 2", F), p("number of points", F)],
+    rest: Some(p("point", V)),
+    usage: "`prism { [linear_sweep | conic_sweep] [linear_spline | quadratic_spline | cubic_spline | bezier_spline] h1, h2, N, <x1, z1>, ..., <xN, zN> [open] }`",
+};
+const TEXT_PARAMS: Params =
+    Params { list: &[], rest: None, usage: "`text { ttf \"font.ttf\" \"string\" thickness, offset }`" };
+const SPHERE_SWEEP: Params = Params {
+    list: &[p("number of spheres", F)],
+    rest: Some(p("centre or radius", V)),
+    usage: "`sphere_sweep { linear_spline | b_spline | cubic_spline N, <c1>, r1, ..., <cN>, rN [tolerance t] }`",
+};
 const OVUS: Params =
     Params { list: &[p("bottom radius", F), p("top radius", F)], rest: None, usage: "`ovus { bottom_r, top_r }`" };
 
@@ -335,6 +357,7 @@ kw_table! {
     Camera "camera" Info::scene();
     Case "case" Info::directive();
     Caustics "caustics" Info::set(1, 1, INTERIOR);
+    CbSpline "cb_spline" Info::set(0, 0, SPLINE);
     Ceil "ceil" Info::expr();
     Cells "cells" Info::set(0, 0, PATTERN);
     Charset "charset" Info::set(1, 1, GLOBAL);
@@ -493,7 +516,7 @@ kw_table! {
     Julia "julia" Info::set(1, 2, PATTERN).absorbing();
     JuliaFractal "julia_fractal" Info::object();
     Lambda "lambda" Info::set(1, 1, PATTERN);
-    Lathe "lathe" Info::object();
+    Lathe "lathe" Info::shape(&LATHE);
     Leopard "leopard" Info::set(0, 0, PATTERN);
     LightGroup "light_group" Info::unsupported();
     LightSource "light_source" Info::shape(&LIGHT_SOURCE);
@@ -604,7 +627,7 @@ kw_table! {
     Premultiplied "premultiplied" Info::set(0, 1, IMAGE);
     PretraceEnd "pretrace_end" Info::unsupported();
     PretraceStart "pretrace_start" Info::unsupported();
-    Prism "prism" Info::object();
+    Prism "prism" Info::shape(&PRISM);
     Prod "prod" Info::expr();
     ProjectedThrough "projected_through" Info::part(LIGHT);
     Pwr "pwr" Info::set(0, 1, JULIA);
@@ -667,11 +690,11 @@ kw_table! {
     Smooth "smooth" Info::set(0, 1, HF);
     SmoothTriangle "smooth_triangle" Info::shape(&SMOOTH_TRIANGLE);
     Solid "solid" Info::set(0, 1, CRACKLE);
-    Sor "sor" Info::object();
+    Sor "sor" Info::shape(&SOR);
     Spacing "spacing" Info::unsupported();
     Specular "specular" Info::set(1, 1, FINISH);
     Sphere "sphere" Info::shape(&SPHERE);
-    SphereSweep "sphere_sweep" Info::object();
+    SphereSweep "sphere_sweep" Info::shape(&SPHERE_SWEEP);
     Spherical "spherical" Info::set(0, 0, PATTERN).and_part();
     Spiral1 "spiral1" Info::set(1, 1, PATTERN);
     Spiral2 "spiral2" Info::set(1, 1, PATTERN);
@@ -704,7 +727,7 @@ kw_table! {
     Tan "tan" Info::expr().and_set(0, 0);
     Tanh "tanh" Info::expr().and_set(0, 0);
     Target "target" Info::unsupported();
-    Text "text" Info::object();
+    Text "text" Info::shape(&TEXT_PARAMS);
     Texture "texture" Info::part(OBJECT);
     TextureList "texture_list" Info::part(MESH);
     TextureMap "texture_map" Info::part("`texture { }`");
