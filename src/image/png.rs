@@ -7,6 +7,9 @@ pub fn write(out: &mut impl Write, width: u32, height: u32, rgb: &[u8]) -> io::R
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
     encoder.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+    // The fast deflate tuned for PNG: a render's file is written in a fraction of the
+    // time the balanced setting takes, a little larger.
+    encoder.set_compression(png::Compression::Fast);
     let mut writer = encoder.write_header().map_err(io::Error::other)?;
     writer.write_image_data(rgb).map_err(io::Error::other)?;
     writer.finish().map_err(io::Error::other)

@@ -168,18 +168,32 @@ fn special(spec: &PatternSpec, p: DVec3, normal: DVec3, amount: f64, linear: DMa
         number_of_waves: spec.number_of_waves,
         ..PatternEnv::default()
     };
-    let f: Box<dyn Fn(DVec3) -> DVec3> = match spec.pattern {
-        Pattern::Bumps => Box::new(move |n| bumps(q, n, amount)),
-        Pattern::Dents => Box::new(move |n| dents(q, n, amount, env.generator)),
-        Pattern::Wrinkles => Box::new(move |n| wrinkles(q, n, amount)),
-        Pattern::Quilted { control0, control1 } => Box::new(move |n| quilted(q, n, amount, control0, control1)),
-        Pattern::Ripples => Box::new(move |n| (n + super::waves::ripples_normal(q, &env, amount)).normalize_or(n)),
-        Pattern::Waves => Box::new(move |n| (n + super::waves::waves_normal(q, &env, amount)).normalize_or(n)),
-        Pattern::Facets(Facets::Size(s)) => Box::new(move |n| facets_size(n, s)),
-        Pattern::Facets(Facets::Coords(c)) => Box::new(move |n| facets_coords(q, n, amount, c)),
-        _ => return None,
+    let has_formula = matches!(
+        spec.pattern,
+        Pattern::Bumps
+            | Pattern::Dents
+            | Pattern::Wrinkles
+            | Pattern::Quilted { .. }
+            | Pattern::Ripples
+            | Pattern::Waves
+            | Pattern::Facets(_)
+    );
+    if !has_formula {
+        return None;
+    }
+    // Dispatched inside the closure, so that no call allocates.
+    let perturbed = |n: DVec3| match spec.pattern {
+        Pattern::Bumps => bumps(q, n, amount),
+        Pattern::Dents => dents(q, n, amount, env.generator),
+        Pattern::Wrinkles => wrinkles(q, n, amount),
+        Pattern::Quilted { control0, control1 } => quilted(q, n, amount, control0, control1),
+        Pattern::Ripples => (n + super::waves::ripples_normal(q, &env, amount)).normalize_or(n),
+        Pattern::Waves => (n + super::waves::waves_normal(q, &env, amount)).normalize_or(n),
+        Pattern::Facets(Facets::Size(s)) => facets_size(n, s),
+        Pattern::Facets(Facets::Coords(c)) => facets_coords(q, n, amount, c),
+        _ => n,
     };
-    Some(in_pattern_space(normal, linear, f))
+    Some(in_pattern_space(normal, linear, perturbed))
 }
 
 #[cfg(test)]
