@@ -59,7 +59,10 @@ impl Evaluator<'_> {
                 Ok(Value::Str(s.clone()))
             }
             ExprKind::Ident(sym) => match self.scopes.get(*sym) {
-                Some(Value::Poison) => Err(Stop::Poisoned),
+                Some(Value::Poison) => match self.unavailable.get(sym) {
+                    Some(d) => Err(d.used_at(e.span).into()),
+                    None => Err(Stop::Poisoned),
+                },
                 Some(v) => Ok(v.clone()),
                 None => Err(self.undefined(*sym, e.span)),
             },

@@ -12,7 +12,7 @@ use super::context::ValueSink;
 use super::expr::truthy;
 use super::scope::Location;
 use super::value::Value;
-use super::{EvalResult, Evaluator, Sink, Stop, error};
+use super::{EvalResult, Evaluator, Sink, Stop, UNAVAILABLE_FUNCTION, Unavailable, error};
 use crate::diag::{Diagnostic, Note, Span};
 use crate::syntax::ast::{
     ArrayInit, Block, CaseTest, Declare, Expr, ExprKind, For, Ident, If, IfDef, Item, ItemKind, MacroDef, MessageKind,
@@ -45,6 +45,17 @@ impl Evaluator<'_> {
                 // Later uses of the name stay silent instead of reporting it as unknown.
                 if d.indices.is_empty() {
                     let _ = self.assign(d, Value::Poison);
+                }
+                // A function rayscene lacks is an error where it is used, not where a
+                // library such as functions.inc declares it among many others.
+                if let Stop::Error(diag) = &e
+                    && diag.code == UNAVAILABLE_FUNCTION
+                    && d.indices.is_empty()
+                    && matches!(d.value.kind, ExprKind::Function(_))
+                {
+                    self.unavailable
+                        .insert(d.name.sym, Unavailable { diagnostic: (**diag).clone(), declared: d.name.span });
+                    return Ok(());
                 }
                 return Err(e);
             }
@@ -299,7 +310,10 @@ impl Evaluator<'_> {
     fn lookup_macro(&self, name: Ident) -> EvalResult<Arc<MacroDef>> {
         match self.scopes.get(name.sym) {
             Some(Value::Macro(m)) => Ok(m.clone()),
-            Some(Value::Poison) => Err(Stop::Poisoned),
+            Some(Value::Poison) => match self.unavailable.get(&name.sym) {
+                Some(u) => Err(u.used_at(name.span).into()),
+                None => Err(Stop::Poisoned),
+            },
             Some(other) => error(
                 format!("`{}` is {}, not a macro", self.name(name.sym), other.type_name()),
                 name.span,

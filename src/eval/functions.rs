@@ -62,7 +62,7 @@ impl Evaluator<'_> {
                 }
                 None => format!("`internal({n})` is not one of rayscene's built-in functions"),
             };
-            return Err(crate::diag::Diagnostic::error("rayscene::unsupported", what, id.span)
+            return Err(crate::diag::Diagnostic::error(super::UNAVAILABLE_FUNCTION, what, id.span)
                 .with_label("no such built-in function")
                 .with_help(format!(
                     "rayscene has {}; write the function out with `function {{ ... }}`",
@@ -80,7 +80,14 @@ impl Evaluator<'_> {
 
     /// `function { pigment { ... } }` and `function { pattern { ... } }`.
     fn native_function(&mut self, b: &crate::syntax::ast::Block, _span: Span) -> EvalResult<Value> {
-        error(format!("a function of a `{}` is not supported yet", b.kw.text()), b.keyword, "not supported")
+        Err(crate::diag::Diagnostic::error(
+            super::UNAVAILABLE_FUNCTION,
+            format!("a function of a `{}` is not supported by rayscene", b.kw.text()),
+            b.keyword,
+        )
+        .with_label("not supported")
+        .with_help("write the function out with `function { ... }`")
+        .into())
     }
 
     /// `F(a, b, ...)` in the scene language: a float, or a colour for a pigment function.

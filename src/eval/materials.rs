@@ -797,6 +797,7 @@ impl FinishBody {
                 f.roughness = r;
             }
             Kw::ConserveEnergy => f.conserve_energy = ev.flag(s)?,
+            Kw::Crand => f.crand = ev.setting_float(s)?,
             // A bare `metallic` means 1.
             Kw::Metallic => f.metallic = if s.args.is_empty() { 1.0 } else { ev.setting_float(s)? },
             Kw::Reflection => {
@@ -1024,6 +1025,52 @@ impl Sink for InteriorBody {
                 Ok(())
             }
             _ => misplaced(item, &describe(item), "an interior"),
+        }
+    }
+}
+
+impl Evaluator<'_> {
+    /// `material { [Name] texture { } ... interior { } transforms }`: several textures
+    /// are layers, as on an object.
+    pub(crate) fn material(&mut self, b: &Block) -> EvalResult<super::value::Material> {
+        let mut sink = MaterialBody { material: Default::default() };
+        self.run(&b.items, &mut sink)?;
+        Ok(sink.material)
+    }
+}
+
+struct MaterialBody {
+    material: super::value::Material,
+}
+
+impl Sink for MaterialBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if let Some(m) = ev.transform_item(item)? {
+            if let Some(t) = &mut self.material.texture {
+                t.transform_by(m);
+            }
+            return Ok(());
+        }
+        match &item.kind {
+            ItemKind::Value(e) => match ev.eval(e)? {
+                Value::Material(m) => {
+                    self.material = (*m).clone();
+                    Ok(())
+                }
+                other => error(format!("expected a material, found {}", other.type_name()), e.span, "not a material"),
+            },
+            ItemKind::Block(b) if b.kw == Kw::Texture => {
+                let mut top = ev.texture(b)?;
+                top.under = self.material.texture.take().map(Rc::new);
+                self.material.texture = Some(top);
+                Ok(())
+            }
+            ItemKind::Block(b) if b.kw == Kw::Interior => {
+                let base = self.material.interior.unwrap_or_default();
+                self.material.interior = Some(ev.interior(b, base)?);
+                Ok(())
+            }
+            _ => misplaced(item, &describe(item), "a material"),
         }
     }
 }

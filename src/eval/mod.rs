@@ -159,6 +159,25 @@ pub struct Output {
     pub gradient_checks: Vec<GradientCheck>,
 }
 
+/// The code of the error for an `internal(N)` function rayscene does not have.
+pub(crate) const UNAVAILABLE_FUNCTION: &str = "rayscene::unsupported_function";
+
+/// A declared function rayscene lacks: its error, shown where the name is used.
+pub(crate) struct Unavailable {
+    pub diagnostic: Diagnostic,
+    pub declared: Span,
+}
+
+impl Unavailable {
+    pub(crate) fn used_at(&self, span: Span) -> Diagnostic {
+        let d = &self.diagnostic;
+        Diagnostic::error(UNAVAILABLE_FUNCTION, d.message.clone(), span)
+            .with_label("used here")
+            .with_note(self.declared, "declared here")
+            .with_help(d.help.clone().unwrap_or_default())
+    }
+}
+
 /// Why evaluation of an item stopped early.
 #[derive(Debug)]
 pub(crate) enum Stop {
@@ -227,6 +246,8 @@ pub struct Evaluator<'a> {
     pub(crate) version: f64,
     /// What `#default` has made of the default texture so far.
     pub(crate) default_texture: Rc<Texture>,
+    /// Names declared as functions rayscene lacks, reported where they are used.
+    pub(crate) unavailable: HashMap<Symbol, Unavailable>,
     /// The texture just declared, which a following `texture { }` layers onto.
     pub(crate) texture_declared: Option<(Symbol, bool)>,
     /// Regions kept as text that are being read, innermost last, with their text as read
@@ -265,6 +286,7 @@ impl<'a> Evaluator<'a> {
             version: 3.7,
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
             texture_declared: None,
+            unavailable: HashMap::new(),
             fragments: Vec::new(),
             memory,
             new_string_bytes: 0,

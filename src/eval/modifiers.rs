@@ -89,6 +89,16 @@ impl Evaluator<'_> {
                 self.edit_texture(node, |t| t.normal = Some(normal));
                 Ok(())
             }
+            Kw::Material => {
+                let m = self.material(b)?;
+                if let Some(t) = m.texture {
+                    self.layer_texture(node, t);
+                }
+                if let Some(i) = m.interior {
+                    node.interior = Some(Rc::new(i));
+                }
+                Ok(())
+            }
             Kw::Interior => {
                 let base = node.interior.as_deref().copied().unwrap_or_default();
                 node.interior = Some(Rc::new(self.interior(b, base)?));

@@ -32,6 +32,7 @@ impl Evaluator<'_> {
             k if k.is_object() => Value::Object(Rc::new(self.object(b)?)),
             Kw::Pigment => Value::Pigment(Rc::new(self.pigment(b, Default::default())?)),
             Kw::Normal => Value::Normal(self.normal(b, None)?),
+            Kw::Material => Value::Material(Rc::new(self.material(b)?)),
             Kw::ColorMap | Kw::ColourMap | Kw::PigmentMap | Kw::NormalMap | Kw::TextureMap | Kw::SlopeMap => {
                 self.map_value(b)?
             }

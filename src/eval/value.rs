@@ -22,6 +22,8 @@ pub enum Value {
     Object(Rc<ObjectNode>),
     Pigment(Rc<Pigment>),
     Normal(Rc<crate::scene::graph::Normal>),
+    /// `material { texture { } interior { } }`.
+    Material(Rc<Material>),
     /// A declared `color_map`, `pigment_map`, `normal_map`, `texture_map` or `slope_map`.
     Map(Rc<MapValue>),
     Finish(Rc<Finish>),
@@ -39,6 +41,13 @@ pub enum Value {
     /// Stands in for a value whose computation failed and was already reported, so that
     /// later uses stay silent instead of cascading into more errors.
     Poison,
+}
+
+/// A material: a texture (with its layers) and an interior, either of them optional.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Material {
+    pub texture: Option<Texture>,
+    pub interior: Option<Interior>,
 }
 
 /// The entries of a declared map.
@@ -103,6 +112,7 @@ impl Value {
             },
             Value::Pigment(_) => "a pigment".into(),
             Value::Normal(_) => "a normal".into(),
+            Value::Material(_) => "a material".into(),
             Value::Map(m) => m.name().into(),
             Value::Finish(_) => "a finish".into(),
             Value::Texture(_) => "a texture".into(),

@@ -347,7 +347,8 @@ impl Tracer {
             let lit = shading::local_light(&surface(l), &self.settings, &self.lights, |i, inc| {
                 self.visibility(i, p, inc, counts)
             });
-            colour += l.weight * lit;
+            let grain = if l.finish.crand > 0.0 { l.finish.crand * lights::jitter(p, usize::MAX, 0, 0).0 } else { 0.0 };
+            colour += l.weight * (lit - DVec3::splat(grain));
         }
         let material = &self.materials.list[at.hit.material as usize];
         let (ior_from, ior_to, media_after) = if at.entering {

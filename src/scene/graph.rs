@@ -248,6 +248,9 @@ pub struct Finish {
     pub reflection: Reflection,
     /// `conserve_energy`: light a surface reflects is not also let through.
     pub conserve_energy: bool,
+    /// `crand`: up to this much is taken off the lit colour at random, point by point
+    /// (a grainy look; the randomness is a hash of the point, the same on every run).
+    pub crand: f64,
 }
 
 impl Default for Finish {
@@ -265,13 +268,14 @@ impl Default for Finish {
             metallic: 0.0,
             reflection: Reflection::default(),
             conserve_energy: false,
+            crand: 0.0,
         }
     }
 }
 
 impl Finish {
     /// The finish's exact bit pattern, for sharing equal finishes between objects.
-    pub fn key(&self) -> [u64; 25] {
+    pub fn key(&self) -> [u64; 26] {
         let r = &self.reflection;
         let v = [
             self.ambient.x,
@@ -299,6 +303,7 @@ impl Finish {
             r.exponent,
             r.metallic,
             f64::from(u8::from(self.conserve_energy)),
+            self.crand,
         ];
         v.map(f64::to_bits)
     }
