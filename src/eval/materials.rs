@@ -276,11 +276,7 @@ impl PigmentBody {
     /// A warp applies after the transforms written before it, which therefore move into
     /// the pattern's warp list.
     fn warp(&mut self, w: Warp) {
-        let before = std::mem::replace(&mut self.pigment.transform, Transform::IDENTITY);
-        if before != Transform::IDENTITY {
-            self.draft.warps.push(Warp::Transform(before.matrix().inverse()));
-        }
-        self.draft.warps.push(w);
+        push_warp(&mut self.draft, &mut self.pigment.transform, w);
     }
 
     /// The pigment with its pattern and entries put together.
@@ -308,6 +304,16 @@ impl PigmentBody {
         self.pigment.pattern = Pattern::Mapped(Rc::new(mapped));
         Ok(self.pigment)
     }
+}
+
+/// Adds a warp to the pattern: it applies after the transforms written before it, which
+/// therefore move from `transform` into the warp list.
+fn push_warp(draft: &mut PatternDraft, transform: &mut Transform, w: Warp) {
+    let before = std::mem::replace(transform, Transform::IDENTITY);
+    if before != Transform::IDENTITY {
+        draft.warps.push(Warp::Transform(before.matrix().inverse()));
+    }
+    draft.warps.push(w);
 }
 
 /// POV-Ray's default map for continuous patterns: black to white.
@@ -449,21 +455,12 @@ fn ev_is_pattern_keyword(draft: &PatternDraft, s: &Setting) -> bool {
 impl Evaluator<'_> {
     /// `pigment_map { [v pigment items] ... }`.
     fn pigment_map(&mut self, b: &Block) -> EvalResult<MapOf<Pigment>> {
-        let mut declared = None;
-        let read = self.map_entries_or_declared(b, &mut declared)?;
-        if let Some(Value::Map(m)) = declared {
-            return match &*m {
-                MapValue::Pigments(p) => Ok(p.clone()),
-                other => error(format!("expected a pigment map, found {}", other.name()), b.span, "not a pigment map"),
-            };
-        }
-        let mut out = Vec::with_capacity(read.entries.len());
-        for (v, e, span) in read.entries {
+        let declared = |m: &MapValue| if let MapValue::Pigments(p) = m { Some(p.clone()) } else { None };
+        self.read_map(b, "pigment map", declared, |ev, items, span| {
             let mut sink = PigmentBody::new(Pigment::default());
-            self.run(&e.items, &mut sink)?;
-            out.push((v, sink.finish(span)?));
-        }
-        Ok(out.into())
+            ev.run(items, &mut sink)?;
+            sink.finish(span)
+        })
     }
 
     /// `normal { ... }` edited from `base`.
@@ -475,38 +472,44 @@ impl Evaluator<'_> {
 
     /// `normal_map { [v normal items] ... }`.
     fn normal_map(&mut self, b: &Block) -> EvalResult<MapOf<Normal>> {
-        let mut declared = None;
-        let read = self.map_entries_or_declared(b, &mut declared)?;
-        if let Some(Value::Map(m)) = declared {
-            return match &*m {
-                MapValue::Normals(n) => Ok(n.clone()),
-                other => error(format!("expected a normal map, found {}", other.name()), b.span, "not a normal map"),
-            };
-        }
-        let mut out = Vec::with_capacity(read.entries.len());
-        for (v, e, span) in read.entries {
+        let declared = |m: &MapValue| if let MapValue::Normals(n) = m { Some(n.clone()) } else { None };
+        self.read_map(b, "normal map", declared, |ev, items, span| {
             let mut sink = NormalBody::new(None);
-            self.run(&e.items, &mut sink)?;
-            out.push((v, sink.finish(span)?));
-        }
-        Ok(out.into())
+            ev.run(items, &mut sink)?;
+            sink.finish(span)
+        })
     }
 
     /// `texture_map { [v texture items] ... }`.
     fn texture_map(&mut self, b: &Block) -> EvalResult<MapOf<Rc<Texture>>> {
-        let mut declared = None;
-        let read = self.map_entries_or_declared(b, &mut declared)?;
-        if let Some(Value::Map(m)) = declared {
-            return match &*m {
-                MapValue::Textures(t) => Ok(t.clone()),
-                other => error(format!("expected a texture map, found {}", other.name()), b.span, "not a texture map"),
-            };
+        let declared = |m: &MapValue| if let MapValue::Textures(t) = m { Some(t.clone()) } else { None };
+        self.read_map(b, "texture map", declared, |ev, items, span| {
+            let mut sink = TextureBody::new((*ev.default_texture).clone());
+            ev.run(items, &mut sink)?;
+            sink.finish(span).map(Rc::new)
+        })
+    }
+
+    /// A map block of `what`s: its entries, each read by `entry`, or a declared map of
+    /// the right kind (which `declared` picks out) written inside it.
+    fn read_map<T>(
+        &mut self,
+        b: &Block,
+        what: &str,
+        declared: impl Fn(&MapValue) -> Option<MapOf<T>>,
+        mut entry: impl FnMut(&mut Self, &[Item], Span) -> EvalResult<T>,
+    ) -> EvalResult<MapOf<T>> {
+        let mut given = None;
+        let read = self.map_entries_or_declared(b, &mut given)?;
+        if let Some(Value::Map(m)) = given {
+            return declared(&m).map_or_else(
+                || error(format!("expected a {what}, found {}", m.name()), b.span, format!("not a {what}")),
+                Ok,
+            );
         }
         let mut out = Vec::with_capacity(read.entries.len());
         for (v, e, span) in read.entries {
-            let mut sink = TextureBody::new((*self.default_texture).clone());
-            self.run(&e.items, &mut sink)?;
-            out.push((v, Rc::new(sink.finish(span)?)));
+            out.push((v, entry(self, &e.items, span)?));
         }
         Ok(out.into())
     }
@@ -692,11 +695,7 @@ impl Sink for NormalBody {
             ItemKind::Block(b) => match b.kw {
                 Kw::Warp => {
                     let w = ev.warp_block(b)?;
-                    let before = std::mem::replace(&mut self.transform, Transform::IDENTITY);
-                    if before != Transform::IDENTITY {
-                        self.draft.warps.push(Warp::Transform(before.matrix().inverse()));
-                    }
-                    self.draft.warps.push(w);
+                    push_warp(&mut self.draft, &mut self.transform, w);
                     Ok(())
                 }
                 Kw::SlopeMap => {
@@ -976,11 +975,7 @@ impl Sink for TextureBody {
                 }
                 Kw::Warp => {
                     let w = ev.warp_block(b)?;
-                    let before = std::mem::replace(&mut self.transform, Transform::IDENTITY);
-                    if before != Transform::IDENTITY {
-                        self.draft.warps.push(Warp::Transform(before.matrix().inverse()));
-                    }
-                    self.draft.warps.push(w);
+                    push_warp(&mut self.draft, &mut self.transform, w);
                     Ok(())
                 }
                 _ => misplaced(item, &describe(item), "a texture"),
