@@ -127,6 +127,12 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) => return command_line_error(&e),
     };
+    let scene_args = match &cli.command {
+        Command::Render(a) => &a.scene,
+        Command::Check(a) => &a.scene,
+        Command::Dump(a) => &a.scene,
+    };
+    rayscene::syntax::limit_parse_work(scene_args.max_memory.unwrap_or_else(budget::default_limit));
     let result = match cli.command {
         Command::Render(a) => render_command(a),
         Command::Check(a) => check_command(a),

@@ -338,6 +338,24 @@ fn tables_that_outgrow_the_memory_budget_are_a_located_error() {
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
+/// Issue 9, item 4: one item too large to read within the memory budget is refused at
+/// its first word, once, instead of growing the parser's memory without bound.
+#[test]
+fn an_item_too_large_to_read_is_refused_at_its_start() {
+    let dir = temp_dir("huge_item");
+    let elements = vec!["1"; 100_000].join(",");
+    let text = format!("#declare Small = 1;\n#declare A = array[100000] {{{elements}}}\nsphere {{ 0, 1 }}\n");
+    let s = write(&dir, "huge.scn", text.as_bytes());
+    let o = rayscene(&["check", &s, "--max-memory", "6M"], &dir);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(err.contains("this item is too large to read within the memory budget"), "{err}");
+    assert!(err.contains("huge.scn:2:1"), "{err}");
+    assert_eq!(err.matches("rayscene::").count(), 1, "one error, not the middle of the item: {err}");
+    let o = rayscene(&["check", &s], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
 /// Issue 9, item 9: the image never replaces the scene or a file the scene includes.
 #[test]
 fn the_image_is_never_written_over_the_scene_or_its_includes() {

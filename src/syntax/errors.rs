@@ -19,6 +19,9 @@ pub(super) fn parse_error(err: &pest::error::Error<Rule>, full_text: &str, offse
             InputLocation::Pos(p) => p,
             InputLocation::Span((s, _)) => s,
         };
+    if is_work_exceeded(err) {
+        return too_large_to_read(full_text, offset, file);
+    }
     let found = Found::at(full_text, pos);
     let span = Span::new(file, pos, pos + found.len);
     let expected = match &err.variant {
@@ -39,6 +42,25 @@ pub(super) fn parse_error(err: &pest::error::Error<Rule>, full_text: &str, offse
         d = d.with_help(help);
     }
     d
+}
+
+/// Whether pest stopped because the item needed more work than `limit_parse_work`
+/// allows, rather than at a mistake.
+pub(super) fn is_work_exceeded(err: &pest::error::Error<Rule>) -> bool {
+    matches!(&err.variant, ErrorVariant::CustomError { message } if message == super::PARSE_WORK_EXCEEDED)
+}
+
+/// The item at `offset` needs more memory to read than the budget allows; the
+/// diagnostic points at its first word.
+fn too_large_to_read(full_text: &str, offset: usize, file: FileId) -> Diagnostic {
+    let found = Found::at(full_text, offset);
+    Diagnostic::error(
+        "rayscene::memory",
+        "this item is too large to read within the memory budget",
+        Span::new(file, offset, offset + found.len),
+    )
+    .with_label("reading this item would need more memory than `--max-memory` allows")
+    .with_help("raise the budget with `--max-memory`, or split the item into smaller pieces, such as an array filled by a loop")
 }
 
 /// What stands at the error position, described for a message.

@@ -128,6 +128,10 @@ impl Lowerer<'_> {
         let mut pending: Vec<BinaryOp> = Vec::new();
         let mut ternary = None;
         let mut operand = Operand::default();
+        // Counted as they come: reduction keeps `operands` short for a run of
+        // same-precedence operators, but the tree still grows one level per term.
+        let mut terms = 1usize;
+        let mut over_limit = None;
         for p in pair.into_inner() {
             match p.as_rule() {
                 Rule::prefix_op => {
@@ -148,6 +152,10 @@ impl Lowerer<'_> {
                     operand.postfixes.push((Postfix::Index(index), span));
                 }
                 Rule::infix_op | Rule::arith_op => {
+                    terms += 1;
+                    if terms == MAX_CHAIN + 1 {
+                        over_limit = Some(self.span(&p));
+                    }
                     operands.push(self.finish_operand(std::mem::take(&mut operand)));
                     let op = BinaryOp::from_text(p.as_str()).expect("operator text is a BinaryOp");
                     while pending.last().is_some_and(|top| top.precedence() >= op.precedence()) {
@@ -165,9 +173,13 @@ impl Lowerer<'_> {
             }
         }
         operands.push(self.finish_operand(operand));
-        if operands.len() > MAX_CHAIN {
+        if let Some(at) = over_limit {
             let span = operands[0].span.to(operands[operands.len() - 1].span);
-            self.errors.push(too_deep(span, &format!("an expression of more than {MAX_CHAIN} terms")));
+            self.errors.push(
+                Diagnostic::error("rayscene::nesting", format!("an expression of more than {MAX_CHAIN} terms"), at)
+                    .with_label(format!("term {} starts here", MAX_CHAIN + 1))
+                    .with_help("split it up with `#declare`d parts"),
+            );
             return Expr { kind: ExprKind::Number(0.0), span };
         }
         while !pending.is_empty() {

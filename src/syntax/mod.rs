@@ -37,6 +37,23 @@ struct SceneParser;
 /// nesting (`rgb rgb rgb ...`) has no brackets for the structural scan to bound.
 pub const PARSE_STACK: usize = 1 << 30;
 
+/// Most bytes the parser holds per unit of its work while it reads one top-level item
+/// (its token queue, then the item's tree). Measured on the worst case found, a long
+/// `1+1+...` chain: 143 million units and 696 MB for 2 million terms, 4.9 bytes each;
+/// a mesh2 or an array needs half of that or less.
+pub const PARSE_BYTES_PER_STEP: u64 = 8;
+
+/// Bounds the parser's work on one top-level item by the memory budget, so that an
+/// item too large to hold is refused with an error at its start instead of exhausting
+/// memory. The bound is process-wide: the command line sets it once, before it reads.
+pub fn limit_parse_work(memory_budget: u64) {
+    let steps = usize::try_from(memory_budget / PARSE_BYTES_PER_STEP).unwrap_or(usize::MAX);
+    pest::set_call_limit(std::num::NonZeroUsize::new(steps.max(1 << 20)));
+}
+
+/// What pest reports when [`limit_parse_work`]'s bound stops a parse.
+const PARSE_WORK_EXCEEDED: &str = "call limit reached";
+
 /// Reading a file stops after this many syntax errors.
 const MAX_ERRORS: usize = crate::diag::MAX_COUNTED_ERRORS;
 

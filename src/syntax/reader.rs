@@ -270,7 +270,10 @@ impl<'t> Stretch<'t> {
                     s.end += self.base as u32;
                 }
                 self.errors.push(diag);
-                self.pos = self.structure.resume_after(at).unwrap_or(self.text.len() + 1);
+                // An item too large to read has no known end to resume after: the rest
+                // of the stretch would only report the middle of it.
+                let resume = if errors::is_work_exceeded(&err) { None } else { self.structure.resume_after(at) };
+                self.pos = resume.unwrap_or(self.text.len() + 1);
                 None
             }
         }
