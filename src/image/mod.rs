@@ -47,35 +47,82 @@ pub fn encode_channel(v: f32, assumed_gamma: f64) -> u8 {
     (srgb_encode(linear) * 255.0 + 0.5).floor() as u8
 }
 
-/// The image as 8-bit sRGB, row-major RGB.
+/// The image as 8-bit sRGB, row-major RGB, encoded on all threads.
 pub fn encode(image: &Image, assumed_gamma: f64) -> Vec<u8> {
-    let mut out = Vec::with_capacity(image.pixels.len() * 3);
+    use rayon::prelude::*;
+    const CHUNK: usize = 16 * 1024;
+    let mut out = vec![0u8; image.pixels.len() * 3];
+    let chunks = out.par_chunks_mut(CHUNK * 3).zip(image.pixels.par_chunks(CHUNK));
     if assumed_gamma == 1.0 {
-        let table = ByteThresholds::new();
-        out.extend(image.pixels.iter().flat_map(|p| p.map(|c| table.encode(c))));
+        let table = ByteThresholds::shared();
+        chunks.for_each(|(bytes, pixels)| encode_into(bytes, pixels, |c| table.encode(c)));
     } else {
-        out.extend(image.pixels.iter().flat_map(|p| p.map(|c| encode_channel(c, assumed_gamma))));
+        chunks.for_each(|(bytes, pixels)| encode_into(bytes, pixels, |c| encode_channel(c, assumed_gamma)));
     }
     out
 }
 
-/// `encode_channel` for linear scenes without a `powf` per channel: the linear value at
-/// which each byte begins, searched in eight comparisons. Values within rounding of a
-/// threshold are settled by the exact formula, so the result is always identical.
-struct ByteThresholds {
-    starts: [f32; 256],
+fn encode_into(bytes: &mut [u8], pixels: &[[f32; 3]], channel: impl Fn(f32) -> u8) {
+    for (b, p) in bytes.chunks_exact_mut(3).zip(pixels) {
+        for (b, &c) in b.iter_mut().zip(p) {
+            *b = channel(c);
+        }
+    }
 }
 
+/// `encode_channel` for linear scenes without a `powf` per channel. A value in (0, 1)
+/// first looks up its bucket, the values sharing the top bits of their `f32`; most
+/// buckets lie inside one byte. Otherwise the byte is found among the linear values at
+/// which each byte begins, in eight comparisons, and values within rounding of such a
+/// start are settled by the exact formula. The result is always the formula's.
+struct ByteThresholds {
+    starts: [f32; 256],
+    /// Per bucket, its byte, or `MIXED` when the bucket spans the start of a byte.
+    buckets: Vec<u16>,
+}
+
+/// `f32` bits dropped to find a value's bucket: buckets are 2^-9 of their values wide,
+/// a fifth of the narrowest byte's width in linear light.
+const BUCKET_SHIFT: u32 = 14;
+const MIXED: u16 = u16::MAX;
+
 impl ByteThresholds {
+    /// The table, built once per process.
+    fn shared() -> &'static ByteThresholds {
+        static TABLE: std::sync::OnceLock<ByteThresholds> = std::sync::OnceLock::new();
+        TABLE.get_or_init(ByteThresholds::new)
+    }
+
     fn new() -> ByteThresholds {
         let mut starts = [0.0f32; 256];
         for (b, t) in starts.iter_mut().enumerate().skip(1) {
             *t = srgb_decode((b as f64 - 0.5) / 255.0) as f32;
         }
-        ByteThresholds { starts }
+        let mut table = ByteThresholds { starts, buckets: Vec::new() };
+        let count = (1.0f32.to_bits() >> BUCKET_SHIFT) as usize;
+        // The byte is monotonic in the value, so equal bytes at a bucket's two ends
+        // hold for all of it.
+        table.buckets = (0..count as u32)
+            .map(|i| {
+                let first = table.search(f32::from_bits(i << BUCKET_SHIFT));
+                let last = table.search(f32::from_bits(((i + 1) << BUCKET_SHIFT) - 1));
+                if first == last { u16::from(first) } else { MIXED }
+            })
+            .collect();
+        table
     }
 
     fn encode(&self, v: f32) -> u8 {
+        if v > 0.0 && v < 1.0 {
+            let byte = self.buckets[(v.to_bits() >> BUCKET_SHIFT) as usize];
+            if byte != MIXED {
+                return byte as u8;
+            }
+        }
+        self.search(v)
+    }
+
+    fn search(&self, v: f32) -> u8 {
         // The last start not above v: the number of starts (after the first) <= v.
         let b = self.starts[1..].partition_point(|&t| t <= v);
         let near = |t: f32| (v - t).abs() <= t.abs() * 1e-5 + 1e-12;
@@ -207,7 +254,7 @@ mod tests {
     /// The table gives the formula's byte for every value, boundaries included.
     #[test]
     fn threshold_table_is_exact() {
-        let table = ByteThresholds::new();
+        let table = ByteThresholds::shared();
         let mut v = -0.01f32;
         while v < 1.02 {
             assert_eq!(table.encode(v), encode_channel(v, 1.0), "at {v}");
@@ -218,6 +265,8 @@ mod tests {
                 assert_eq!(table.encode(x), encode_channel(x, 1.0), "around the start of byte {b}");
             }
         }
+        let direct = table.buckets.iter().filter(|&&b| b != MIXED).count();
+        assert!(direct * 10 > table.buckets.len() * 9, "most buckets give their byte directly: {direct}");
     }
 
     /// A link planted where the temporary file goes is never followed, dangling or not.

@@ -36,11 +36,14 @@ const TIE: f64 = 1e-9;
 /// many rays the sample stops (counted in [`RayCounts::truncated_samples`]).
 pub const MAX_RAYS_PER_SAMPLE: u64 = 20_000;
 
-/// A ray that continues straight through a surface, and the filter it passed.
+/// A ray that continues straight through a surface: the filter it passed, its weight
+/// after it, and the medium it enters or leaves. The ray state is updated in place
+/// from it, as copying a whole state per surface passed shows in the profile.
 struct Onward {
     filter: DVec3,
     ray: Ray,
-    state: RayState,
+    weight: f64,
+    passage: Passage,
 }
 
 /// The scene prepared for tracing: objects in BVH order, unbounded ones apart.
@@ -75,52 +78,77 @@ impl RayState {
     }
 }
 
-/// The objects a ray is inside, innermost last, with their indices of refraction. Up
-/// to 16 nested objects are tracked; deeper ones are counted, and the ray keeps the
-/// index of refraction of the 16th until it leaves them (docs/language.md, Limits).
+/// The objects a ray is inside, innermost last, by medium id and material; the index
+/// of refraction is the material's. Up to 16 nested objects are tracked; deeper ones
+/// are counted, and the ray keeps the index of refraction of the 16th until it leaves
+/// them (docs/language.md, Limits). Kept small: every ray state carries a copy.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Media {
     ids: [u32; 16],
-    iors: [f64; 16],
-    /// The material of each medium, for its fade.
     materials: [u32; 16],
-    len: usize,
+    len: u32,
     untracked: u32,
 }
 
+/// How a ray passes a surface: into the medium of its object or out of it.
+#[derive(Clone, Copy, Debug)]
+enum Passage {
+    Enter { medium: u32, material: u32 },
+    Leave { medium: u32 },
+}
+
 impl Media {
-    /// The index of refraction of the medium the ray travels in (1 outside everything).
-    pub fn current(&self) -> f64 {
-        if self.len == 0 { 1.0 } else { self.iors[self.len - 1] }
+    fn top(&self) -> usize {
+        self.len as usize
     }
 
     /// The material of the medium the ray travels in, if it is inside anything.
     fn material(&self) -> Option<u32> {
-        (self.len > 0).then(|| self.materials[self.len - 1])
+        (self.len > 0).then(|| self.materials[self.top() - 1])
     }
 
-    fn entered(mut self, id: u32, ior: f64, material: u32) -> Media {
-        if self.len < self.ids.len() {
-            self.ids[self.len] = id;
-            self.iors[self.len] = ior;
-            self.materials[self.len] = material;
+    /// The index of refraction of the medium the ray travels in (1 outside everything).
+    fn ior(&self, materials: &Materials) -> f64 {
+        self.material().map_or(1.0, |m| f64::from(materials.list[m as usize].ior))
+    }
+
+    /// The index of refraction the ray travels in once it leaves medium `id`.
+    fn ior_after_leaving(&self, id: u32, materials: &Materials) -> f64 {
+        let top = self.top();
+        let inner = match self.ids[..top].iter().rposition(|&x| x == id) {
+            Some(i) if i + 1 == top => top - 1,
+            _ => top,
+        };
+        if inner == 0 { 1.0 } else { f64::from(materials.list[self.materials[inner - 1] as usize].ior) }
+    }
+
+    fn pass(&mut self, passage: Passage) {
+        match passage {
+            Passage::Enter { medium, material } => self.enter(medium, material),
+            Passage::Leave { medium } => self.leave(medium),
+        }
+    }
+
+    fn enter(&mut self, id: u32, material: u32) {
+        let top = self.top();
+        if top < self.ids.len() {
+            self.ids[top] = id;
+            self.materials[top] = material;
             self.len += 1;
         } else {
             self.untracked += 1;
         }
-        self
     }
 
-    fn left(mut self, id: u32) -> Media {
-        if let Some(i) = self.ids[..self.len].iter().rposition(|&x| x == id) {
-            self.ids.copy_within(i + 1..self.len, i);
-            self.iors.copy_within(i + 1..self.len, i);
-            self.materials.copy_within(i + 1..self.len, i);
+    fn leave(&mut self, id: u32) {
+        let top = self.top();
+        if let Some(i) = self.ids[..top].iter().rposition(|&x| x == id) {
+            self.ids.copy_within(i + 1..top, i);
+            self.materials.copy_within(i + 1..top, i);
             self.len -= 1;
         } else {
             self.untracked = self.untracked.saturating_sub(1);
         }
-        self
     }
 }
 
@@ -279,12 +307,15 @@ impl Tracer {
             if let Some(fade) = state.media.material().and_then(|m| self.materials.fade(m)) {
                 through *= fade.keep(hit.t);
             }
-            let (colour, onward) = self.shade(&ray, &hit, state, counts);
+            let (colour, onward) = self.shade(&ray, &hit, &state, counts);
             total += through * colour;
             match onward {
-                Some(Onward { filter, ray: next, state: next_state }) => {
+                Some(Onward { filter, ray: next, weight, passage }) => {
                     through *= filter;
-                    (ray, state) = (next, next_state);
+                    ray = next;
+                    state.weight = weight;
+                    state.straight_passes += 1;
+                    state.media.pass(passage);
                 }
                 None => return total,
             }
@@ -300,7 +331,7 @@ impl Tracer {
     }
 
     /// The colour at a hit, and the straight continuation through it if there is one.
-    fn shade(&self, ray: &Ray, hit: &Hit, state: RayState, counts: &mut RayCounts) -> (DVec3, Option<Onward>) {
+    fn shade(&self, ray: &Ray, hit: &Hit, state: &RayState, counts: &mut RayCounts) -> (DVec3, Option<Onward>) {
         let p = ray.at(hit.t);
         let n = hit.normal.normalize();
         // Every surface is two-sided: the normal is turned to face the ray.
@@ -335,7 +366,7 @@ impl Tracer {
         at: &At<'_>,
         layers: &[Layer<'l>],
         through: DVec3,
-        state: RayState,
+        state: &RayState,
         counts: &mut RayCounts,
     ) -> (DVec3, Option<Onward>) {
         let (p, d) = (at.p, at.ray.dir);
@@ -351,37 +382,34 @@ impl Tracer {
             colour += l.weight * (lit - DVec3::splat(grain));
         }
         let material = &self.materials.list[at.hit.material as usize];
-        let (ior_from, ior_to, media_after) = if at.entering {
-            (
-                state.media.current(),
-                f64::from(material.ior),
-                state.media.entered(at.hit.medium, material.ior.into(), at.hit.material),
-            )
+        let (ior_from, ior_to, passage) = if at.entering {
+            let passage = Passage::Enter { medium: at.hit.medium, material: at.hit.material };
+            (state.media.ior(&self.materials), f64::from(material.ior), passage)
         } else {
-            let after = state.media.left(at.hit.medium);
-            (f64::from(material.ior), after.current(), after)
+            let after = state.media.ior_after_leaving(at.hit.medium, &self.materials);
+            (f64::from(material.ior), after, Passage::Leave { medium: at.hit.medium })
         };
         let top = surface(&layers[0]);
-        let crossing = Crossing { cos_i: -d.dot(top.normal), surface: top, ior_from, ior_to, media_after };
+        let crossing = Crossing { cos_i: -d.dot(top.normal), surface: top, ior_from, ior_to, passage };
         let (refl, exponent) = reflectivity(&crossing, layers);
         // Under conserve_energy, what the surface reflects it does not also let through.
         let through =
             if layers[0].finish.conserve_energy { through * (DVec3::ONE - refl).max(DVec3::ZERO) } else { through };
         let mut onward = None;
-        match self.transmit(&crossing, through, &state, counts) {
+        match self.transmit(&crossing, through, state, counts) {
             Transmission::TotalInternal => {
                 // Total internal reflection replaces the finish's reflection, at full strength.
                 counts.reflected += 1;
-                let next = RayState { level: state.level + 1, straight_passes: 0, ..state };
+                let next = RayState { level: state.level + 1, straight_passes: 0, ..*state };
                 colour += self.trace(&crossing.mirror(), next, counts);
             }
             Transmission::Refracted(c) => {
                 colour += c;
-                colour += self.reflect(&crossing, refl, exponent, &state, counts);
+                colour += self.reflect(&crossing, refl, exponent, state, counts);
             }
             Transmission::Straight(straight_on) => {
                 onward = straight_on;
-                colour += self.reflect(&crossing, refl, exponent, &state, counts);
+                colour += self.reflect(&crossing, refl, exponent, state, counts);
             }
         }
         (colour, onward)
@@ -403,14 +431,14 @@ impl Tracer {
             if state.straight_passes >= MAX_STRAIGHT_PASSES {
                 return Transmission::Straight(None);
             }
-            let next = RayState { weight, media: x.media_after, straight_passes: state.straight_passes + 1, ..*state };
             let ray = Ray::new(x.surface.point, x.surface.dir);
-            return Transmission::Straight(Some(Onward { filter: filtered, ray, state: next }));
+            return Transmission::Straight(Some(Onward { filter: filtered, ray, weight, passage: x.passage }));
         }
         match shading::refract(x.surface.dir, x.surface.normal, x.cos_i, eta) {
             Some(t) => {
                 counts.refracted += 1;
-                let next = RayState { level: state.level + 1, weight, media: x.media_after, straight_passes: 0 };
+                let mut next = RayState { level: state.level + 1, weight, media: state.media, straight_passes: 0 };
+                next.media.pass(x.passage);
                 Transmission::Refracted(filtered * self.trace(&Ray::new(x.surface.point, t), next, counts))
             }
             None => Transmission::TotalInternal,
@@ -459,14 +487,14 @@ struct At<'a> {
     entering: bool,
 }
 
-/// A ray meeting a surface, with the normal turned towards the ray: the media on
-/// either side and the media the ray is in once it passes through.
+/// A ray meeting a surface, with the normal turned towards the ray: the indices of
+/// refraction on either side, and whether passing through enters or leaves a medium.
 struct Crossing<'a> {
     surface: Surface<'a>,
     cos_i: f64,
     ior_from: f64,
     ior_to: f64,
-    media_after: Media,
+    passage: Passage,
 }
 
 impl Crossing<'_> {
