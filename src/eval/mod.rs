@@ -28,6 +28,7 @@ mod scope;
 mod settings;
 mod splines;
 mod text;
+mod texture_frame;
 mod value;
 
 use std::borrow::Cow;

@@ -11,6 +11,7 @@ use glam::DAffine3;
 
 use super::context::misplaced;
 use super::params::Args;
+use super::texture_frame::{attachment, rebase, rebase_texture};
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Span};
@@ -233,39 +234,6 @@ fn primitive(kw: Kw, a: &Args) -> Option<Result<crate::scene::graph::Primitive, 
         Kw::Plane => shapes::plane(a.vec3(0), a.float(1)).map_err(|e| (e, a.span(0))),
         _ => return None,
     })
-}
-
-/// Where a texture attached now sits relative to the object: the inverse of the
-/// transforms so far, so that only later ones move it. A plain colour does not care.
-fn attachment(world_from_local: DAffine3, texture: &Texture) -> Transform {
-    if texture.is_uniform() || world_from_local == DAffine3::IDENTITY {
-        Transform::IDENTITY
-    } else {
-        Transform::new(world_from_local.inverse())
-    }
-}
-
-/// [`rebase`] for a whole texture: its pigment, normal, pattern and layers.
-fn rebase_texture(t: &mut Texture, world_from_local: DAffine3, local_from_texture: &Transform) {
-    if t.is_uniform() {
-        return;
-    }
-    let world_from_texture = world_from_local * local_from_texture.matrix();
-    if world_from_texture != DAffine3::IDENTITY {
-        t.transform_by(world_from_texture);
-    }
-}
-
-/// Re-expresses a patterned pigment attached with `local_from_texture` in the frame of
-/// the current point of the body (`world_from_local`), ready to be attached again there.
-fn rebase(p: &mut Pigment, world_from_local: DAffine3, local_from_texture: &Transform) {
-    if p.is_uniform() {
-        return;
-    }
-    let world_from_texture = world_from_local * local_from_texture.matrix();
-    if world_from_texture != DAffine3::IDENTITY {
-        p.transform = p.transform.then(world_from_texture);
-    }
 }
 
 /// What an object body needs to know about its block.

@@ -13,6 +13,7 @@ mod errors;
 pub mod intern;
 pub mod keywords;
 mod lower;
+mod lower_directive;
 mod lower_expr;
 pub mod printer;
 mod reader;
