@@ -104,6 +104,25 @@ impl Evaluator<'_> {
             ExprKind::Block(b) => self.block_value(b),
             ExprKind::Index(base, index) => self.index(base, index, e.span),
             ExprKind::Array(lit) => self.array_literal(lit, e.span),
+            ExprKind::IfValue(v) => {
+                for (condition, value) in &v.branches {
+                    if truthy(self.eval_float(condition)?) {
+                        return self.eval(value);
+                    }
+                }
+                match &v.otherwise {
+                    Some(value) => self.eval(value),
+                    None => Err(Diagnostic::error(
+                        "rayscene::eval",
+                        "this `#if` gives no value: its condition is false and it has no `#else`",
+                        e.span,
+                    )
+                    .with_label("no value here")
+                    .with_help("add `#else` with the value to use otherwise")
+                    .into()),
+                }
+            }
+            ExprKind::IncludeValue(name) => self.include_value(name, e.span),
             ExprKind::Function(def) => self.function_value(def, e.span),
         }
     }

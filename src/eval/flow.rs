@@ -476,7 +476,15 @@ fn collect_idents(e: &Expr, out: &mut Vec<Symbol>) -> bool {
                 && channels.iter().all(|(_, v)| collect_idents(v, out))
         }
         ExprKind::Index(a, i) => collect_idents(a, out) && collect_idents(i, out),
-        ExprKind::MacroCall(..) | ExprKind::Block(_) | ExprKind::Function(_) | ExprKind::Array(_) => false,
+        ExprKind::IfValue(v) => {
+            v.branches.iter().all(|(c, value)| collect_idents(c, out) && collect_idents(value, out))
+                && v.otherwise.as_ref().is_none_or(|value| collect_idents(value, out))
+        }
+        ExprKind::MacroCall(..)
+        | ExprKind::Block(_)
+        | ExprKind::Function(_)
+        | ExprKind::Array(_)
+        | ExprKind::IncludeValue(_) => false,
     }
 }
 
@@ -511,6 +519,12 @@ fn calls_macro(e: &Expr) -> bool {
         ExprKind::Index(a, i) => calls_macro(a) || calls_macro(i),
         // A function's body runs later, when it is called.
         ExprKind::Function(_) => false,
+        ExprKind::IfValue(v) => {
+            v.branches.iter().any(|(c, value)| calls_macro(c) || calls_macro(value))
+                || v.otherwise.as_ref().is_some_and(calls_macro)
+        }
+        // The file may do anything.
+        ExprKind::IncludeValue(_) => true,
         ExprKind::Array(a) => {
             a.dims.iter().flatten().any(calls_macro) || a.init.as_ref().is_some_and(array_calls_macro)
         }

@@ -9,9 +9,10 @@ use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::time::Instant;
 
-use super::{EvalResult, Evaluator, Sink, Stop};
+use super::value::Value;
+use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, FileId, Note, Span};
-use crate::syntax::ast::{Ast, Expr};
+use crate::syntax::ast::{Ast, Expr, Item, ItemKind};
 
 /// The include files compiled into rayscene, written for it (not copied from POV-Ray).
 pub const BUILTIN_INCLUDES: &[(&str, &str)] =
@@ -71,6 +72,21 @@ impl Evaluator<'_> {
             }
             other => other,
         })
+    }
+
+    /// `#include "file"` where a value goes: runs the file, whose one item that is not
+    /// a directive is the value (POV-Ray reads the file's tokens in place).
+    pub(crate) fn include_value(&mut self, e: &Expr, span: Span) -> EvalResult<Value> {
+        let mut capture = ValueCapture { value: None };
+        self.include(e, span, &mut capture)?;
+        match capture.value {
+            Some(value) => Ok(value),
+            None => error(
+                "the included file holds no value",
+                span,
+                "a value was expected from this file, such as an object or a number",
+            ),
+        }
     }
 
     fn resolve_include(&self, name: &str, span: Span) -> EvalResult<Origin> {
@@ -198,4 +214,30 @@ impl Evaluator<'_> {
 pub fn builtin_declaring(name: &str) -> Option<&'static str> {
     let needle = format!("#declare {name} ");
     BUILTIN_INCLUDES.iter().find(|(_, text)| text.contains(&needle)).map(|(n, _)| *n)
+}
+
+/// Takes the value of a file included where a value goes.
+struct ValueCapture {
+    value: Option<Value>,
+}
+
+impl Sink for ValueCapture {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        let value = match &item.kind {
+            ItemKind::Block(b) => ev.block_value(b)?,
+            ItemKind::Value(e) => ev.eval(e)?,
+            _ => {
+                return error("a file included as a value may hold directives and one value", item.span, "not a value");
+            }
+        };
+        if self.value.is_some() {
+            return error(
+                "a file included as a value may hold only one value",
+                item.span,
+                "a second value in the file",
+            );
+        }
+        self.value = Some(value);
+        Ok(())
+    }
 }

@@ -256,6 +256,18 @@ pub enum ExprKind {
     Function(Box<FunctionDef>),
     /// `array[n] { ... }`
     Array(Box<ArrayLit>),
+    /// `#if (c) a #elseif (d) b #else e #end` where a value goes: the taken branch's
+    /// value. An `#ifdef (N)` condition is `defined(N)`.
+    IfValue(Box<IfValue>),
+    /// `#include "file"` where a value goes: the value the file holds.
+    IncludeValue(Box<Expr>),
+}
+
+/// The branches of a conditional value, tried in order, and the `#else` value.
+#[derive(Debug)]
+pub struct IfValue {
+    pub branches: Vec<(Expr, Expr)>,
+    pub otherwise: Option<Expr>,
 }
 
 /// `function [W, H] [(params)] { body }`.

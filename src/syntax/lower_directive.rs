@@ -5,6 +5,7 @@ use pest::iterators::Pair;
 
 use super::Rule;
 use super::ast::*;
+use super::keywords::Builtin;
 use super::lower::{Lowerer, absorb, first, first_rule};
 use crate::diag::{Diagnostic, Span};
 
@@ -19,12 +20,94 @@ impl Lowerer<'_> {
         for p in inner {
             match p.as_rule() {
                 Rule::index => indices.push(self.expr(first(p.into_inner()))),
-                Rule::rvalue => value = Some(self.expr(first(p.into_inner()))),
+                Rule::rvalue => {
+                    let (v, branch_semicolon) = self.rvalue(p);
+                    value = Some(v);
+                    semicolon = semicolon.or(branch_semicolon);
+                }
                 _ => semicolon = Some(self.span(&p)),
             }
         }
         let value = value.expect("declare: rvalue");
         Declare { local, name, indices, value, semicolon }
+    }
+
+    /// A `#declare`'s value, with the `;` that ended a branch of a conditional value,
+    /// which ends the declaration as well.
+    fn rvalue(&mut self, pair: Pair<'_, Rule>) -> (Expr, Option<Span>) {
+        let inner = first(pair.into_inner());
+        let span = self.span(&inner);
+        let mut semicolon = None;
+        let kind = match inner.as_rule() {
+            Rule::value_if => self.value_if(inner, &mut semicolon),
+            Rule::value_ifdef => self.value_ifdef(inner, &mut semicolon),
+            Rule::value_include => ExprKind::IncludeValue(Box::new(self.expr(first(inner.into_inner().skip(1))))),
+            _ => return (self.expr(inner), None),
+        };
+        (Expr { kind, span }, semicolon)
+    }
+
+    fn value_branch(&mut self, pair: Pair<'_, Rule>, semicolon: &mut Option<Span>) -> Expr {
+        let mut inner = pair.into_inner();
+        let (value, inner_semicolon) = self.rvalue(inner.next().expect("value_branch: rvalue"));
+        let own = inner.next().map(|p| self.span(&p));
+        *semicolon = semicolon.or(own).or(inner_semicolon);
+        value
+    }
+
+    fn value_if(&mut self, pair: Pair<'_, Rule>, semicolon: &mut Option<Span>) -> ExprKind {
+        let mut branches = Vec::new();
+        let mut otherwise = None;
+        let mut condition = None;
+        for p in pair.into_inner() {
+            match p.as_rule() {
+                Rule::condition => condition = Some(self.expr(first(p.into_inner()))),
+                Rule::value_branch => {
+                    let value = self.value_branch(p, semicolon);
+                    branches.push((condition.take().expect("value_if: condition"), value));
+                }
+                Rule::value_elseif => {
+                    let mut inner = p.into_inner().skip(1);
+                    let c = self.expr(first(inner.next().expect("value_elseif: condition").into_inner()));
+                    let value = self.value_branch(inner.next().expect("value_elseif: value"), semicolon);
+                    branches.push((c, value));
+                }
+                Rule::value_else => {
+                    otherwise = Some(self.value_branch(first(p.into_inner().skip(1)), semicolon));
+                }
+                _ => {}
+            }
+        }
+        ExprKind::IfValue(Box::new(IfValue { branches, otherwise }))
+    }
+
+    /// `#ifdef (N) a #else b #end` as a value: the condition is `defined(N)`.
+    fn value_ifdef(&mut self, pair: Pair<'_, Rule>, semicolon: &mut Option<Span>) -> ExprKind {
+        let mut inner = pair.into_inner();
+        let negated = first_rule(&mut inner) == Rule::kw_ifndef;
+        let name = self.ident(inner.next().expect("value_ifdef: ident"));
+        let mut tested = Expr { kind: ExprKind::Ident(name.sym), span: name.span };
+        let mut value = None;
+        let mut otherwise = None;
+        for p in inner {
+            match p.as_rule() {
+                Rule::index => {
+                    let i = self.expr(first(p.into_inner()));
+                    let span = tested.span.to(i.span);
+                    tested = Expr { kind: ExprKind::Index(Box::new(tested), Box::new(i)), span };
+                }
+                Rule::value_branch => value = Some(self.value_branch(p, semicolon)),
+                Rule::value_else => otherwise = Some(self.value_branch(first(p.into_inner().skip(1)), semicolon)),
+                _ => {}
+            }
+        }
+        let span = tested.span;
+        let mut condition = Expr { kind: ExprKind::Call(Builtin::Defined, vec![tested]), span };
+        if negated {
+            condition = Expr { kind: ExprKind::Unary(UnaryOp::Not, Box::new(condition)), span };
+        }
+        let value = value.expect("value_ifdef: value");
+        ExprKind::IfValue(Box::new(IfValue { branches: vec![(condition, value)], otherwise }))
     }
 
     pub(super) fn message(&mut self, pair: Pair<'_, Rule>) -> ItemKind {

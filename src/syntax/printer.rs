@@ -233,6 +233,18 @@ impl Printer<'_> {
                     .unwrap_or_default();
                 format!("function{size}{params} {{ {} }}", self.expr(&f.body))
             }
+            ExprKind::IfValue(v) => {
+                let mut out = String::new();
+                for (i, (c, value)) in v.branches.iter().enumerate() {
+                    let word = if i == 0 { "#if" } else { "#elseif" };
+                    out += &format!("{word} ({}) {} ", self.expr(c), self.expr(value));
+                }
+                if let Some(value) = &v.otherwise {
+                    out += &format!("#else {} ", self.expr(value));
+                }
+                out + "#end"
+            }
+            ExprKind::IncludeValue(name) => format!("#include {}", self.expr(name)),
             ExprKind::Array(a) => {
                 let dims: String = a
                     .dims

@@ -203,6 +203,16 @@ impl Remap<'_> {
                 }
                 self.expr(body);
             }
+            ExprKind::IfValue(v) => {
+                for (c, value) in &mut v.branches {
+                    self.expr(c);
+                    self.expr(value);
+                }
+                if let Some(value) = &mut v.otherwise {
+                    self.expr(value);
+                }
+            }
+            ExprKind::IncludeValue(name) => self.expr(name),
             ExprKind::Array(a) => {
                 let ArrayLit { dims, init } = &mut **a;
                 for d in dims.iter_mut().flatten() {
