@@ -100,7 +100,14 @@ pub fn dump_scene(path: &Path, options: &Options) -> Result<Loaded<String>, Fail
         let ev = parse_and_evaluate(&Input::File(path), &options, &mut dump)?;
         let out = ev.out;
         let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
-        let text = dump.finish(out.camera.as_ref(), out.background, &out.settings, options.image, dialect);
+        let text = dump.finish(
+            out.camera.as_ref(),
+            out.background,
+            &out.settings,
+            &out.atmosphere.sky,
+            options.image,
+            dialect,
+        );
         finish(ev.sources, out.warnings, out.debug, ev.stats, text)
     })
 }

@@ -45,6 +45,7 @@ impl Evaluator<'_> {
             Kw::Interior => Value::Interior(Rc::new(self.interior(b, Default::default())?)),
             Kw::Transform => Value::Transform(Rc::new(self.transform_block(b)?)),
             Kw::Camera => Value::Camera(Rc::new(self.camera(b)?)),
+            Kw::SkySphere => Value::SkySphere(Rc::new(self.sky_pigments(b)?)),
             Kw::Spline => self.spline(b)?,
             other => {
                 if other.info().unsupported {

@@ -390,14 +390,19 @@ impl Evaluator<'_> {
 
     /// `sky_sphere { pigment { } ... transforms }`.
     pub(crate) fn sky_sphere(&mut self, b: &Block) -> EvalResult<()> {
+        self.out.atmosphere.sky = self.sky_pigments(b)?;
+        Ok(())
+    }
+
+    /// The pigments of a `sky_sphere` block, which may start from a declared one.
+    pub(crate) fn sky_pigments(&mut self, b: &Block) -> EvalResult<Vec<Pigment>> {
         let mut sink = SkyBody { pigments: Vec::new() };
         self.run(&b.items, &mut sink)?;
         if sink.pigments.is_empty() {
             return error("`sky_sphere { }` needs a pigment", b.span, "no pigment")
                 .map_err(|e| e.with_help("write `sky_sphere { pigment { gradient y color_map { ... } } }`"));
         }
-        self.out.atmosphere.sky = sink.pigments;
-        Ok(())
+        Ok(sink.pigments)
     }
 }
 
@@ -457,6 +462,17 @@ impl Sink for SkyBody {
                 self.pigments.push(ev.pigment(b, Pigment::default())?);
                 Ok(())
             }
+            ItemKind::Value(e) => match ev.eval(e)? {
+                Value::SkySphere(declared) => {
+                    self.pigments.extend(declared.iter().cloned());
+                    Ok(())
+                }
+                other => error(
+                    format!("a sky_sphere can start from a declared sky_sphere, and this is {}", other.type_name()),
+                    e.span,
+                    "not a sky_sphere",
+                ),
+            },
             _ => misplaced(item, &describe(item), "a sky_sphere"),
         }
     }

@@ -31,6 +31,8 @@ pub enum Value {
     Interior(Rc<Interior>),
     Transform(Rc<DAffine3>),
     Camera(Rc<CameraSpec>),
+    /// A declared `sky_sphere`: its pigments, innermost first.
+    SkySphere(Rc<Vec<crate::scene::graph::Pigment>>),
     Macro(Arc<MacroDef>),
     /// More than five numbers in one `< >`: the coefficients of `matrix`, `cubic`,
     /// `quartic` or `poly`, which no arithmetic applies to.
@@ -119,6 +121,7 @@ impl Value {
             Value::Interior(_) => "an interior".into(),
             Value::Transform(_) => "a transform".into(),
             Value::Camera(_) => "a camera".into(),
+            Value::SkySphere(_) => "a sky_sphere".into(),
             Value::Macro(_) => "a macro".into(),
             Value::Coefficients(c) => format!("a list of {} numbers", c.len()),
             Value::Function(_) => "a function".into(),
@@ -147,6 +150,7 @@ impl Value {
             (Value::Interior(a), Value::Interior(b)) => Rc::ptr_eq(a, b),
             (Value::Transform(a), Value::Transform(b)) => Rc::ptr_eq(a, b),
             (Value::Camera(a), Value::Camera(b)) => Rc::ptr_eq(a, b),
+            (Value::SkySphere(a), Value::SkySphere(b)) => Rc::ptr_eq(a, b),
             (Value::Macro(a), Value::Macro(b)) => Arc::ptr_eq(a, b),
             _ => false,
         }

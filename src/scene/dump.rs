@@ -166,6 +166,7 @@ impl SceneDump {
         camera: Option<&CameraSpec>,
         background: Colour,
         settings: &GlobalSettings,
+        sky: &[Pigment],
         image: (u32, u32),
         dialect: crate::eval::Dialect,
     ) -> Result<String, Diagnostic> {
@@ -201,6 +202,9 @@ impl SceneDump {
             num(settings.adc_bailout),
             num(settings.assumed_gamma)
         );
+        for p in sky {
+            let _ = writeln!(out, "sky_sphere pigment {}", pigment_text(p, &DAffine3::IDENTITY));
+        }
         out.push_str(&self.lights);
         out.push_str(&self.objects);
         let _ = writeln!(out, "{} objects, {} lights", self.object_count, self.light_count);
