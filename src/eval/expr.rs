@@ -58,6 +58,13 @@ impl Evaluator<'_> {
                 self.check_escapes(e.span);
                 Ok(Value::Str(s.clone()))
             }
+            ExprKind::Ident(sym) if !self.deprecated.is_empty() && self.deprecated.contains_key(sym) => {
+                self.warn_deprecated(*sym, e.span);
+                match self.scopes.get(*sym) {
+                    Some(v) => Ok(v.clone()),
+                    None => Err(self.undefined(*sym, e.span)),
+                }
+            }
             ExprKind::Ident(sym) => match self.scopes.get(*sym) {
                 Some(Value::Poison) => match self.unavailable.get(sym) {
                     Some(d) => Err(d.used_at(e.span).into()),
@@ -368,6 +375,7 @@ impl Evaluator<'_> {
     pub(crate) fn fast_float(&self, e: &Expr) -> Option<f64> {
         match &e.kind {
             ExprKind::Number(n) => Some(*n),
+            ExprKind::Ident(sym) if !self.deprecated.is_empty() && self.deprecated.contains_key(sym) => None,
             ExprKind::Ident(sym) => match self.scopes.get(*sym) {
                 Some(Value::Float(f)) => Some(*f),
                 _ => None,

@@ -12,7 +12,7 @@ use super::context::ValueSink;
 use super::expr::truthy;
 use super::scope::Location;
 use super::value::Value;
-use super::{EvalResult, Evaluator, Sink, Stop, UNAVAILABLE_FUNCTION, Unavailable, error};
+use super::{DeprecatedName, EvalResult, Evaluator, Sink, Stop, UNAVAILABLE_FUNCTION, Unavailable, error};
 use crate::diag::{Diagnostic, Note, Span};
 use crate::syntax::ast::{
     ArrayInit, Block, CaseTest, Declare, Expr, ExprKind, For, Ident, If, IfDef, Item, ItemKind, MacroDef, MessageKind,
@@ -37,6 +37,40 @@ enum Endless {
 pub(crate) const ERROR_DIRECTIVE: &str = "rayscene::error_directive";
 
 impl Evaluator<'_> {
+    /// Records or clears the deprecation of a whole name just declared.
+    fn mark_deprecated(&mut self, d: &Declare) -> EvalResult<()> {
+        if !d.indices.is_empty() {
+            return Ok(());
+        }
+        match &d.deprecated {
+            Some(dep) => {
+                let message = self.eval_string(&dep.message, "a deprecation message")?.to_string();
+                let once = dep.once.then_some(false);
+                self.deprecated.insert(d.name.sym, DeprecatedName { message, declared: d.name.span, once });
+            }
+            None if !self.deprecated.is_empty() => {
+                self.deprecated.remove(&d.name.sym);
+            }
+            None => {}
+        }
+        Ok(())
+    }
+
+    /// The warning for a use of a deprecated name at `span`.
+    pub(crate) fn warn_deprecated(&mut self, sym: Symbol, span: Span) {
+        let Some(dep) = self.deprecated.get_mut(&sym) else { return };
+        if dep.once == Some(true) {
+            return;
+        }
+        if let Some(warned) = &mut dep.once {
+            *warned = true;
+        }
+        let d = Diagnostic::warning("rayscene::deprecated", dep.message.clone(), span)
+            .with_label("a deprecated name")
+            .with_note(dep.declared, "declared deprecated here");
+        self.warn(d);
+    }
+
     pub(crate) fn declare(&mut self, d: &Declare) -> EvalResult<()> {
         // Float arithmetic (`#declare I = I + 1;`) skips building intermediate values.
         let value = match self.fast_float(&d.value).map(Value::Float).map_or_else(|| self.eval(&d.value), Ok) {
@@ -65,6 +99,7 @@ impl Evaluator<'_> {
             self.texture_declared = Some((d.name.sym, d.local));
         }
         self.assign(d, value)?;
+        self.mark_deprecated(d)?;
         if needs_semicolon && d.semicolon.is_none() {
             let name = self.name(d.name.sym).to_string();
             return Err(Diagnostic::error(

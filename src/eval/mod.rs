@@ -164,6 +164,14 @@ pub struct Output {
 pub(crate) const UNAVAILABLE_FUNCTION: &str = "rayscene::unsupported_function";
 
 /// A declared function rayscene lacks: its error, shown where the name is used.
+/// A name declared `deprecated`: its message, and whether it warns only once.
+pub(crate) struct DeprecatedName {
+    pub message: String,
+    pub declared: Span,
+    /// `Some(warned)` for `once`.
+    pub once: Option<bool>,
+}
+
 pub(crate) struct Unavailable {
     pub diagnostic: Diagnostic,
     pub declared: Span,
@@ -249,6 +257,8 @@ pub struct Evaluator<'a> {
     pub(crate) default_texture: Rc<Texture>,
     /// Names declared as functions rayscene lacks, reported where they are used.
     pub(crate) unavailable: HashMap<Symbol, Unavailable>,
+    /// Names declared `deprecated`, which warn where they are used.
+    pub(crate) deprecated: HashMap<Symbol, DeprecatedName>,
     /// The texture just declared, which a following `texture { }` layers onto.
     pub(crate) texture_declared: Option<(Symbol, bool)>,
     /// Regions kept as text that are being read, innermost last, with their text as read
@@ -288,6 +298,7 @@ impl<'a> Evaluator<'a> {
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
             texture_declared: None,
             unavailable: HashMap::new(),
+            deprecated: HashMap::new(),
             fragments: Vec::new(),
             memory,
             new_string_bytes: 0,

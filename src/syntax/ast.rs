@@ -129,6 +129,15 @@ pub struct Declare {
     pub value: Expr,
     /// Where the `;` is, or would have to be.
     pub semicolon: Option<Span>,
+    /// `#declare deprecated [once] "message" Name = ...`.
+    pub deprecated: Option<Box<Deprecation>>,
+}
+
+/// The warning a deprecated name gives where it is used; `once`: at its first use only.
+#[derive(Debug)]
+pub struct Deprecation {
+    pub message: Expr,
+    pub once: bool,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

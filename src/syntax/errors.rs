@@ -98,7 +98,10 @@ impl<'a> Found<'a> {
 
 fn phrases(rules: &[Rule]) -> Vec<String> {
     let mut out: Vec<String> = Vec::new();
-    for r in rules {
+    // `deprecated` before a declared name is rare enough not to be worth mentioning
+    // where a name is expected.
+    let quiet = |r: &Rule| matches!(r, Rule::kw_deprecated | Rule::deprecation) && rules.contains(&Rule::ident);
+    for r in rules.iter().filter(|r| !quiet(r)) {
         let p = rule_phrase(*r).to_string();
         if !out.contains(&p) {
             out.push(p);
@@ -179,6 +182,7 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::directive | Rule::unknown_directive | Rule::hash | Rule::directive_word => "a directive",
         Rule::declare | Rule::kw_declare => "`#declare`",
         Rule::kw_local => "`#local`",
+        Rule::deprecation | Rule::kw_deprecated | Rule::deprecation_once => "`deprecated`",
         Rule::rvalue | Rule::value_branch => "a value or a block",
         Rule::value_if | Rule::value_ifdef => "a conditional value",
         Rule::value_elseif => "`#elseif`",

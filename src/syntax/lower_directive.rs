@@ -13,7 +13,16 @@ impl Lowerer<'_> {
     pub(super) fn declare(&mut self, pair: Pair<'_, Rule>) -> Declare {
         let mut inner = pair.into_inner();
         let local = first_rule(&mut inner) == Rule::kw_local;
-        let name = self.ident(inner.next().expect("declare: ident"));
+        let mut next = inner.next().expect("declare: ident");
+        let mut deprecated = None;
+        if next.as_rule() == Rule::deprecation {
+            let mut parts = next.into_inner().skip(1).peekable();
+            let once = parts.next_if(|p| p.as_rule() == Rule::deprecation_once).is_some();
+            let message = self.expr(parts.next().expect("deprecation: message"));
+            deprecated = Some(Box::new(Deprecation { message, once }));
+            next = inner.next().expect("declare: ident");
+        }
+        let name = self.ident(next);
         let mut indices = Vec::new();
         let mut value = None;
         let mut semicolon = None;
@@ -29,7 +38,7 @@ impl Lowerer<'_> {
             }
         }
         let value = value.expect("declare: rvalue");
-        Declare { local, name, indices, value, semicolon }
+        Declare { local, name, indices, value, semicolon, deprecated }
     }
 
     /// A `#declare`'s value, with the `;` that ended a branch of a conditional value,

@@ -49,7 +49,12 @@ impl Printer<'_> {
                 let semi = if d.semicolon.is_some() { ";" } else { " (no `;`)" };
                 let value = self.expr(&d.value);
                 let indices: String = d.indices.iter().map(|i| format!("[{}]", self.expr(i))).collect();
-                self.line(item, format!("{kw} {}{indices} = {value}{semi}", self.names.name(d.name.sym)));
+                let deprecated = d
+                    .deprecated
+                    .as_ref()
+                    .map(|d| format!("deprecated {}{} ", if d.once { "once " } else { "" }, self.expr(&d.message)))
+                    .unwrap_or_default();
+                self.line(item, format!("{kw} {deprecated}{}{indices} = {value}{semi}", self.names.name(d.name.sym)));
                 self.block_body(&d.value);
             }
             ItemKind::Undef(id) => self.line(item, format!("#undef {}", self.names.name(id.sym))),

@@ -43,7 +43,10 @@ impl Remap<'_> {
         let Item { kind, span: _ } = item;
         match kind {
             ItemKind::Declare(d) => {
-                let Declare { local: _, name, indices, value, semicolon: _ } = &mut **d;
+                let Declare { local: _, name, indices, value, semicolon: _, deprecated } = &mut **d;
+                if let Some(d) = deprecated {
+                    self.expr(&mut d.message);
+                }
                 self.ident(name);
                 self.exprs(indices);
                 self.expr(value);
