@@ -406,7 +406,7 @@ kw_table! {
     DensityFile "density_file" Info::unsupported();
     DensityMap "density_map" Info::unsupported();
     Dents "dents" Info::set(0, 1, PATTERN);
-    Deprecated "deprecated" Info::directive();
+    Deprecated "deprecated" Info::set(0, 0, "`#declare`");
     Df3 "df3" Info::unsupported();
     Difference "difference" Info::object();
     Diffuse "diffuse" Info::set(1, 2, FINISH);
