@@ -101,3 +101,27 @@ fn gradient_normal_follows_the_slope() {
     assert!(a < 1.0 - 1e-3, "{a}");
     assert!((a - b).abs() < 1e-9, "{a} {b}");
 }
+
+/// `global_settings { noise_generator N number_of_waves N }` applies to every pattern of
+/// the scene that does not choose its own, written before the patterns or after them.
+#[test]
+fn global_noise_settings_apply_to_every_pattern_wherever_written() {
+    let wall = |pattern: &str, settings: &str, settings_first: bool| {
+        let wall = format!("plane {{ -z, 0 pigment {{ {pattern} color_map {{ [0 rgb 0] [1 rgb 1] }} }} {MATTE} }}");
+        let settings = format!("global_settings {{ {settings} }}");
+        let body =
+            if settings_first { format!("{settings} {LIGHT} {wall}") } else { format!("{LIGHT} {wall} {settings}") };
+        DVec3::from_array(common::centre_pixel(CAMERA, &body))
+    };
+    let bozo = "bozo scale 0.37 translate <0.1, 0.2, 0.3>";
+    let first = wall(bozo, "noise_generator 1", true);
+    assert_eq!(first, wall(bozo, "noise_generator 1", false));
+    assert_ne!(first, wall(bozo, "noise_generator 3", true));
+    // A pattern's own generator wins over the scene's.
+    let own = format!("{bozo} noise_generator 3");
+    assert_eq!(wall(&own, "noise_generator 1", true), wall(bozo, "noise_generator 3", true));
+    let ripples = "ripples scale 0.37 translate <0.1, 0.2, 0.3>";
+    let one_wave = wall(ripples, "number_of_waves 1", false);
+    assert_eq!(one_wave, wall(ripples, "number_of_waves 1", true));
+    assert_ne!(one_wave, wall(ripples, "number_of_waves 10", true));
+}

@@ -74,7 +74,7 @@ impl PatternDraft {
             frequency: Some(spec.frequency),
             phase: Some(spec.phase),
             wave: spec.wave,
-            generator: Some(spec.generator),
+            generator: spec.generator,
             ..PatternDraft::default()
         }
     }
@@ -99,7 +99,7 @@ impl PatternDraft {
             spec.phase = self.phase.unwrap_or(spec.phase);
         }
         spec.wave = self.wave.or(spec.wave);
-        spec.generator = self.generator.unwrap_or(spec.generator);
+        spec.generator = self.generator.or(spec.generator);
         Some(spec)
     }
 }

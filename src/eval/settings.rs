@@ -359,6 +359,24 @@ impl Sink for GlobalBody {
                 }
                 ev.out.settings.assumed_gamma = g;
             }
+            Kw::NoiseGenerator => {
+                let n = ev.setting_float(s)?;
+                if !matches!(n, 1.0 | 2.0 | 3.0) {
+                    return error("`noise_generator` is 1, 2 or 3", s.args[0].span, "not 1, 2 or 3");
+                }
+                ev.out.settings.noise_generator = crate::pattern::noise::NoiseGenerator::from_number(n as i64);
+            }
+            Kw::NumberOfWaves => {
+                let n = ev.setting_float(s)?;
+                if !(0.0..=1000.0).contains(&n) || n.fract() != 0.0 {
+                    return error(
+                        "`number_of_waves` is a whole number from 0 to 1000",
+                        s.args[0].span,
+                        "not a whole number from 0 to 1000",
+                    );
+                }
+                ev.out.settings.number_of_waves = n as u32;
+            }
             _ => return misplaced(item, &describe(item), "global_settings"),
         }
         Ok(())

@@ -162,7 +162,7 @@ fn invert(m: DMat3) -> Option<DMat3> {
 fn special(spec: &PatternSpec, p: DVec3, normal: DVec3, amount: f64, linear: DMat3) -> Option<DVec3> {
     let q = spec.pattern_point(p);
     let env = PatternEnv {
-        generator: spec.generator,
+        generator: spec.generator.unwrap_or_default(),
         frequency: spec.frequency,
         phase: spec.phase,
         number_of_waves: spec.number_of_waves,

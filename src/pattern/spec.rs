@@ -34,8 +34,9 @@ pub struct PatternSpec {
     pub phase: f64,
     /// The wave type; `None` means the pattern's default ([`Pattern::default_wave`]).
     pub wave: Option<Wave>,
-    /// `noise_generator` (default 2).
-    pub generator: NoiseGenerator,
+    /// The pattern's own `noise_generator`; `None` takes the scene's
+    /// (`global_settings { noise_generator }`, default 2).
+    pub generator: Option<NoiseGenerator>,
     /// `global_settings { number_of_waves }` (default 10), for ripples and waves.
     pub number_of_waves: u32,
 }
@@ -51,9 +52,16 @@ impl PatternSpec {
             frequency,
             phase: 0.0,
             wave: None,
-            generator: NoiseGenerator::default(),
+            generator: None,
             number_of_waves: 10,
         }
+    }
+
+    /// Takes the scene's `global_settings` for what the pattern does not set itself:
+    /// they apply to every pattern of the scene, wherever they are written.
+    pub fn take_scene_settings(&mut self, generator: NoiseGenerator, number_of_waves: u32) {
+        self.generator.get_or_insert(generator);
+        self.number_of_waves = number_of_waves;
     }
 
     /// The point the pattern formula sees: warps from last to first, then the classic
@@ -68,7 +76,7 @@ impl PatternSpec {
 
     fn env(&self, context: Option<PatternContext>) -> PatternEnv {
         PatternEnv {
-            generator: self.generator,
+            generator: self.generator.unwrap_or_default(),
             classic_turbulence: self.turbulence,
             frequency: self.frequency,
             phase: self.phase,

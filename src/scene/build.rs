@@ -131,7 +131,15 @@ impl SceneBuilder {
                     .map_err(|e| over_budget(e, Span::default()))?,
             );
         }
-        let Materials { list, finishes, patterns, normals, texture_maps, fades, .. } = self.materials;
+        let Materials { list, finishes, mut patterns, mut normals, mut texture_maps, fades, .. } = self.materials;
+        let specs = patterns
+            .iter_mut()
+            .map(|n| &mut n.spec)
+            .chain(normals.iter_mut().map(|n| &mut n.spec))
+            .chain(texture_maps.iter_mut().map(|n| &mut n.spec));
+        for spec in specs {
+            spec.take_scene_settings(settings.noise_generator, settings.number_of_waves);
+        }
         Ok(Scene {
             camera,
             lights: self.lights,

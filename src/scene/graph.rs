@@ -616,11 +616,22 @@ pub struct GlobalSettings {
     pub adc_bailout: f64,
     /// 1.0 means the scene's colours are linear (POV-Ray 3.7 with `assumed_gamma 1.0`).
     pub assumed_gamma: f64,
+    /// The noise of the patterns that do not choose their own.
+    pub noise_generator: crate::pattern::noise::NoiseGenerator,
+    /// The sources that `waves` and `ripples` sum.
+    pub number_of_waves: u32,
 }
 
 impl Default for GlobalSettings {
     fn default() -> GlobalSettings {
-        GlobalSettings { ambient_light: DVec3::ONE, max_trace_level: 5, adc_bailout: 1.0 / 255.0, assumed_gamma: 1.0 }
+        GlobalSettings {
+            ambient_light: DVec3::ONE,
+            max_trace_level: 5,
+            adc_bailout: 1.0 / 255.0,
+            assumed_gamma: 1.0,
+            noise_generator: crate::pattern::noise::NoiseGenerator::default(),
+            number_of_waves: 10,
+        }
     }
 }
 
