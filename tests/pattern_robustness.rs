@@ -103,7 +103,7 @@ fn nothing_panics_on_odd_parameters_and_points() {
                 spec.frequency = a;
                 spec.phase = a;
                 spec.wave = Some(Wave::Poly(a));
-                spec.generator = NoiseGenerator::from_number(a as i64);
+                spec.generator = Some(NoiseGenerator::from_number(a as i64));
                 spec.number_of_waves = a.abs().min(20.0) as u32;
                 for &p in &points {
                     let context = PatternContext { normal: v, ray_dir: p };

@@ -456,7 +456,7 @@ fn turb(a: f64) -> Option<Turbulence> {
 pub fn stats_cases() -> Vec<Case> {
     use Plane::*;
     let big = [0.37, 60.37, 0.21, 60.21];
-    let generator = |g| move |s: &mut PatternSpec| s.generator = g;
+    let generator = |g| move |s: &mut PatternSpec| s.generator = Some(g);
     vec![
         Case::new(
             "bozo_g1",
