@@ -125,3 +125,11 @@ fn global_noise_settings_apply_to_every_pattern_wherever_written() {
     assert_eq!(one_wave, wall(ripples, "number_of_waves 1", true));
     assert_ne!(one_wave, wall(ripples, "number_of_waves 10", true));
 }
+
+/// `average` weighs each entry of its map by the entry's value: red 1 and blue 3 give a
+/// quarter red and three quarters blue, wherever the point is.
+#[test]
+fn an_average_weighs_its_entries_by_their_values() {
+    let got = centre(&format!("pigment {{ average pigment_map {{ [1 rgb <1, 0, 0>] [3 rgb <0, 0, 1>] }} }} {MATTE}"));
+    assert_near(got, DVec3::new(0.25, 0.0, 0.75));
+}

@@ -295,8 +295,10 @@ impl PigmentBody {
                 Entries::List(list)
             }
             None => match (self.map.take(), self.entries.take()) {
-                (Some(m), _) => Entries::Map(m),
-                (None, Some(Entries::Map(m))) => Entries::Map(m),
+                (Some(m), _) | (None, Some(Entries::Map(m) | Entries::Average(m))) => map_entries(&spec, m, span)?,
+                _ if spec.pattern == crate::pattern::patterns::Pattern::Average => {
+                    return average_without_map(span, "pigment_map");
+                }
                 _ => Entries::Map(grey_ramp()),
             },
         };
@@ -304,6 +306,24 @@ impl PigmentBody {
         self.pigment.pattern = Pattern::Mapped(Rc::new(mapped));
         Ok(self.pigment)
     }
+}
+
+/// A map's entries for `spec`: looked up by the pattern's value, or, for `average`,
+/// all of them weighted by their values.
+fn map_entries<T>(spec: &crate::pattern::spec::PatternSpec, map: MapOf<T>, span: Span) -> EvalResult<Entries<T>> {
+    if spec.pattern != crate::pattern::patterns::Pattern::Average {
+        return Ok(Entries::Map(map));
+    }
+    if map.iter().any(|(w, _)| *w < 0.0) || map.iter().map(|(w, _)| w).sum::<f64>() <= 0.0 {
+        return error("the weights of an `average` map must not be negative, and not all 0", span, "bad weights")
+            .map_err(|e| e.with_help("each entry's value is its weight: `[1 A] [2 B]` weighs B twice as much as A"));
+    }
+    Ok(Entries::Average(map))
+}
+
+fn average_without_map<T>(span: Span, map: &str) -> EvalResult<T> {
+    error(format!("`average` needs a `{map}` of the entries to average"), span, "nothing to average")
+        .map_err(|e| e.with_help("write the entries in a map after it: `average pigment_map { [1 A] [1 B] }`"))
 }
 
 /// Adds a warp to the pattern: it applies after the transforms written before it, which
@@ -437,7 +457,7 @@ impl Sink for PigmentBody {
                     Ok(())
                 }
                 Kw::PigmentMap => {
-                    self.map = Some(ev.pigment_map(b)?);
+                    self.map = Some(ev.weighted_if(self.draft.is_average(), |ev| ev.pigment_map(b))?);
                     Ok(())
                 }
                 _ => misplaced(item, &describe(item), "a pigment"),
@@ -453,6 +473,14 @@ fn ev_is_pattern_keyword(draft: &PatternDraft, s: &Setting) -> bool {
 }
 
 impl Evaluator<'_> {
+    /// Runs `read` with the map's values taken as weights if `weights` (an `average`).
+    fn weighted_if<T>(&mut self, weights: bool, read: impl FnOnce(&mut Self) -> EvalResult<T>) -> EvalResult<T> {
+        let outer = std::mem::replace(&mut self.map_weights, weights);
+        let result = read(self);
+        self.map_weights = outer;
+        result
+    }
+
     /// `pigment_map { [v pigment items] ... }`.
     fn pigment_map(&mut self, b: &Block) -> EvalResult<MapOf<Pigment>> {
         let declared = |m: &MapValue| if let MapValue::Pigments(p) = m { Some(p.clone()) } else { None };
@@ -607,7 +635,10 @@ impl NormalBody {
         };
         let entries = match (self.list, self.map) {
             (Some(list), _) => Some(Entries::List(list)),
-            (None, Some(map)) => Some(Entries::Map(map)),
+            (None, Some(map)) => Some(map_entries(&spec, map, span)?),
+            (None, None) if spec.pattern == crate::pattern::patterns::Pattern::Average => {
+                return average_without_map(span, "normal_map");
+            }
             (None, None) => base.as_ref().and_then(|b| b.entries.as_ref()).map(|m| m.entries.clone()),
         };
         let entries = match entries {
@@ -703,7 +734,7 @@ impl Sink for NormalBody {
                     Ok(())
                 }
                 Kw::NormalMap => {
-                    self.map = Some(ev.normal_map(b)?);
+                    self.map = Some(ev.weighted_if(self.draft.is_average(), |ev| ev.normal_map(b))?);
                     Ok(())
                 }
                 _ => misplaced(item, &describe(item), "a normal"),
@@ -879,7 +910,7 @@ impl TextureBody {
             self.draft = PatternDraft::from_spec(&m.spec);
             self.transform = transform.clone();
             match &m.entries {
-                Entries::Map(e) => self.map = Some(e.clone()),
+                Entries::Map(e) | Entries::Average(e) => self.map = Some(e.clone()),
                 Entries::List(l) => self.list = Some(l.clone()),
             }
         }
@@ -902,7 +933,7 @@ impl TextureBody {
         };
         let entries = match (spec.pattern.block_count(), self.list.take(), self.map.take()) {
             (Some(n), Some(list), _) if list.len() == n => Entries::List(list),
-            (None, _, Some(map)) => Entries::Map(map),
+            (None, _, Some(map)) => map_entries(&spec, map, span)?,
             (Some(n), _, _) => {
                 return error(format!("this pattern of textures needs {n} textures"), span, "textures missing")
                     .map_err(|e| e.with_help("write them after the pattern: `checker texture { A } texture { B }`"));
@@ -970,7 +1001,7 @@ impl Sink for TextureBody {
                     Ok(())
                 }
                 Kw::TextureMap => {
-                    self.map = Some(ev.texture_map(b)?);
+                    self.map = Some(ev.weighted_if(self.draft.is_average(), |ev| ev.texture_map(b))?);
                     Ok(())
                 }
                 Kw::Warp => {

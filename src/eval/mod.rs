@@ -259,6 +259,8 @@ pub struct Evaluator<'a> {
     pub(crate) unavailable: HashMap<Symbol, Unavailable>,
     /// Names declared `deprecated`, which warn where they are used.
     pub(crate) deprecated: HashMap<Symbol, DeprecatedName>,
+    /// The map being read is an `average`'s: its values are weights, not in 0..1.
+    pub(crate) map_weights: bool,
     /// The texture just declared, which a following `texture { }` layers onto.
     pub(crate) texture_declared: Option<(Symbol, bool)>,
     /// Regions kept as text that are being read, innermost last, with their text as read
@@ -299,6 +301,7 @@ impl<'a> Evaluator<'a> {
             texture_declared: None,
             unavailable: HashMap::new(),
             deprecated: HashMap::new(),
+            map_weights: false,
             fragments: Vec::new(),
             memory,
             new_string_bytes: 0,

@@ -79,6 +79,11 @@ impl PatternDraft {
         }
     }
 
+    /// Whether the pattern is `average`, whose map holds weights.
+    pub fn is_average(&self) -> bool {
+        self.pattern == Some(Pattern::Average)
+    }
+
     /// The finished pattern with its modifiers, or `None` if no pattern was named.
     pub fn spec(&self) -> Option<PatternSpec> {
         let pattern = self.pattern.clone()?;
@@ -109,7 +114,6 @@ fn unavailable(kw: Kw) -> Option<&'static str> {
     Some(match kw {
         Kw::Tiling => "`tiling`",
         Kw::Pavement => "`pavement`",
-        Kw::Average => "`average`",
         Kw::ImagePattern => "`image_pattern`",
         Kw::PigmentPattern => "`pigment_pattern`",
         Kw::Slope => "`slope`",
@@ -161,6 +165,7 @@ impl Evaluator<'_> {
         Ok(Some(match s.kw {
             Kw::Agate => Pattern::Agate { turb: 1.0 },
             Kw::Aoi => Pattern::Aoi,
+            Kw::Average => Pattern::Average,
             Kw::Boxed => Pattern::Boxed,
             Kw::Bozo => Pattern::Bozo,
             Kw::Brick => Pattern::Brick { size: DVec3::new(8.0, 3.0, 4.5), mortar: 0.5 },
@@ -461,6 +466,8 @@ impl Evaluator<'_> {
         mut other: impl FnMut(&mut Evaluator<'_>, &'a Item) -> EvalResult<()>,
     ) -> EvalResult<MapEntries<'a>> {
         let mut entries: Vec<(f64, &'a MapEntry, Span)> = Vec::new();
+        // Taken, so that the maps inside the entries are checked as usual.
+        let weights = std::mem::take(&mut self.map_weights);
         for item in &b.items {
             let ItemKind::MapEntry(e) = &item.kind else {
                 other(self, item)?;
@@ -474,8 +481,9 @@ impl Evaluator<'_> {
                 );
             }
             let v = self.eval_float(&e.key)?;
-            let out_of_order = entries.last().is_some_and(|last| v < last.0);
-            let out_of_range = !(0.0..=1.0).contains(&v);
+            // An `average` map's values are weights, in any order and of any size.
+            let out_of_order = !weights && entries.last().is_some_and(|last| v < last.0);
+            let out_of_range = !weights && !(0.0..=1.0).contains(&v);
             if out_of_order || out_of_range {
                 let message = if out_of_range {
                     format!("map values run from 0 to 1, this one is {v}")

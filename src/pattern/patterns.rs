@@ -26,6 +26,9 @@ pub enum Pattern {
     Agate { turb: f64 },
     /// `aoi`: the angle between ray and normal; needs a [`PatternContext`].
     Aoi,
+    /// `average`: the entries of its map averaged, the map's values being their weights.
+    /// It has no value of its own (0).
+    Average,
     /// `boxed`: `1 - min(1, max(|x|, |y|, |z|))`.
     Boxed,
     /// `bozo`: noise.
@@ -219,6 +222,7 @@ impl Pattern {
         match self {
             Pattern::Agate { turb } => agate(p, *turb, env),
             Pattern::Aoi => env.context.map_or(0.5, aoi),
+            Pattern::Average => 0.0,
             Pattern::Boxed => 1.0 - p.abs().max_element().min(1.0),
             Pattern::Bozo | Pattern::Bumps | Pattern::Spotted => noise(p, g),
             Pattern::Cells => cellular::cells(p),

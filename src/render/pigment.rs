@@ -40,16 +40,29 @@ pub fn sample(p: FlatPigment, at: DVec3, patterns: &[PatternNode<FlatPigment>]) 
             match pick(node, at) {
                 Pick::One(e) => sample(*e, at, patterns),
                 Pick::Blend(a, b, t) => sample(*a, at, patterns).lerp(sample(*b, at, patterns), t),
+                Pick::Average(entries) => {
+                    let mut sum = Sample { rgb: DVec3::ZERO, filter: 0.0, transmit: 0.0 };
+                    for (w, e) in entries {
+                        let s = sample(*e, at, patterns);
+                        sum = Sample {
+                            rgb: sum.rgb + *w * s.rgb,
+                            filter: sum.filter + w * s.filter,
+                            transmit: sum.transmit + w * s.transmit,
+                        };
+                    }
+                    sum
+                }
             }
         }
     }
 }
 
-/// What a pattern picks at a point: one entry, or a blend of two (`t` of the way from
-/// the first to the second).
+/// What a pattern picks at a point: one entry, a blend of two (`t` of the way from
+/// the first to the second), or all of them with weights that add up to 1.
 pub enum Pick<'a, T> {
     One(&'a T),
     Blend(&'a T, &'a T, f64),
+    Average(&'a [(f64, T)]),
 }
 
 /// The entry or entries of `node` at the world point `at`.
@@ -57,6 +70,7 @@ pub fn pick<T>(node: &PatternNode<T>, at: DVec3) -> Pick<'_, T> {
     match &node.entries {
         FlatEntries::List(list) => Pick::One(&list[node.spec.block(at).min(list.len() - 1)]),
         FlatEntries::Map(map) => map_lookup(map, node.spec.evaluate(at)),
+        FlatEntries::Average(entries) => Pick::Average(entries),
     }
 }
 
@@ -85,7 +99,7 @@ pub fn always_opaque(p: FlatPigment, patterns: &[PatternNode<FlatPigment>]) -> b
         FlatPigment::Solid(c) => c[3] == 0.0 && c[4] == 0.0,
         FlatPigment::Pattern(i) => match &patterns[i as usize].entries {
             FlatEntries::List(e) => e.iter().all(|&x| always_opaque(x, patterns)),
-            FlatEntries::Map(e) => e.iter().all(|&(_, x)| always_opaque(x, patterns)),
+            FlatEntries::Map(e) | FlatEntries::Average(e) => e.iter().all(|&(_, x)| always_opaque(x, patterns)),
         },
     }
 }
@@ -98,6 +112,7 @@ mod tests {
         match p {
             Pick::One(&e) => f64::from(e),
             Pick::Blend(&a, &b, t) => f64::from(a) + (f64::from(b) - f64::from(a)) * t,
+            Pick::Average(e) => e.iter().map(|&(w, x)| w * f64::from(x)).sum(),
         }
     }
 

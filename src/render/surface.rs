@@ -98,6 +98,25 @@ impl Materials {
         self.collect(material, p, None, DVec3::ONE, 0)
     }
 
+    /// The layers of several textures, each weighted.
+    fn collect_weighted<'a>(
+        &'a self,
+        entries: impl IntoIterator<Item = (f64, u32)>,
+        p: DVec3,
+        mut out: Option<(DVec3, &mut Vec<Layer<'a>>)>,
+        weight: DVec3,
+        depth: u32,
+    ) -> DVec3 {
+        let mut sum = DVec3::ZERO;
+        for (w, e) in entries {
+            if w > 0.0 {
+                let o = out.as_mut().map(|(n, o)| (*n, &mut **o));
+                sum += w * self.collect(e, p, o, weight * w, depth + 1);
+            }
+        }
+        sum
+    }
+
     fn collect<'a>(
         &'a self,
         i: u32,
@@ -114,14 +133,12 @@ impl Materials {
             match pigment::pick(&self.texture_maps[m.texture_map as usize], p) {
                 Pick::One(&e) => self.collect(e, p, out.as_mut().map(|(n, o)| (*n, &mut **o)), weight, depth + 1),
                 Pick::Blend(&a, &b, t) => {
-                    let mut sum = DVec3::ZERO;
-                    for (e, w) in [(a, 1.0 - t), (b, t)] {
-                        if w > 0.0 {
-                            let o = out.as_mut().map(|(n, o)| (*n, &mut **o));
-                            sum += w * self.collect(e, p, o, weight * w, depth + 1);
-                        }
-                    }
-                    sum
+                    let o = out.as_mut().map(|(n, o)| (*n, &mut **o));
+                    self.collect_weighted([(1.0 - t, a), (t, b)], p, o, weight, depth)
+                }
+                Pick::Average(entries) => {
+                    let o = out.as_mut().map(|(n, o)| (*n, &mut **o));
+                    self.collect_weighted(entries.iter().copied(), p, o, weight, depth)
                 }
             }
         } else {
@@ -141,7 +158,7 @@ impl Materials {
 
 fn entries<T>(e: &FlatEntries<T>) -> Box<dyn Iterator<Item = &T> + '_> {
     match e {
-        FlatEntries::Map(m) => Box::new(m.iter().map(|(_, t)| t)),
+        FlatEntries::Map(m) | FlatEntries::Average(m) => Box::new(m.iter().map(|(_, t)| t)),
         FlatEntries::List(l) => Box::new(l.iter()),
     }
 }
@@ -165,8 +182,16 @@ pub fn perturb(normals: &[FlatNormal], i: u32, p: DVec3, n: DVec3) -> DVec3 {
                 let blended = perturb(normals, a, p, n) * (1.0 - t) + perturb(normals, b, p, n) * t;
                 blended.normalize_or(n)
             }
+            Pick::Average(entries) => average_normal(normals, entries, p, n),
         },
+        Some(FlatEntries::Average(entries)) => average_normal(normals, entries, p, n),
     }
+}
+
+/// The normals of `entries` at `p`, averaged by weight.
+fn average_normal(normals: &[FlatNormal], entries: &[(f64, u32)], p: DVec3, n: DVec3) -> DVec3 {
+    let sum: DVec3 = entries.iter().map(|&(w, e)| w * perturb(normals, e, p, n)).sum();
+    sum.normalize_or(n)
 }
 
 /// A `slope_map`: between two entries `[v <height, slope>]` the height follows the

@@ -504,6 +504,10 @@ fn flat_entries<T, U, E>(
     Ok(match entries {
         Entries::Map(m) => FlatEntries::Map(m.iter().map(|(v, e)| Ok((*v, flatten(e)?))).collect::<Result<_, E>>()?),
         Entries::List(l) => FlatEntries::List(l.iter().map(flatten).collect::<Result<_, E>>()?),
+        Entries::Average(m) => {
+            let total: f64 = m.iter().map(|(w, _)| w).sum();
+            FlatEntries::Average(m.iter().map(|(w, e)| Ok((w / total, flatten(e)?))).collect::<Result<_, E>>()?)
+        }
     })
 }
 

@@ -263,7 +263,9 @@ fn write_texture(out: &mut String, t: &Texture, frame: &DAffine3, indent: &str) 
             let _ = writeln!(out, "{indent}texture pattern {}{}", spec_text(&m.spec), frame_text(&frame));
             let entries: Vec<(String, &Texture)> = match &m.entries {
                 Entries::List(l) => l.iter().enumerate().map(|(i, e)| (format!("entry {i}"), &**e)).collect(),
-                Entries::Map(map) => map.iter().map(|(v, e)| (format!("[{}]", num(*v)), &**e)).collect(),
+                Entries::Map(map) | Entries::Average(map) => {
+                    map.iter().map(|(v, e)| (format!("[{}]", num(*v)), &**e)).collect()
+                }
             };
             for (key, e) in entries {
                 let _ = writeln!(out, "{indent}  {key}");
@@ -298,7 +300,7 @@ fn pigment_text(p: &Pigment, world_from_frame: &DAffine3) -> String {
         Pattern::Mapped(m) => {
             let entries: Vec<String> = match &m.entries {
                 Entries::List(l) => l.iter().map(|e| pigment_text(e, &frame)).collect(),
-                Entries::Map(map) => {
+                Entries::Map(map) | Entries::Average(map) => {
                     map.iter().map(|(v, e)| format!("[{} {}]", num(*v), pigment_text(e, &frame))).collect()
                 }
             };

@@ -35,6 +35,8 @@ pub enum FlatEntries<T> {
     /// Values in increasing order.
     Map(Vec<(f64, T)>),
     List(Vec<T>),
+    /// Every entry, weighted by its value (`average`); the weights add up to 1.
+    Average(Vec<(f64, T)>),
 }
 
 /// A flattened `normal { }`: the pattern (evaluated at world points), or entries that

@@ -109,12 +109,14 @@ pub enum Entries<T> {
     Map(MapOf<T>),
     /// A block pattern's entries, picked by index.
     List(Vec<T>),
+    /// `average`: every entry, weighted by its value.
+    Average(MapOf<T>),
 }
 
 impl<T> Entries<T> {
     pub fn items(&self) -> impl Iterator<Item = &T> {
         let (map, list) = match self {
-            Entries::Map(m) => (Some(m.iter().map(|(_, t)| t)), None),
+            Entries::Map(m) | Entries::Average(m) => (Some(m.iter().map(|(_, t)| t)), None),
             Entries::List(l) => (None, Some(l.iter())),
         };
         map.into_iter().flatten().chain(list.into_iter().flatten())
