@@ -245,3 +245,21 @@ fn deep_ray_trees_stay_bounded() {
     let c = centre(&body);
     assert!(c.iter().all(|v| v.is_finite()), "{c:?}");
 }
+
+/// `no_image` hides an object from camera rays but not from reflected ones;
+/// `no_reflection` hides it from reflected rays but not from the camera.
+#[test]
+fn no_image_and_no_reflection_hide_an_object_from_one_kind_of_ray() {
+    let glow = |rgb: &str| format!("pigment {{ rgb {rgb} }} finish {{ ambient 1 diffuse 0 }}");
+    let wall = format!("plane {{ -z, 0 {} }}", glow("<1, 0, 0>"));
+    let in_front = |flag: &str| format!("{wall} sphere {{ <0, 0, -5>, 1 {} {flag} }}", glow("<0, 1, 0>"));
+    assert_rgb(centre(&in_front("")), [0.0, 1.0, 0.0]);
+    assert_rgb(centre(&in_front("no_image")), [1.0, 0.0, 0.0]);
+    assert_rgb(centre(&in_front("no_reflection")), [0.0, 1.0, 0.0]);
+    // A mirror wall, and a glowing sphere behind the camera that only its reflection shows.
+    let mirror = "plane { -z, 0 pigment { rgb 0 } finish { ambient 0 diffuse 0 reflection 1 } }";
+    let behind = |flag: &str| format!("{mirror} sphere {{ <0, 0, -30>, 5 {} {flag} }}", glow("<0, 0, 1>"));
+    assert_rgb(centre(&behind("")), [0.0, 0.0, 1.0]);
+    assert_rgb(centre(&behind("no_image")), [0.0, 0.0, 1.0]);
+    assert_rgb(centre(&behind("no_reflection")), [0.0, 0.0, 0.0]);
+}

@@ -157,6 +157,14 @@ impl Evaluator<'_> {
                 node.no_shadow = self.flag(s)?;
                 Ok(())
             }
+            Kw::NoImage => {
+                node.no_image = self.flag(s)?;
+                Ok(())
+            }
+            Kw::NoReflection => {
+                node.no_reflection = self.flag(s)?;
+                Ok(())
+            }
             // `hollow` only matters for media and fog inside objects.
             Kw::Hollow => self.flag(s).map(|_| ()),
             Kw::Inverse => {

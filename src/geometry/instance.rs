@@ -17,6 +17,10 @@ pub struct Instance {
     pub medium: u32,
     /// `no_shadow`: the object casts no shadow.
     pub no_shadow: bool,
+    /// `no_image`: camera rays do not see the object.
+    pub no_image: bool,
+    /// `no_reflection`: reflected rays do not see the object.
+    pub no_reflection: bool,
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -70,11 +70,33 @@ pub struct RayState {
     pub weight: f64,
     pub media: Media,
     pub straight_passes: u32,
+    pub sight: Sight,
 }
 
 impl RayState {
     pub fn primary() -> RayState {
-        RayState { level: 1, weight: 1.0, media: Media::default(), straight_passes: 0 }
+        RayState { level: 1, weight: 1.0, media: Media::default(), straight_passes: 0, sight: Sight::Camera }
+    }
+}
+
+/// What kind of ray looks for a hit, for the objects hidden from it. A ray that passes
+/// straight through a surface keeps its kind.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sight {
+    /// From the camera: `no_image` objects are not seen.
+    Camera,
+    /// Mirrored by a surface: `no_reflection` objects are not seen.
+    Reflected,
+    Refracted,
+}
+
+impl Sight {
+    fn hides(self, inst: &Instance) -> bool {
+        match self {
+            Sight::Camera => inst.no_image,
+            Sight::Reflected => inst.no_reflection,
+            Sight::Refracted => false,
+        }
     }
 }
 
@@ -179,7 +201,7 @@ impl Tracer {
     /// same distance (a box standing on a plane), the one tested first wins, as in
     /// POV-Ray: unbounded objects come first, and a later hit must be nearer by more
     /// than the rounding of double precision.
-    pub fn nearest(&self, ray: &Ray, range: Interval) -> Option<Hit> {
+    pub fn nearest(&self, ray: &Ray, range: Interval, sight: Sight) -> Option<Hit> {
         let mut best: Option<Hit> = None;
         let mut t_max = range.max;
         let mut consider = |h: Hit, t_max: &mut f64| {
@@ -188,14 +210,14 @@ impl Tracer {
                 best = Some(h);
             }
         };
-        for inst in &self.planes {
+        for inst in self.planes.iter().filter(|i| !sight.hides(i)) {
             if let Some(h) = self.store.nearest(inst, ray, Interval::new(range.min, t_max)) {
                 consider(h, &mut t_max);
             }
         }
         self.bvh.traverse(ray, range.min, &mut t_max, |leaf, t_max| {
-            for i in leaf {
-                if let Some(h) = self.store.nearest(&self.objects[i], ray, Interval::new(range.min, *t_max)) {
+            for inst in leaf.map(|i| &self.objects[i]).filter(|i| !sight.hides(i)) {
+                if let Some(h) = self.store.nearest(inst, ray, Interval::new(range.min, *t_max)) {
                     consider(h, t_max);
                 }
             }
@@ -295,7 +317,7 @@ impl Tracer {
                 return total;
             }
             counts.pixel_rays += 1;
-            let hit = self.nearest(&ray, Interval::RAY);
+            let hit = self.nearest(&ray, Interval::RAY, state.sight);
             if !self.fogs.is_empty() {
                 let (kept, added) = atmosphere::through_fogs(&self.fogs, &ray, hit.map_or(f64::INFINITY, |h| h.t));
                 total += through * added;
@@ -400,7 +422,7 @@ impl Tracer {
             Transmission::TotalInternal => {
                 // Total internal reflection replaces the finish's reflection, at full strength.
                 counts.reflected += 1;
-                let next = RayState { level: state.level + 1, straight_passes: 0, ..*state };
+                let next = RayState { level: state.level + 1, straight_passes: 0, sight: Sight::Reflected, ..*state };
                 colour += self.trace(&crossing.mirror(), next, counts);
             }
             Transmission::Refracted(c) => {
@@ -437,7 +459,13 @@ impl Tracer {
         match shading::refract(x.surface.dir, x.surface.normal, x.cos_i, eta) {
             Some(t) => {
                 counts.refracted += 1;
-                let mut next = RayState { level: state.level + 1, weight, media: state.media, straight_passes: 0 };
+                let mut next = RayState {
+                    level: state.level + 1,
+                    weight,
+                    media: state.media,
+                    straight_passes: 0,
+                    sight: Sight::Refracted,
+                };
                 next.media.pass(x.passage);
                 Transmission::Refracted(filtered * self.trace(&Ray::new(x.surface.point, t), next, counts))
             }
@@ -458,7 +486,13 @@ impl Tracer {
         let strongest = refl.max_element();
         let Some(e) = exponent.filter(|_| strongest > 0.0) else { return DVec3::ZERO };
         counts.reflected += 1;
-        let next = RayState { level: state.level + 1, weight: state.weight * strongest, straight_passes: 0, ..*state };
+        let next = RayState {
+            level: state.level + 1,
+            weight: state.weight * strongest,
+            straight_passes: 0,
+            sight: Sight::Reflected,
+            ..*state
+        };
         let seen = self.trace(&x.mirror(), next, counts);
         refl * if e == 1.0 { seen } else { seen.max(DVec3::ZERO).powf(1.0 / e) }
     }

@@ -205,15 +205,26 @@ impl SceneBuilder {
                 let material = self.materials.intern(leaf, &self.memory)?;
                 let geom = self.geom(leaf)?;
                 let bounds = world_bounds(leaf.shape, &leaf.world_from_object);
-                (Instance { geom, material, medium, no_shadow: leaf.no_shadow }, bounds)
+                let instance = Instance {
+                    geom,
+                    material,
+                    medium,
+                    no_shadow: leaf.no_shadow,
+                    no_image: leaf.no_image,
+                    no_reflection: leaf.no_reflection,
+                };
+                (instance, bounds)
             }
             FlatObject::Csg { nodes, interior, .. } => {
+                // A CSG is hidden from a kind of ray when all of it is.
+                let leaves = || nodes.iter().filter_map(|n| if let FlatNode::Leaf(l) = n { Some(l) } else { None });
+                let (no_image, no_reflection) = (leaves().all(|l| l.no_image), leaves().all(|l| l.no_reflection));
                 let tree = self.csg(nodes, *interior, medium)?;
                 let bounds = tree.bounds();
                 budget::push(&mut self.store.csgs, tree, &self.memory)?;
                 let geom = Geom::Csg((self.store.csgs.len() - 1) as u32);
                 // The tree's leaves carry their own materials and shadow flags.
-                (Instance { geom, material: 0, medium, no_shadow: false }, bounds)
+                (Instance { geom, material: 0, medium, no_shadow: false, no_image, no_reflection }, bounds)
             }
         };
         let memory = &self.memory;

@@ -235,8 +235,10 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
     if let Some(i) = o.interior {
         let _ = writeln!(out, "{indent}interior ior {}", num(i.ior));
     }
-    if o.no_shadow {
-        let _ = writeln!(out, "{indent}no_shadow");
+    for (set, word) in [(o.no_shadow, "no_shadow"), (o.no_image, "no_image"), (o.no_reflection, "no_reflection")] {
+        if set {
+            let _ = writeln!(out, "{indent}{word}");
+        }
     }
 }
 

@@ -37,6 +37,8 @@ pub struct FlatLeaf<'a> {
     pub texture_inherited: bool,
     pub interior: Option<&'a Rc<Interior>>,
     pub no_shadow: bool,
+    pub no_image: bool,
+    pub no_reflection: bool,
     /// Inside a CSG tree: inside and outside swap.
     pub inverted: bool,
     pub span: Span,
@@ -118,6 +120,8 @@ struct Inherited<'a> {
     texture_inherited: bool,
     interior: Option<&'a Rc<Interior>>,
     no_shadow: bool,
+    no_image: bool,
+    no_reflection: bool,
 }
 
 /// Flattens one top-level object into `sink`.
@@ -128,6 +132,8 @@ pub fn flatten(node: &ObjectNode, sink: &mut impl FlatSink) -> Result<(), Diagno
         texture_inherited: false,
         interior: None,
         no_shadow: false,
+        no_image: false,
+        no_reflection: false,
     };
     flatten_node(node, root, sink)
 }
@@ -145,6 +151,8 @@ impl<'a> Inherited<'a> {
             texture_inherited: node.texture.is_none() && self.texture.is_some(),
             interior: node.interior.as_ref().or(self.interior),
             no_shadow: self.no_shadow || node.no_shadow,
+            no_image: self.no_image || node.no_image,
+            no_reflection: self.no_reflection || node.no_reflection,
         }
     }
 
@@ -210,6 +218,8 @@ fn leaf<'a>(
         texture_inherited: here.texture_inherited,
         interior: here.interior,
         no_shadow: here.no_shadow,
+        no_image: here.no_image,
+        no_reflection: here.no_reflection,
         inverted,
         span,
     })
@@ -321,7 +331,15 @@ fn light(
 }
 
 fn root_with(world_from_parent: DAffine3) -> Inherited<'static> {
-    Inherited { world_from_parent, texture: None, texture_inherited: false, interior: None, no_shadow: false }
+    Inherited {
+        world_from_parent,
+        texture: None,
+        texture_inherited: false,
+        interior: None,
+        no_shadow: false,
+        no_image: false,
+        no_reflection: false,
+    }
 }
 
 pub fn place_light(spec: &LightSpec, world_from_local: &DAffine3) -> Light {

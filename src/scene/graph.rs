@@ -423,6 +423,11 @@ pub struct ObjectNode {
     pub texture: Option<AttachedTexture>,
     pub interior: Option<Rc<Interior>>,
     pub no_shadow: bool,
+    /// `no_image`: camera rays pass through the object; it still casts shadows and shows
+    /// in reflections.
+    pub no_image: bool,
+    /// `no_reflection`: reflected rays pass through the object.
+    pub no_reflection: bool,
     /// `inverse`: inside and outside swap (for CSG).
     pub inverse: bool,
     /// `clipped_by` and `bounded_by`, which few objects have.
@@ -490,6 +495,8 @@ impl ObjectNode {
             texture: None,
             interior: None,
             no_shadow: false,
+            no_image: false,
+            no_reflection: false,
             inverse: false,
             extra: None,
             span,
