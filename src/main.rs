@@ -53,6 +53,10 @@ struct SceneArgs {
     /// Add a folder to the #include search path.
     #[arg(short = 'I', long = "include", value_name = "DIR")]
     include: Vec<PathBuf>,
+    /// Let #fopen write files under this folder too (besides the current folder and
+    /// the scene's folder).
+    #[arg(long = "allow-write", value_name = "DIR")]
+    allow_write: Vec<PathBuf>,
     /// Declare NAME as a float or a "quoted string" before the scene is read.
     #[arg(short = 'D', long = "define", value_name = "NAME=VALUE", value_parser = parse_define)]
     define: Vec<(String, Define)>,
@@ -192,6 +196,16 @@ fn parse_define(s: &str) -> Result<(String, Define), String> {
 }
 
 impl SceneArgs {
+    /// Where the scene may write files: the current folder, the scene's folder and
+    /// each `--allow-write` folder.
+    fn write_dirs(&self) -> Vec<PathBuf> {
+        let scene_dir = match self.scene.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        [PathBuf::from("."), scene_dir].into_iter().chain(self.allow_write.iter().cloned()).collect()
+    }
+
     fn options(&self) -> Options {
         Options {
             image: (self.width, self.height),
@@ -209,6 +223,7 @@ impl SceneArgs {
                 DialectArg::Pov => rayscene::eval::Dialect::Pov,
                 DialectArg::Scn => rayscene::eval::Dialect::Scn,
             }),
+            write_dirs: self.write_dirs(),
         }
     }
 }

@@ -11,8 +11,10 @@
 mod arrays;
 mod builtins;
 mod context;
+mod datafile;
 mod deferred;
 mod expr;
+mod files;
 mod flow;
 mod functions;
 mod implicit;
@@ -125,6 +127,10 @@ pub struct Options {
     pub threads: Option<usize>,
     /// `--dialect`; `None` takes it from the scene file's extension.
     pub dialect: Option<Dialect>,
+    /// The folders `#fopen` may write files under. Empty (the default) means no file
+    /// is ever written; the command line allows the current folder, the scene's folder
+    /// and each `--allow-write` folder.
+    pub write_dirs: Vec<PathBuf>,
 }
 
 impl Default for Options {
@@ -137,6 +143,7 @@ impl Default for Options {
             limits: Limits::default(),
             threads: None,
             dialect: None,
+            write_dirs: Vec::new(),
         }
     }
 }
@@ -258,6 +265,12 @@ pub struct Evaluator<'a> {
     pub(crate) memory: Memory,
     /// Bytes of strings made since the live strings were last counted.
     pub(crate) new_string_bytes: usize,
+    /// Files opened by `#fopen`, by handle; `None` once closed.
+    pub(crate) files: Vec<Option<files::OpenFile>>,
+    /// File identifiers whose file closed itself at its end, which `#fclose` accepts.
+    pub(crate) closed_at_end: std::collections::HashSet<Symbol>,
+    /// Bytes `#write` has written in this run.
+    pub(crate) bytes_written: u64,
 }
 
 impl<'a> Evaluator<'a> {
@@ -291,6 +304,9 @@ impl<'a> Evaluator<'a> {
             fragments: Vec::new(),
             memory,
             new_string_bytes: 0,
+            files: Vec::new(),
+            closed_at_end: std::collections::HashSet::new(),
+            bytes_written: 0,
         };
         let from_name =
             (!ev.sources.is_empty()).then(|| ev.sources.get(FileId(0)).path.as_deref().map(Dialect::of_path)).flatten();
@@ -330,6 +346,7 @@ impl<'a> Evaluator<'a> {
     /// What evaluation produced (warnings and `#debug` text even on failure) and the
     /// errors, if any.
     pub fn into_results(mut self) -> (Output, Vec<Diagnostic>) {
+        self.close_all_files();
         self.out.loop_iterations = self.loop_iterations;
         (self.out, self.errors)
     }
@@ -394,6 +411,10 @@ impl Evaluator<'_> {
             ItemKind::Break => Err(Stop::Break(item.span)),
             ItemKind::Default(items) => self.set_default(items),
             ItemKind::Deferred(span) => self.run_deferred(*span, sink),
+            ItemKind::Fopen(f) => self.fopen(f),
+            ItemKind::Fclose(id) => self.fclose(*id),
+            ItemKind::Read(r) => self.read(r, item.span),
+            ItemKind::Write(w) => self.write(w),
             ItemKind::Macro(m) => {
                 self.scopes.declare(m.name.sym, Value::Macro(m.clone()));
                 Ok(())

@@ -179,6 +179,17 @@ impl Scopes {
         }
     }
 
+    /// Removes a global, whatever locals of the name there are (a file identifier is
+    /// always global).
+    pub fn undef_global(&mut self, sym: Symbol) {
+        self.tick += 1;
+        self.mark(sym);
+        self.lowest_written = 0;
+        if let Some(v) = self.globals.get_mut(sym.index()) {
+            *v = None;
+        }
+    }
+
     /// Marks a change to state outside every table (a random stream advancing).
     pub fn note_global_change(&mut self) {
         self.tick += 1;

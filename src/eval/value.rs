@@ -40,6 +40,8 @@ pub enum Value {
     Array(Rc<super::arrays::Array>),
     Function(Arc<crate::function::Function>),
     Spline(Rc<super::splines::Spline>),
+    /// A file opened by `#fopen`: its handle in the evaluator's table of open files.
+    File(usize),
     /// Stands in for a value whose computation failed and was already reported, so that
     /// later uses stay silent instead of cascading into more errors.
     Poison,
@@ -129,6 +131,7 @@ impl Value {
             Value::Array(a) => {
                 format!("an array of {} element{}", a.elems.len(), if a.elems.len() == 1 { "" } else { "s" })
             }
+            Value::File(_) => "a file".into(),
             Value::Poison => "an invalid value".into(),
         }
     }
@@ -152,6 +155,7 @@ impl Value {
             (Value::Camera(a), Value::Camera(b)) => Rc::ptr_eq(a, b),
             (Value::SkySphere(a), Value::SkySphere(b)) => Rc::ptr_eq(a, b),
             (Value::Macro(a), Value::Macro(b)) => Arc::ptr_eq(a, b),
+            (Value::File(a), Value::File(b)) => a == b,
             _ => false,
         }
     }

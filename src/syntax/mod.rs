@@ -14,7 +14,7 @@ pub mod intern;
 pub mod keywords;
 mod lower;
 mod lower_directive;
-mod lower_expr;
+pub(crate) mod lower_expr;
 pub mod printer;
 mod reader;
 mod remap;
