@@ -487,3 +487,147 @@ fn control_characters_never_reach_the_terminal_raw() {
     assert!(err.contains("a\\x1b[2J") && err.contains("\\x1b]0;title\\x07"), "{err}");
     assert!(err.contains("// \\x1b[31m\\u{9b}"), "{err}");
 }
+
+/// A scene folder `scene/` and a folder beside it, `outside/`, holding `data.txt`.
+fn sandbox(name: &str) -> (PathBuf, PathBuf) {
+    let dir = temp_dir(name);
+    let (scene, outside) = (dir.join("scene"), dir.join("outside"));
+    std::fs::create_dir_all(&scene).unwrap();
+    std::fs::create_dir_all(&outside).unwrap();
+    write(&outside, "data.txt", b"1, 2\n");
+    (scene, outside)
+}
+
+/// Runs `check` on a scene that opens `file` in `mode`, from the scene's folder.
+fn fopen_in(scene: &Path, file: &str, mode: &str, extra: &[&str]) -> Output {
+    let text = format!("#include \"lib.inc\"\n#fopen F \"{file}\" {mode}\n#write (F, \"overwritten\")\n");
+    let text = if mode == "read" { text.replace("#write (F, \"overwritten\")", "#read (F, A)") } else { text };
+    write(scene, "lib.inc", b"#declare Lib = 1;\n");
+    let s = write(scene, "scene.scn", text.as_bytes());
+    let mut args = vec!["check", s.as_str()];
+    args.extend_from_slice(extra);
+    rayscene(&args, scene)
+}
+
+#[test]
+fn written_values_read_back_the_same() {
+    let (scene, _) = sandbox("fileio-round-trip");
+    let text = br#"#declare V = <1, -2.5, 3e-7>;
+#fopen Out "values.txt" write
+#write (Out, "\"a, b\",", -123.45, ",", V, ",", 1/4, ",", <0.5, 2>, "\n")
+#fclose Out
+#fopen Out "values.txt" append
+#write (Out, 1234567, ",", 1/3, "\n")
+#fclose Out
+#fopen In "values.txt" read
+#read (In, S, F, W, Q, U)
+#read (In, Big, Third)
+#if (strcmp(S, "a, b") != 0 | F != -123.45 | W.x != 1 | W.y != -2.5 | W.z != 3e-7 | Q != 0.25 | U.u != 0.5 | U.v != 2)
+  #error "a value did not read back"
+#end
+#if (Big != 1234570 | Third != 0.333333) #error "six significant digits expected" #end
+#debug concat("read back: ", S, " ", str(F, 0, 2), "\n")
+"#;
+    let s = write(&scene, "round.scn", text);
+    let o = rayscene(&["check", &s], &scene);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("read back: a, b -123.45"), "{}", stderr(&o));
+    let written = std::fs::read_to_string(scene.join("values.txt")).unwrap();
+    assert_eq!(written, "\"a, b\",-123.45,<1,-2.5,3e-07>,0.25,<0.5,2>\n1.23457e+06,0.333333\n");
+}
+
+#[test]
+fn files_still_open_at_the_end_are_written() {
+    let (scene, _) = sandbox("fileio-unclosed");
+    let s = write(&scene, "open.scn", b"#fopen F \"left_open.txt\" write\n#write (F, \"kept\", 2)\n");
+    let o = rayscene(&["check", &s], &scene);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(scene.join("left_open.txt")).unwrap(), "kept2");
+}
+
+#[test]
+fn writing_outside_the_allowed_folders_is_refused() {
+    let (scene, outside) = sandbox("fileio-write-escape");
+    let absolute = outside.join("abs.txt").display().to_string();
+    std::os::unix::fs::symlink(outside.join("data.txt"), scene.join("link.txt")).unwrap();
+    std::os::unix::fs::symlink(&outside, scene.join("linked_dir")).unwrap();
+    std::fs::create_dir_all(scene.join("sub")).unwrap();
+    for file in [
+        "../outside/data.txt",
+        "../outside/new.txt",
+        "./sub/../../outside/new.txt",
+        &absolute,
+        "link.txt",
+        "linked_dir/new.txt",
+    ] {
+        let o = fopen_in(&scene, file, "write", &[]);
+        assert_eq!(o.status.code(), Some(1), "{file}");
+        let err = stderr(&o);
+        assert!(err.contains("is outside the folders"), "{file}: {err}");
+        assert!(
+            err.contains("--allow-write") && err.contains(&scene.canonicalize().unwrap().display().to_string()),
+            "{err}"
+        );
+    }
+    assert_eq!(std::fs::read_to_string(outside.join("data.txt")).unwrap(), "1, 2\n");
+    assert!(!outside.join("new.txt").exists() && !outside.join("abs.txt").exists());
+}
+
+#[test]
+fn the_scene_and_its_includes_are_never_written() {
+    let (scene, _) = sandbox("fileio-self");
+    std::os::unix::fs::symlink(scene.join("scene.scn"), scene.join("to_scene.txt")).unwrap();
+    for file in ["scene.scn", "./lib.inc", "../scene/scene.scn", "to_scene.txt"] {
+        for mode in ["write", "append"] {
+            let o = fopen_in(&scene, file, mode, &[]);
+            assert_eq!(o.status.code(), Some(1), "{file}");
+            assert!(stderr(&o).contains("the scene reads it"), "{file}: {}", stderr(&o));
+            assert!(!std::fs::read_to_string(scene.join("scene.scn")).unwrap().contains("overwritten\n"));
+            assert_eq!(std::fs::read_to_string(scene.join("lib.inc")).unwrap(), "#declare Lib = 1;\n");
+        }
+    }
+}
+
+#[test]
+fn allow_write_widens_the_sandbox() {
+    let (scene, outside) = sandbox("fileio-allow");
+    let o = fopen_in(&scene, "../outside/new.txt", "write", &["--allow-write", "../outside"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read_to_string(outside.join("new.txt")).unwrap(), "overwritten");
+    // Another folder is still closed.
+    let o = fopen_in(&scene, "../new.txt", "write", &["--allow-write", "../outside"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+}
+
+#[test]
+fn reading_outside_the_allowed_folders_is_refused() {
+    let (scene, outside) = sandbox("fileio-read-escape");
+    std::os::unix::fs::symlink(outside.join("data.txt"), scene.join("link.txt")).unwrap();
+    let absolute = outside.join("data.txt").display().to_string();
+    for file in ["../outside/data.txt", &absolute, "link.txt"] {
+        let o = fopen_in(&scene, file, "read", &[]);
+        assert_eq!(o.status.code(), Some(1), "{file}");
+        assert!(stderr(&o).contains("is outside the folders"), "{file}: {}", stderr(&o));
+    }
+    // An `-I` folder may be read.
+    let o = fopen_in(&scene, "link.txt", "read", &["-I", "../outside"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn only_regular_files_are_opened() {
+    let (scene, _) = sandbox("fileio-special");
+    let fifo = scene.join("fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status().is_ok_and(|s| s.success());
+    let mut cases = vec![("/dev/zero", "read", vec!["-I", "/dev"]), (".", "read", vec![]), (".", "write", vec![])];
+    if made {
+        cases.push(("fifo", "read", vec![]));
+        cases.push(("fifo", "write", vec![]));
+    }
+    for (file, mode, extra) in cases {
+        let o = fopen_in(&scene, file, mode, &extra);
+        assert_eq!(o.status.code(), Some(1), "{file}");
+        let err = stderr(&o);
+        assert!(err.contains("it is not a regular file") || err.contains("it is a folder"), "{file} {mode}: {err}");
+    }
+}

@@ -93,3 +93,16 @@ fn generated_scenes_never_break_an_invariant() {
     assert!(failures.is_empty(), "{} of {n} scenes broke an invariant:\n{}", failures.len(), failures.join("\n"));
     assert!(n >= 50 || cases.is_some(), "only {n} scenes in {seconds} s");
 }
+
+/// The fuzz harness may not write files: `#fopen ... write` or `append` in a generated
+/// scene is an error, and no file appears.
+#[test]
+fn fuzzing_never_writes_a_file() {
+    assert!(fuzzing::options().write_dirs.is_empty());
+    let name = format!("fuzz-probe-{}.txt", std::process::id());
+    for mode in ["write", "append"] {
+        let text = format!("#fopen F \"{name}\" {mode}\n#write (F, 1)\n#fclose F\n");
+        assert!(fuzzing::check(text.as_bytes()).is_none(), "{mode} succeeded");
+        assert!(!Path::new(&name).exists(), "{mode} created {name}");
+    }
+}

@@ -310,19 +310,10 @@ impl Evaluator<'_> {
             .into());
         }
         let path = Path::new(name);
-        let file_name = path.file_name().filter(|_| !name.ends_with('/'));
-        let parent = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p,
-            _ => Path::new("."),
-        };
-        let (Some(file_name), Some(dir)) = (file_name, canonical_dir(parent)) else {
-            return Err(Diagnostic::error("rayscene::file", format!("cannot write `{name}`: no such folder"), span)
-                .with_label("the folder of this file does not exist")
-                .into());
-        };
-        let mut real = dir.join(file_name);
-        if real.symlink_metadata().is_ok() {
-            real = real.canonicalize().map_err(|e| {
+        let widen = "allow its folder with `--allow-write DIR`";
+        let real = if path.symlink_metadata().is_ok() {
+            // An existing file, folder or link: what it finally names is checked.
+            let real = path.canonicalize().map_err(|e| {
                 Stop::from(
                     Diagnostic::error(
                         "rayscene::file",
@@ -333,12 +324,31 @@ impl Evaluator<'_> {
                 )
             })?;
             if !roots.iter().any(|r| real.starts_with(r)) {
-                return Err(self.outside(name, &roots, span, "written", "allow its folder with `--allow-write DIR`"));
+                return Err(self.outside(name, &roots, span, "written", widen));
             }
             regular_file(&real, name, span)?;
-        } else if !roots.iter().any(|r| real.starts_with(r)) {
-            return Err(self.outside(name, &roots, span, "written", "allow its folder with `--allow-write DIR`"));
-        }
+            real
+        } else {
+            // A new file: its folder, links followed, must be writable.
+            let parent = match path.parent() {
+                Some(p) if !p.as_os_str().is_empty() => p,
+                _ => Path::new("."),
+            };
+            let (Some(file_name), Some(dir)) = (path.file_name(), canonical_dir(parent)) else {
+                return Err(Diagnostic::error(
+                    "rayscene::file",
+                    format!("cannot write `{name}`: no such folder"),
+                    span,
+                )
+                .with_label("the folder of this file does not exist")
+                .into());
+            };
+            let real = dir.join(file_name);
+            if !roots.iter().any(|r| real.starts_with(r)) {
+                return Err(self.outside(name, &roots, span, "written", widen));
+            }
+            real
+        };
         let read_by_scene =
             self.sources.files().filter_map(|f| f.path.as_deref()).any(|p| p.canonicalize().is_ok_and(|p| p == real));
         if read_by_scene {

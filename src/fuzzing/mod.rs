@@ -29,6 +29,9 @@ pub fn options() -> Options {
             ..Limits::default()
         },
         threads: Some(1),
+        // No folder may be written to: `#fopen ... write` in a generated scene is an
+        // error, so fuzzing never creates a file.
+        write_dirs: Vec::new(),
         ..Options::default()
     }
 }
