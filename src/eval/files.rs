@@ -107,6 +107,7 @@ impl Evaluator<'_> {
 
     pub(crate) fn read(&mut self, r: &Read, span: Span) -> EvalResult<()> {
         let handle = self.open_file(r.file, "`#read`")?;
+        // The file moves on: a loop that only reads makes progress.
         self.scopes.note_global_change();
         for (target, indices) in &r.targets {
             let Some(OpenFile { name, kind: FileKind::Read(reader) }) = self.files[handle].as_mut() else {
