@@ -631,3 +631,14 @@ fn only_regular_files_are_opened() {
         assert!(err.contains("it is not a regular file") || err.contains("it is a folder"), "{file} {mode}: {err}");
     }
 }
+
+#[test]
+fn a_loop_cannot_open_files_without_end() {
+    let (scene, _) = sandbox("fileio-many");
+    let text =
+        b"#for (I, 1, 20000)\n  #fopen F concat(\"f\", str(mod(I, 3), 0, 0), \".txt\") write\n  #fclose F\n#end\n";
+    let s = write(&scene, "many.scn", text);
+    let o = rayscene(&["check", &s], &scene);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("opened more than 10000 files for writing"), "{}", stderr(&o));
+}

@@ -22,6 +22,10 @@ use crate::syntax::ast::{FileMode, Fopen, Ident, Read, Write};
 /// scene files, so that no loop can fill the disk.
 pub(crate) const MAX_FILE_BYTES: u64 = 256 << 20;
 
+/// At most this many `#fopen`s for writing in one run, so that a loop cannot fill the
+/// disk with empty files either.
+pub(crate) const MAX_WRITE_OPENS: u32 = 10_000;
+
 /// An open file and the name it is shown by.
 #[derive(Debug)]
 pub(crate) struct OpenFile {
@@ -70,6 +74,17 @@ impl Evaluator<'_> {
                 FileKind::Read(DataReader::new(text))
             }
             FileMode::Write | FileMode::Append => {
+                self.write_opens += 1;
+                if self.write_opens > MAX_WRITE_OPENS {
+                    return error(
+                        format!("this scene has opened more than {MAX_WRITE_OPENS} files for writing"),
+                        f.path.span,
+                        "one file too many",
+                    )
+                    .map_err(|e| {
+                        e.with_help("an `#fopen` in a loop that runs too long can fill the disk; check the loop")
+                    });
+                }
                 let path = self.resolve_write(&name, f.path.span)?;
                 let file = std::fs::OpenOptions::new()
                     .write(true)

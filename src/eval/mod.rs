@@ -271,6 +271,8 @@ pub struct Evaluator<'a> {
     pub(crate) closed_at_end: std::collections::HashSet<Symbol>,
     /// Bytes `#write` has written in this run.
     pub(crate) bytes_written: u64,
+    /// `#fopen`s for writing or appending in this run.
+    pub(crate) write_opens: u32,
 }
 
 impl<'a> Evaluator<'a> {
@@ -307,6 +309,7 @@ impl<'a> Evaluator<'a> {
             files: Vec::new(),
             closed_at_end: std::collections::HashSet::new(),
             bytes_written: 0,
+            write_opens: 0,
         };
         let from_name =
             (!ev.sources.is_empty()).then(|| ev.sources.get(FileId(0)).path.as_deref().map(Dialect::of_path)).flatten();
