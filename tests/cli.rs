@@ -642,3 +642,16 @@ fn a_loop_cannot_open_files_without_end() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("opened more than 10000 files for writing"), "{}", stderr(&o));
 }
+
+#[test]
+fn a_file_is_used_only_the_way_it_was_opened() {
+    let (scene, _) = sandbox("fileio-mode");
+    let s = write(&scene, "mode.scn", b"#fopen F \"w.txt\" write\n#read (F, A)\n");
+    let o = rayscene(&["check", &s], &scene);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("`F` was opened for writing"), "{}", stderr(&o));
+    let s = write(&scene, "closed.scn", b"#fopen F \"w.txt\" write\n#fclose F\n#write (F, 1)\n");
+    let o = rayscene(&["check", &s], &scene);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("`F` is not an open file"), "{}", stderr(&o));
+}

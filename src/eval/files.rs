@@ -105,6 +105,7 @@ impl Evaluator<'_> {
                 FileKind::Write(BufWriter::new(file))
             }
         };
+        self.closed_at_end.remove(&f.name.sym);
         let handle = self.files.len();
         self.files.push(Some(OpenFile { name: name.to_string(), kind }));
         self.scopes.set_at(super::scope::Location::Global(f.name.sym), f.name.sym, Value::File(handle));
