@@ -118,7 +118,7 @@ pub fn dump_ast(path: &Path) -> Result<Loaded<String>, Failure> {
     on_big_stack(move || {
         let mut sources = SourceMap::default();
         let mut names = Interner::default();
-        let file = read_input(&Input::File(path), &mut sources)?;
+        let (file, _) = read_input(&Input::File(path), None, &mut sources)?;
         let text = sources.get(file).text.clone();
         let start = Instant::now();
         let ast = syntax::parse(&text, file, &mut names, syntax::ReadPlan::for_len(text.len(), None)).map_err(
@@ -173,13 +173,16 @@ enum Input {
 fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink) -> Result<Evaluated, Failure> {
     let mut sources = SourceMap::default();
     let mut names = Interner::default();
-    let file = read_input(input, &mut sources)?;
+    let (file, read_warning) = read_input(input, options.dialect, &mut sources)?;
     let text = sources.get(file).text.clone();
     let plan = syntax::ReadPlan::for_len(text.len(), options.threads);
     let start = Instant::now();
     let mut evaluate = Duration::ZERO;
     let read = syntax::read_items(&text, file, plan, |items| {
         let mut ev = eval::Evaluator::new(&mut names, &mut sources, options, sink);
+        if let Some(w) = read_warning {
+            ev.warn(w);
+        }
         let mut evaluating = true;
         while let Some(item) = items.next_item(ev.names()) {
             if evaluating && !items.has_errors() {
@@ -213,19 +216,26 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
 }
 
 /// Reads the scene into `sources`; a missing or unreadable file, or one that is not
-/// UTF-8, is the failure.
-fn read_input(input: &Input, sources: &mut SourceMap) -> Result<FileId, Failure> {
+/// UTF-8, is the failure, except that a POV-Ray file that is not UTF-8 is read as
+/// Latin-1, as POV-Ray reads it, with the warning returned.
+fn read_input(
+    input: &Input,
+    dialect: Option<eval::Dialect>,
+    sources: &mut SourceMap,
+) -> Result<(FileId, Option<Diagnostic>), Failure> {
     let fail = |sources: &mut SourceMap, d: Diagnostic| Failure {
         sources: std::mem::take(sources),
         diagnostics: vec![d],
         debug: String::new(),
     };
     match input {
-        Input::Text { name, text } => Ok(sources.add(name.clone(), None, crate::source::normalise_text(text).into())),
+        Input::Text { name, text } => {
+            Ok((sources.add(name.clone(), None, crate::source::normalise_text(text).into()), None))
+        }
         Input::File(path) => {
             let display = path.display().to_string();
             match read_source(path) {
-                Ok(text) => Ok(sources.add(display, Some(absolute(path)), text.into())),
+                Ok(text) => Ok((sources.add(display, Some(absolute(path)), text.into()), None)),
                 Err(ReadError::Io(e)) => {
                     let d = Diagnostic::global(
                         "rayscene::read",
@@ -234,7 +244,13 @@ fn read_input(input: &Input, sources: &mut SourceMap) -> Result<FileId, Failure>
                     .with_help("check the path; scene files are read relative to the current directory");
                     Err(fail(sources, d))
                 }
-                Err(ReadError::Utf8 { text, offset }) => {
+                Err(ReadError::Utf8 { latin1: (text, offset), .. })
+                    if dialect.unwrap_or(eval::Dialect::of_path(path)) == eval::Dialect::Pov =>
+                {
+                    let file = sources.add(display, Some(absolute(path)), text.into());
+                    Ok((file, Some(crate::source::latin1_warning(file, offset))))
+                }
+                Err(ReadError::Utf8 { text, offset, .. }) => {
                     let file = sources.add(display, Some(path.to_path_buf()), text.into());
                     Err(fail(sources, utf8_error(file, offset)))
                 }

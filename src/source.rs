@@ -13,10 +13,13 @@ use crate::diag::{Diagnostic, FileId, Span};
 /// Why a source file could not be read.
 pub enum ReadError {
     Io(std::io::Error),
-    /// Not UTF-8: the text decoded lossily, and the offset of the first bad byte.
+    /// Not UTF-8: the text decoded lossily, the offset of the first bad byte, and the
+    /// text read as Latin-1 (each byte one character, as POV-Ray reads such files) with
+    /// that byte's offset in it.
     Utf8 {
         text: String,
         offset: usize,
+        latin1: (String, usize),
     },
 }
 
@@ -50,7 +53,12 @@ pub fn read_source(path: &Path) -> Result<String, ReadError> {
     lone_cr_to_lf(&mut bytes);
     String::from_utf8(bytes).map_err(|e| {
         let offset = e.utf8_error().valid_up_to();
-        ReadError::Utf8 { text: String::from_utf8_lossy(e.as_bytes()).into_owned(), offset }
+        let bytes = e.as_bytes();
+        let latin1 = bytes.iter().copied().map(char::from).collect();
+        // Each byte from 0x80 on takes two bytes once read as Latin-1.
+        let latin1_offset = offset + bytes[..offset].iter().filter(|&&b| b >= 0x80).count();
+        let latin1 = (latin1, latin1_offset);
+        ReadError::Utf8 { text: String::from_utf8_lossy(e.as_bytes()).into_owned(), offset, latin1 }
     })
 }
 
@@ -95,6 +103,13 @@ fn lone_cr_to_lf(bytes: &mut [u8]) {
             bytes[i] = b'\n';
         }
     }
+}
+
+/// The warning for a POV-Ray file that is not UTF-8 and was read as Latin-1.
+pub fn latin1_warning(file: FileId, offset: usize) -> Diagnostic {
+    Diagnostic::warning("rayscene::utf8", "the file is not valid UTF-8; it was read as Latin-1", Span::new(file, offset, offset + 1))
+        .with_label("the first byte that is not UTF-8")
+        .with_help("save the file as UTF-8 text to silence this")
 }
 
 pub fn utf8_error(file: FileId, offset: usize) -> Diagnostic {

@@ -154,13 +154,15 @@ impl Evaluator<'_> {
         if let Some((ast, file)) = self.include_cache.get(&key) {
             return Ok((ast.clone(), *file));
         }
-        let (text, path): (Rc<str>, Option<PathBuf>) = match &origin {
+        // `latin1_at`: the file was not UTF-8 and was read as Latin-1, as POV-Ray reads
+        // it; the offset of its first byte that is not UTF-8, for the warning.
+        let (text, path, latin1_at): (Rc<str>, Option<PathBuf>, Option<usize>) = match &origin {
             Origin::Builtin(n) => {
                 let text = BUILTIN_INCLUDES.iter().find(|(b, _)| b == n).map(|(_, t)| *t).unwrap_or_default();
-                (Rc::from(text), None)
+                (Rc::from(text), None, None)
             }
             Origin::File { path: p, .. } => match crate::source::read_source(p) {
-                Ok(t) => (Rc::from(t.as_str()), Some(p.clone())),
+                Ok(t) => (Rc::from(t.as_str()), Some(p.clone()), None),
                 Err(crate::source::ReadError::Io(e)) => {
                     return Err(Diagnostic::error(
                         "rayscene::include_read",
@@ -170,7 +172,12 @@ impl Evaluator<'_> {
                     .with_label("included here")
                     .into());
                 }
-                Err(crate::source::ReadError::Utf8 { text, offset }) => {
+                Err(crate::source::ReadError::Utf8 { latin1: (text, offset), .. })
+                    if self.out.dialect == Some(super::Dialect::Pov) =>
+                {
+                    (Rc::from(text.as_str()), Some(p.clone()), Some(offset))
+                }
+                Err(crate::source::ReadError::Utf8 { text, offset, .. }) => {
                     let shown = match &origin {
                         Origin::File { display, .. } => display.clone(),
                         Origin::Builtin(n) => n.to_string(),
@@ -186,6 +193,9 @@ impl Evaluator<'_> {
             Origin::Builtin(n) => format!("<built-in>/{n}"),
         };
         let file = self.sources.add(display, path, text.to_string().into());
+        if let Some(at) = latin1_at {
+            self.warn(crate::source::latin1_warning(file, at).with_note(span, "included here"));
+        }
         let start = Instant::now();
         let parsed = crate::syntax::parse(
             &text,
