@@ -107,9 +107,13 @@ fn lone_cr_to_lf(bytes: &mut [u8]) {
 
 /// The warning for a POV-Ray file that is not UTF-8 and was read as Latin-1.
 pub fn latin1_warning(file: FileId, offset: usize) -> Diagnostic {
-    Diagnostic::warning("rayscene::utf8", "the file is not valid UTF-8; it was read as Latin-1", Span::new(file, offset, offset + 1))
-        .with_label("the first byte that is not UTF-8")
-        .with_help("save the file as UTF-8 text to silence this")
+    Diagnostic::warning(
+        "rayscene::utf8",
+        "the file is not valid UTF-8; it was read as Latin-1",
+        Span::new(file, offset, offset + 1),
+    )
+    .with_label("the first byte that is not UTF-8")
+    .with_help("save the file as UTF-8 text to silence this")
 }
 
 pub fn utf8_error(file: FileId, offset: usize) -> Diagnostic {
