@@ -536,6 +536,27 @@ fn written_values_read_back_the_same() {
     assert_eq!(written, "\"a, b\",-123.45,<1,-2.5,3e-07>,0.25,<0.5,2>\n1.23457e+06,0.333333\n");
 }
 
+/// Binary word types write the value after them as integers of that size and byte
+/// order, rounded and clamped; a string after one is an error at the string.
+#[test]
+fn binary_words_are_written_rounded_in_their_byte_order() {
+    let (scene, _) = sandbox("fileio-binary");
+    let text = br#"#fopen F "words.bin" write
+#write (F, uint8 65.4, uint8 300, sint8 -1, sint16be -2, uint16le 258, "x", sint32le <1, -1>, uint16be 0.5)
+#fclose F
+"#;
+    let s = write(&scene, "words.scn", text);
+    let o = rayscene(&["check", &s], &scene);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let bytes = std::fs::read(scene.join("words.bin")).unwrap();
+    let want: &[u8] = &[0x41, 0xff, 0xff, 0xff, 0xfe, 0x02, 0x01, b'x', 1, 0, 0, 0, 0xff, 0xff, 0xff, 0xff, 0, 1];
+    assert_eq!(bytes, want);
+    let s = write(&scene, "word_string.scn", b"#fopen F \"w2.bin\" write\n#write (F, uint8 \"A\")\n");
+    let o = rayscene(&["check", &s], &scene);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("`uint8` writes floats and vectors as binary words, not a string"), "{}", stderr(&o));
+}
+
 #[test]
 fn files_still_open_at_the_end_are_written() {
     let (scene, _) = sandbox("fileio-unclosed");

@@ -171,15 +171,25 @@ impl Evaluator<'_> {
                 .map_err(|e| e.with_help("open the file with `write` or `append` to write to it"));
         }
         self.scopes.note_global_change();
-        let mut text = String::new();
-        for e in &w.values {
-            match self.eval(e)? {
-                Value::Str(s) => text.push_str(&s),
-                Value::Float(f) => text.push_str(&format_g(f)),
-                Value::Vector(v) => push_vector(&mut text, v.components()),
-                Value::Colour(c) => push_vector(&mut text, &c),
-                Value::Poison => return Err(Stop::Poisoned),
-                other => {
+        let mut text = Vec::new();
+        for (word, e) in &w.values {
+            match (word, self.eval(e)?) {
+                (Some(t), Value::Float(f)) => text.extend(t.bytes(f)),
+                (Some(t), Value::Vector(v)) => v.components().iter().for_each(|&c| text.extend(t.bytes(c))),
+                (Some(t), Value::Colour(c)) => c.iter().for_each(|&c| text.extend(t.bytes(c))),
+                (Some(t), other) if !matches!(other, Value::Poison) => {
+                    return error(
+                        format!("`{}` writes floats and vectors as binary words, not {}", t.text(), other.type_name()),
+                        e.span,
+                        "not a number",
+                    );
+                }
+                (_, Value::Str(s)) => text.extend_from_slice(s.as_bytes()),
+                (_, Value::Float(f)) => text.extend_from_slice(format_g(f).as_bytes()),
+                (_, Value::Vector(v)) => push_vector(&mut text, v.components()),
+                (_, Value::Colour(c)) => push_vector(&mut text, &c),
+                (_, Value::Poison) => return Err(Stop::Poisoned),
+                (_, other) => {
                     return error(
                         format!("`#write` writes strings, floats and vectors, not {}", other.type_name()),
                         e.span,
@@ -200,7 +210,7 @@ impl Evaluator<'_> {
         let Some(OpenFile { name, kind: FileKind::Write(out) }) = self.files[handle].as_mut() else {
             return Err(Stop::Poisoned);
         };
-        out.write_all(text.as_bytes()).map_err(|e| {
+        out.write_all(&text).map_err(|e| {
             Diagnostic::error(
                 "rayscene::file",
                 format!("cannot write to `{name}`: {}", crate::source::io_reason(&e)),
@@ -426,15 +436,15 @@ fn read_capped(path: &Path) -> Result<String, String> {
     Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
-fn push_vector(out: &mut String, comps: &[f64]) {
-    out.push('<');
+fn push_vector(out: &mut Vec<u8>, comps: &[f64]) {
+    out.push(b'<');
     for (i, c) in comps.iter().enumerate() {
         if i > 0 {
-            out.push(',');
+            out.push(b',');
         }
-        out.push_str(&format_g(*c));
+        out.extend_from_slice(format_g(*c).as_bytes());
     }
-    out.push('>');
+    out.push(b'>');
 }
 
 /// C's `%g`, which POV-Ray writes floats with: six significant digits, trailing zeros

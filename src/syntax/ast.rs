@@ -111,7 +111,65 @@ pub struct Read {
 #[derive(Debug)]
 pub struct Write {
     pub file: Ident,
-    pub values: Vec<Expr>,
+    /// Each value, with the binary word type it is written as (`uint8 V`), if any.
+    pub values: Vec<(Option<WordType>, Expr)>,
+}
+
+/// The binary words `#write` can write: `uint8`, `sint16be`, ...
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WordType {
+    U8,
+    S8,
+    U16Be,
+    U16Le,
+    S16Be,
+    S16Le,
+    S32Be,
+    S32Le,
+}
+
+impl WordType {
+    pub fn from_text(text: &str) -> Option<WordType> {
+        Some(match text {
+            "uint8" => WordType::U8,
+            "sint8" => WordType::S8,
+            "uint16be" => WordType::U16Be,
+            "uint16le" => WordType::U16Le,
+            "sint16be" => WordType::S16Be,
+            "sint16le" => WordType::S16Le,
+            "sint32be" => WordType::S32Be,
+            "sint32le" => WordType::S32Le,
+            _ => return None,
+        })
+    }
+
+    pub fn text(self) -> &'static str {
+        match self {
+            WordType::U8 => "uint8",
+            WordType::S8 => "sint8",
+            WordType::U16Be => "uint16be",
+            WordType::U16Le => "uint16le",
+            WordType::S16Be => "sint16be",
+            WordType::S16Le => "sint16le",
+            WordType::S32Be => "sint32be",
+            WordType::S32Le => "sint32le",
+        }
+    }
+
+    /// `v` rounded to the nearest integer the type holds, as bytes in its order.
+    pub fn bytes(self, v: f64) -> Vec<u8> {
+        let round = |lo: f64, hi: f64| v.round().clamp(lo, hi);
+        match self {
+            WordType::U8 => vec![round(0.0, 255.0) as u8],
+            WordType::S8 => (round(-128.0, 127.0) as i8).to_be_bytes().to_vec(),
+            WordType::U16Be => (round(0.0, 65535.0) as u16).to_be_bytes().to_vec(),
+            WordType::U16Le => (round(0.0, 65535.0) as u16).to_le_bytes().to_vec(),
+            WordType::S16Be => (round(-32768.0, 32767.0) as i16).to_be_bytes().to_vec(),
+            WordType::S16Le => (round(-32768.0, 32767.0) as i16).to_le_bytes().to_vec(),
+            WordType::S32Be => (round(-2147483648.0, 2147483647.0) as i32).to_be_bytes().to_vec(),
+            WordType::S32Le => (round(-2147483648.0, 2147483647.0) as i32).to_le_bytes().to_vec(),
+        }
+    }
 }
 
 #[derive(Debug)]

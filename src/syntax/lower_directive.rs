@@ -167,7 +167,14 @@ impl Lowerer<'_> {
     pub(super) fn write_dir(&mut self, pair: Pair<'_, Rule>) -> Write {
         let mut inner = pair.into_inner().skip(1);
         let file = self.ident(inner.next().expect("write: file"));
-        let values = inner.map(|p| self.expr(p)).collect();
+        let values = inner
+            .map(|item| {
+                let mut parts = item.into_inner().peekable();
+                let word =
+                    parts.next_if(|p| p.as_rule() == Rule::word_type).and_then(|p| WordType::from_text(p.as_str()));
+                (word, self.expr(parts.next().expect("write_item: value")))
+            })
+            .collect();
         Write { file, values }
     }
 

@@ -125,7 +125,12 @@ impl Printer<'_> {
                 self.line(item, format!("#read ({}, {})", self.names.name(r.file.sym), targets.join(", ")));
             }
             ItemKind::Write(w) => {
-                let t = format!("#write ({}, {})", self.names.name(w.file.sym), self.list(&w.values));
+                let values: Vec<String> = w
+                    .values
+                    .iter()
+                    .map(|(word, e)| word.map_or_else(|| self.expr(e), |t| format!("{} {}", t.text(), self.expr(e))))
+                    .collect();
+                let t = format!("#write ({}, {})", self.names.name(w.file.sym), values.join(", "));
                 self.line(item, t)
             }
             ItemKind::Deferred(_) => self.line(item, "(kept as text until its conditions are known)".into()),

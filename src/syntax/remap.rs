@@ -127,7 +127,9 @@ impl Remap<'_> {
             ItemKind::Write(w) => {
                 let Write { file, values } = &mut **w;
                 self.ident(file);
-                self.exprs(values);
+                for (_, e) in values {
+                    self.expr(e);
+                }
             }
             ItemKind::Block(b) => self.block(b),
             ItemKind::Deferred(_) => {}
