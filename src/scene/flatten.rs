@@ -126,16 +126,7 @@ struct Inherited<'a> {
 
 /// Flattens one top-level object into `sink`.
 pub fn flatten(node: &ObjectNode, sink: &mut impl FlatSink) -> Result<(), Diagnostic> {
-    let root = Inherited {
-        world_from_parent: DAffine3::IDENTITY,
-        texture: None,
-        texture_inherited: false,
-        interior: None,
-        no_shadow: false,
-        no_image: false,
-        no_reflection: false,
-    };
-    flatten_node(node, root, sink)
+    flatten_node(node, root_with(DAffine3::IDENTITY), sink)
 }
 
 impl<'a> Inherited<'a> {
