@@ -295,7 +295,7 @@ impl PigmentBody {
                 Entries::List(list)
             }
             None => match (self.map.take(), self.entries.take()) {
-                (Some(m), _) | (None, Some(Entries::Map(m) | Entries::Average(m))) => map_entries(&spec, m, span)?,
+                (Some(m), _) | (None, Some(Entries::Map(m) | Entries::Average(m))) => entries_of_map(&spec, m, span)?,
                 _ if spec.pattern == crate::pattern::patterns::Pattern::Average => {
                     return average_without_map(span, "pigment_map");
                 }
@@ -310,7 +310,7 @@ impl PigmentBody {
 
 /// A map's entries for `spec`: looked up by the pattern's value, or, for `average`,
 /// all of them weighted by their values.
-fn map_entries<T>(spec: &crate::pattern::spec::PatternSpec, map: MapOf<T>, span: Span) -> EvalResult<Entries<T>> {
+fn entries_of_map<T>(spec: &crate::pattern::spec::PatternSpec, map: MapOf<T>, span: Span) -> EvalResult<Entries<T>> {
     if spec.pattern != crate::pattern::patterns::Pattern::Average {
         return Ok(Entries::Map(map));
     }
@@ -635,7 +635,7 @@ impl NormalBody {
         };
         let entries = match (self.list, self.map) {
             (Some(list), _) => Some(Entries::List(list)),
-            (None, Some(map)) => Some(map_entries(&spec, map, span)?),
+            (None, Some(map)) => Some(entries_of_map(&spec, map, span)?),
             (None, None) if spec.pattern == crate::pattern::patterns::Pattern::Average => {
                 return average_without_map(span, "normal_map");
             }
@@ -933,7 +933,7 @@ impl TextureBody {
         };
         let entries = match (spec.pattern.block_count(), self.list.take(), self.map.take()) {
             (Some(n), Some(list), _) if list.len() == n => Entries::List(list),
-            (None, _, Some(map)) => map_entries(&spec, map, span)?,
+            (None, _, Some(map)) => entries_of_map(&spec, map, span)?,
             (Some(n), _, _) => {
                 return error(format!("this pattern of textures needs {n} textures"), span, "textures missing")
                     .map_err(|e| e.with_help("write them after the pattern: `checker texture { A } texture { B }`"));

@@ -131,17 +131,21 @@ impl Media {
 
     /// The index of refraction of the medium the ray travels in (1 outside everything).
     fn ior(&self, materials: &Materials) -> f64 {
-        self.material().map_or(1.0, |m| f64::from(materials.list[m as usize].ior))
+        self.ior_below(self.top(), materials)
     }
 
     /// The index of refraction the ray travels in once it leaves medium `id`.
     fn ior_after_leaving(&self, id: u32, materials: &Materials) -> f64 {
         let top = self.top();
-        let inner = match self.ids[..top].iter().rposition(|&x| x == id) {
-            Some(i) if i + 1 == top => top - 1,
-            _ => top,
-        };
-        if inner == 0 { 1.0 } else { f64::from(materials.list[self.materials[inner - 1] as usize].ior) }
+        match self.ids[..top].iter().rposition(|&x| x == id) {
+            Some(i) if i + 1 == top => self.ior_below(top - 1, materials),
+            _ => self.ior_below(top, materials),
+        }
+    }
+
+    /// The index of refraction of the innermost of the first `n` media (1 for none).
+    fn ior_below(&self, n: usize, materials: &Materials) -> f64 {
+        if n == 0 { 1.0 } else { f64::from(materials.list[self.materials[n - 1] as usize].ior) }
     }
 
     fn pass(&mut self, passage: Passage) {
