@@ -21,6 +21,7 @@ trap 'rm -rf "$out"' EXIT
 threads=$(nproc)
 
 # name | scene | width | height | rayscene flags | POV-Ray flags
+# An animation's time is that of all its frames; its last frames' images are compared.
 cases=(
   "whitted|whitted.pov|1920|1080||-A"
   "grid32k|grid32k.pov|800|600||-A"
@@ -29,6 +30,7 @@ cases=(
   "csg10k|csg10k.pov|800|600||-A"
   "isosurface|isosurface.pov|640|480||-A"
   "patterns|patterns.pov|1920|1080||-A"
+  "loops-anim|../scenes/loops.scn|320|240|--frames 1..100|-A +KFI1 +KFF100"
 )
 
 # Runs a command, appending "seconds kilobytes" to the file $1.
@@ -49,5 +51,8 @@ for case in "${cases[@]}"; do
     # shellcheck disable=SC2086
     measure "$out/$name.ours.log" "$bin" render "$here/$scene" -o "$out/$name.ours.ppm" -W "$w" -H "$h" --quiet $ours_flags
   done
-  python3 "$here/summarise.py" "$name" "${w}x$h" "$out/$name.pov.log" "$out/$name.ours.log" "$out/$name.pov.ppm" "$out/$name.ours.ppm"
+  last=""
+  [[ $ours_flags == *--frames* ]] && last=${ours_flags##*..}
+  python3 "$here/summarise.py" "$name" "${w}x$h" "$out/$name.pov.log" "$out/$name.ours.log" \
+    "$out/$name.pov$last.ppm" "$out/$name.ours$last.ppm"
 done

@@ -60,7 +60,7 @@ pub struct SourceFile {
 }
 
 /// Every file read while loading a scene, so that spans can be resolved to text.
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct SourceMap {
     files: Vec<Arc<SourceFile>>,
 }

@@ -10,6 +10,7 @@
 // everywhere would add noise at every construction site for no measurable gain.
 #![allow(clippy::result_large_err)]
 
+pub mod animation;
 pub mod budget;
 pub mod colour;
 pub mod diag;

@@ -30,6 +30,8 @@ pub struct LoadStats {
     pub loop_iterations: u64,
     /// Bytes the flattened scene's tables take, as the memory budget counts them.
     pub table_bytes: u64,
+    /// Files parsed: the scene (unless an earlier frame parsed it) and its includes.
+    pub files_parsed: u64,
 }
 
 /// A successfully loaded scene and what was said on the way.
@@ -59,13 +61,23 @@ impl std::fmt::Debug for Failure {
 
 /// Loads a scene for rendering.
 pub fn load_scene(path: &Path, options: &Options) -> Result<Loaded<Scene>, Failure> {
-    let (input, options) = (Input::File(path.to_path_buf()), options.clone());
+    load_input(&Input::File(path.to_path_buf()), options)
+}
+
+/// Loads a scene from a file or from text.
+pub fn load_input(input: &Input, options: &Options) -> Result<Loaded<Scene>, Failure> {
+    let (input, options) = (input.clone(), options.clone());
     on_big_stack(move || load(&input, &options))
 }
 
 fn load(input: &Input, options: &Options) -> Result<Loaded<Scene>, Failure> {
     let mut builder = SceneBuilder::new(Memory::new(options.limits.max_memory));
     let ev = parse_and_evaluate(input, options, &mut builder)?;
+    build_scene(builder, ev, options)
+}
+
+/// Finishes the scene graph the evaluation delivered into `builder`.
+fn build_scene(builder: SceneBuilder, ev: Evaluated, options: &Options) -> Result<Loaded<Scene>, Failure> {
     let flatten_start = Instant::now();
     let flatten_during_eval = builder.flatten_time;
     let memory = builder.memory();
@@ -84,6 +96,99 @@ fn load(input: &Input, options: &Options) -> Result<Loaded<Scene>, Failure> {
     finish(ev.sources, out.warnings, out.debug, stats, scene).map(|l| Loaded { gradient_checks: checks, ..l })
 }
 
+/// Loads the frames of an animation: the scene is read and parsed once, then evaluated
+/// with each frame's clock; so are its include files, unless one changes on disk.
+/// `each` gets every frame's scene (or why it failed) in order, and returns whether to
+/// go on. A syntax error ends the run at once, with one failure.
+pub fn load_frames(
+    input: &Input,
+    options: &Options,
+    clocks: &[eval::Clock],
+    each: &mut (dyn FnMut(Result<Loaded<Scene>, Failure>) -> bool + Send),
+) {
+    // Shared with the loading thread, and used here only if that thread cannot start.
+    let each = std::sync::Mutex::new(each);
+    std::thread::scope(|scope| {
+        let thread =
+            std::thread::Builder::new().name("rayscene-load".into()).stack_size(STACK_SIZE).spawn_scoped(scope, || {
+                let mut each = each.lock().unwrap_or_else(|e| e.into_inner());
+                frames_on_this_thread(input, options, clocks, *each)
+            });
+        match thread {
+            Ok(t) => t.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+            Err(e) => {
+                let mut each = each.lock().unwrap_or_else(|e| e.into_inner());
+                each(Err(stack_failure(&e)));
+            }
+        }
+    });
+}
+
+fn frames_on_this_thread(
+    input: &Input,
+    options: &Options,
+    clocks: &[eval::Clock],
+    each: &mut (dyn FnMut(Result<Loaded<Scene>, Failure>) -> bool + Send),
+) {
+    let mut sources = SourceMap::default();
+    let mut names = Interner::default();
+    let parsed = read_input(input, options.dialect, &mut sources).and_then(|(file, warning)| {
+        let text = sources.get(file).text.clone();
+        let start = Instant::now();
+        let plan = syntax::ReadPlan::for_len(text.len(), options.threads);
+        match syntax::parse(&text, file, &mut names, plan) {
+            Ok(ast) => Ok((ast, warning, start.elapsed())),
+            Err(diagnostics) => Err(Failure { sources: sources.clone(), diagnostics, debug: String::new() }),
+        }
+    });
+    let (ast, read_warning, mut parse) = match parsed {
+        Ok(p) => p,
+        Err(f) => {
+            each(Err(f));
+            return;
+        }
+    };
+    let mut includes = eval::IncludeCache::default();
+    let mut first = true;
+    for &clock in clocks {
+        let options = Options { clock, ..options.clone() };
+        let mut builder = SceneBuilder::new(Memory::new(options.limits.max_memory));
+        let mut ev = eval::Evaluator::new(&mut names, &mut sources, &options, &mut builder);
+        ev.reuse_includes(std::mem::take(&mut includes));
+        if let Some(w) = &read_warning {
+            ev.warn(w.clone());
+        }
+        let start = Instant::now();
+        for item in &ast.items {
+            if !ev.run_top_item(item) {
+                break;
+            }
+        }
+        let evaluate = start.elapsed();
+        includes = ev.take_includes();
+        let (out, errors) = ev.into_results();
+        let stats = LoadStats {
+            parse: std::mem::take(&mut parse) + out.include_parse_time,
+            evaluate: evaluate.saturating_sub(out.include_parse_time),
+            flatten: Duration::ZERO,
+            loop_iterations: out.loop_iterations,
+            table_bytes: 0,
+            files_parsed: u64::from(first) + out.includes_parsed,
+        };
+        first = false;
+        let result = if errors.is_empty() {
+            build_scene(builder, Evaluated { out, stats, sources: sources.clone() }, &options)
+        } else {
+            let mut diagnostics = out.warnings;
+            diagnostics.extend(errors);
+            Err(Failure { sources: sources.clone(), diagnostics, debug: out.debug })
+        };
+        if !each(result) {
+            return;
+        }
+    }
+}
+
 /// Loads a scene from text; `name` is shown in diagnostics, and includes are searched
 /// from the current folder.
 pub fn load_scene_text(name: &str, text: &str, options: &Options) -> Result<Loaded<Scene>, Failure> {
@@ -94,10 +199,15 @@ pub fn load_scene_text(name: &str, text: &str, options: &Options) -> Result<Load
 
 /// `rayscene dump --scene`: the flattened scene as text.
 pub fn dump_scene(path: &Path, options: &Options) -> Result<Loaded<String>, Failure> {
-    let (path, options) = (path.to_path_buf(), options.clone());
+    dump_scene_input(&Input::File(path.to_path_buf()), options)
+}
+
+/// `rayscene dump --scene` of a file or of text.
+pub fn dump_scene_input(input: &Input, options: &Options) -> Result<Loaded<String>, Failure> {
+    let (input, options) = (input.clone(), options.clone());
     on_big_stack(move || {
         let mut dump = SceneDump::new(Memory::new(options.limits.max_memory));
-        let ev = parse_and_evaluate(&Input::File(path), &options, &mut dump)?;
+        let ev = parse_and_evaluate(&input, &options, &mut dump)?;
         let out = ev.out;
         let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
         let text = dump.finish(
@@ -114,11 +224,16 @@ pub fn dump_scene(path: &Path, options: &Options) -> Result<Loaded<String>, Fail
 
 /// `rayscene dump --ast`.
 pub fn dump_ast(path: &Path) -> Result<Loaded<String>, Failure> {
-    let path = path.to_path_buf();
+    dump_ast_input(&Input::File(path.to_path_buf()))
+}
+
+/// `rayscene dump --ast` of a file or of text.
+pub fn dump_ast_input(input: &Input) -> Result<Loaded<String>, Failure> {
+    let input = input.clone();
     on_big_stack(move || {
         let mut sources = SourceMap::default();
         let mut names = Interner::default();
-        let (file, _) = read_input(&Input::File(path), None, &mut sources)?;
+        let (file, _) = read_input(&input, None, &mut sources)?;
         let text = sources.get(file).text.clone();
         let start = Instant::now();
         let ast = syntax::parse(&text, file, &mut names, syntax::ReadPlan::for_len(text.len(), None)).map_err(
@@ -160,8 +275,10 @@ struct Evaluated {
     sources: SourceMap,
 }
 
-/// Where a scene comes from.
-enum Input {
+/// Where a scene comes from: a file, or text such as standard input (whose includes are
+/// searched for from the current folder).
+#[derive(Clone, Debug)]
+pub enum Input {
     File(PathBuf),
     Text { name: String, text: String },
 }
@@ -211,6 +328,7 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
         flatten: Duration::ZERO,
         loop_iterations: out.loop_iterations,
         table_bytes: 0,
+        files_parsed: 1 + out.includes_parsed,
     };
     Ok(Evaluated { out, stats, sources })
 }
@@ -266,13 +384,13 @@ fn absolute(path: &Path) -> PathBuf {
 fn on_big_stack<T: Send + 'static>(f: impl FnOnce() -> Result<T, Failure> + Send + 'static) -> Result<T, Failure> {
     match std::thread::Builder::new().name("rayscene-load".into()).stack_size(STACK_SIZE).spawn(f) {
         Ok(thread) => thread.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
-        Err(e) => {
-            let d = Diagnostic::global("rayscene::resources", format!("cannot start the scene loading thread: {e}"))
-                .with_help(format!(
-                    "it needs {} MiB of address space for its stack; raise the limit (`ulimit -v`)",
-                    STACK_SIZE >> 20
-                ));
-            Err(Failure { sources: SourceMap::default(), diagnostics: vec![d], debug: String::new() })
-        }
+        Err(e) => Err(stack_failure(&e)),
     }
+}
+
+fn stack_failure(e: &std::io::Error) -> Failure {
+    let d = Diagnostic::global("rayscene::resources", format!("cannot start the scene loading thread: {e}")).with_help(
+        format!("it needs {} MiB of address space for its stack; raise the limit (`ulimit -v`)", STACK_SIZE >> 20),
+    );
+    Failure { sources: SourceMap::default(), diagnostics: vec![d], debug: String::new() }
 }

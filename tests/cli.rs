@@ -113,7 +113,7 @@ fn scene_errors_exit_1_and_leave_existing_output_untouched() {
 fn unknown_extension_is_refused_before_rendering() {
     let dir = temp_dir("ext");
     let o = rayscene(&["render", &scene("whitted.scn"), "-o", "out.jpg", "--quiet"], &dir);
-    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(o.status.code(), Some(2), "a bad extension is a command-line mistake");
     assert!(stderr(&o).contains(".ppm or .png"), "{}", stderr(&o));
     assert!(!dir.join("out.jpg").exists());
 }
@@ -171,8 +171,11 @@ fn defines_are_visible_to_the_scene() {
     assert!(out.contains("[2.5 0 0 | 0]"), "{out}");
     let o = rayscene(&["dump", &s, "--scene", "-D", "R=\"big\""], &dir);
     assert_eq!(o.status.code(), Some(1), "a string radius must be refused");
-    let o = rayscene(&["dump", &s, "--scene", "-D", "R"], &dir);
-    assert_eq!(o.status.code(), Some(2), "a define without a value is a command-line error");
+    let o = rayscene(&["dump", &s, "--scene", "-D", "R=3", "-D", "R"], &dir);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("[1 0 0 | 0]"), "-D NAME alone means NAME=1");
+    let o = rayscene(&["dump", &s, "--scene", "-D", "1R"], &dir);
+    assert_eq!(o.status.code(), Some(2), "a define that is not a name is a command-line error");
 }
 
 #[test]

@@ -34,7 +34,7 @@ fn parity_scenes_match_pov_ray() {
         let gamma = loaded.value.settings.assumed_gamma;
         let (image, _) = rayscene::render::render(
             loaded.value,
-            &RenderOptions { width: w, height: h, threads: Some(2), antialias: None },
+            &RenderOptions { width: w, height: h, threads: Some(2), antialias: None, ..RenderOptions::default() },
             &|_| {},
         )
         .unwrap();

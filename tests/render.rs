@@ -26,7 +26,7 @@ fn render_scene(path: &Path, width: u32, height: u32) -> Vec<u8> {
     let loaded = rayscene::load::load_scene(path, &options)
         .unwrap_or_else(|f| panic!("{}:\n{}", path.display(), common::render_reports(&f.diagnostics, &f.sources)));
     let gamma = loaded.value.settings.assumed_gamma;
-    let opts = RenderOptions { width, height, threads: Some(2), antialias: None };
+    let opts = RenderOptions { width, height, threads: Some(2), antialias: None, ..RenderOptions::default() };
     let (image, _) = rayscene::render::render(loaded.value, &opts, &|_| {}).expect("render");
     rayscene::image::encode(&image, gamma)
 }

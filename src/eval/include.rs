@@ -2,8 +2,8 @@
 //!
 //! A file is searched for in the including file's folder, then the current directory,
 //! then each `-I` folder, then the built-in library (docs/language.md, Includes). A name without an
-//! extension also tries `.inc`. Each file is read and parsed once per run, however
-//! often it is included; its `#local`s live in a table of its own.
+//! extension also tries `.inc`. Each file is read and parsed once per run (once per
+//! animation), however often it is included; its `#local`s live in a table of its own.
 
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
@@ -28,6 +28,55 @@ enum Origin {
         display: String,
     },
     Builtin(&'static str),
+}
+
+/// Included files already parsed, by their identity (the canonical path). An animation
+/// keeps it from one frame to the next, so that each file is parsed once for the whole
+/// run; a file whose size or modification time has changed since is read again.
+#[derive(Default)]
+pub struct IncludeCache {
+    entries: std::collections::HashMap<PathBuf, CachedInclude>,
+}
+
+struct CachedInclude {
+    ast: Rc<Ast>,
+    file: FileId,
+    /// The file's size and modification time when it was read; `None` for the library.
+    stamp: Option<FileStamp>,
+    /// Whether the stamp has been compared with the file in this run.
+    checked: bool,
+}
+
+type FileStamp = (u64, Option<std::time::SystemTime>);
+
+fn stamp_of(path: &Path) -> Option<FileStamp> {
+    std::fs::metadata(path).ok().map(|m| (m.len(), m.modified().ok()))
+}
+
+impl IncludeCache {
+    /// The cache for a new run: every file is checked again before it is reused.
+    pub fn for_next_run(mut self) -> IncludeCache {
+        for entry in self.entries.values_mut() {
+            entry.checked = false;
+        }
+        self
+    }
+
+    fn get(&mut self, key: &Path) -> Option<(Rc<Ast>, FileId)> {
+        let entry = self.entries.get_mut(key)?;
+        if !entry.checked {
+            if entry.stamp.is_some() && entry.stamp != stamp_of(key) {
+                self.entries.remove(key);
+                return None;
+            }
+            entry.checked = true;
+        }
+        Some((entry.ast.clone(), entry.file))
+    }
+
+    fn insert(&mut self, key: PathBuf, ast: Rc<Ast>, file: FileId, stamp: Option<FileStamp>) {
+        self.entries.insert(key, CachedInclude { ast, file, stamp, checked: true });
+    }
 }
 
 impl Evaluator<'_> {
@@ -151,9 +200,14 @@ impl Evaluator<'_> {
     }
 
     fn load_include(&mut self, name: &str, origin: Origin, key: PathBuf, span: Span) -> EvalResult<(Rc<Ast>, FileId)> {
-        if let Some((ast, file)) = self.include_cache.get(&key) {
-            return Ok((ast.clone(), *file));
+        if let Some(found) = self.include_cache.get(&key) {
+            return Ok(found);
         }
+        // Taken before the file is read, so that a change while it is read shows later.
+        let stamp = match &origin {
+            Origin::File { path, .. } => stamp_of(path),
+            Origin::Builtin(_) => None,
+        };
         // `latin1_at`: the file was not UTF-8 and was read as Latin-1, as POV-Ray reads
         // it; the offset of its first byte that is not UTF-8, for the warning.
         let (text, path, latin1_at): (Rc<str>, Option<PathBuf>, Option<usize>) = match &origin {
@@ -204,10 +258,11 @@ impl Evaluator<'_> {
             crate::syntax::ReadPlan::for_len(text.len(), self.options.threads),
         );
         self.out.include_parse_time += start.elapsed();
+        self.out.includes_parsed += 1;
         match parsed {
             Ok(ast) => {
                 let ast = Rc::new(ast);
-                self.include_cache.insert(key, (ast.clone(), file));
+                self.include_cache.insert(key, ast.clone(), file, stamp);
                 Ok((ast, file))
             }
             Err(errors) => {

@@ -40,14 +40,14 @@ use std::rc::Rc;
 use std::time::Duration;
 
 pub use implicit::{GradientCheck, gradient_warnings};
-pub use include::BUILTIN_INCLUDES;
+pub use include::{BUILTIN_INCLUDES, IncludeCache};
 pub use value::Value;
 
 use crate::budget::{Account, Memory};
 use crate::diag::{Diagnostic, FileId, SourceMap, Span, did_you_mean};
 use crate::scene::GraphSink;
 use crate::scene::graph::{CameraSpec, Colour, Finish, GlobalSettings, Texture};
-use crate::syntax::ast::{Ast, ExprKind, Item, ItemKind};
+use crate::syntax::ast::{ExprKind, Item, ItemKind};
 use crate::syntax::intern::{Interner, Symbol};
 use crate::syntax::keywords::{self, Kw};
 use scope::Scopes;
@@ -117,7 +117,8 @@ impl Dialect {
 pub struct Options {
     /// `image_width`, `image_height`.
     pub image: (u32, u32),
-    pub clock: f64,
+    /// `clock` and the animation's other built-in values.
+    pub clock: Clock,
     /// `-I` folders, searched after the including file's folder and the current one.
     pub include_dirs: Vec<PathBuf>,
     pub defines: Vec<(String, Define)>,
@@ -133,11 +134,33 @@ pub struct Options {
     pub write_dirs: Vec<PathBuf>,
 }
 
+/// The values of `clock`, `frame_number` and their kin for one frame, as POV-Ray gives
+/// them: all zero for a still image.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Clock {
+    pub clock: f64,
+    pub initial_clock: f64,
+    pub final_clock: f64,
+    pub clock_delta: f64,
+    /// Whether the clock was set: by an animation or by a single clock value.
+    pub clock_on: bool,
+    pub frame_number: i64,
+    pub initial_frame: i64,
+    pub final_frame: i64,
+}
+
+impl Clock {
+    /// A still image with `clock` set to `t` (POV-Ray's `+K`).
+    pub fn still(t: f64) -> Clock {
+        Clock { clock: t, clock_on: true, ..Clock::default() }
+    }
+}
+
 impl Default for Options {
     fn default() -> Options {
         Options {
             image: (800, 600),
-            clock: 0.0,
+            clock: Clock::default(),
             include_dirs: Vec::new(),
             defines: Vec::new(),
             limits: Limits::default(),
@@ -160,6 +183,8 @@ pub struct Output {
     pub debug: String,
     /// Time spent parsing included files (the rest of evaluation is "evaluate").
     pub include_parse_time: Duration,
+    /// Include files parsed in this run (not those an earlier frame parsed).
+    pub includes_parsed: u64,
     pub loop_iterations: u64,
     /// The rules the scene was read with.
     pub dialect: Option<Dialect>,
@@ -257,7 +282,7 @@ pub struct Evaluator<'a> {
     pub(crate) macro_depth: usize,
     /// Files being included, outermost first, for cycle detection.
     pub(crate) include_stack: Vec<(PathBuf, Span)>,
-    pub(crate) include_cache: HashMap<PathBuf, (Rc<Ast>, FileId)>,
+    pub(crate) include_cache: IncludeCache,
     pub(crate) rand_streams: Vec<u32>,
     pub(crate) version: f64,
     /// What `#default` has made of the default texture so far.
@@ -309,7 +334,7 @@ impl<'a> Evaluator<'a> {
             macro_calls: 0,
             macro_depth: 0,
             include_stack: Vec::new(),
-            include_cache: HashMap::new(),
+            include_cache: IncludeCache::default(),
             rand_streams: Vec::new(),
             version: 3.7,
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
@@ -362,6 +387,16 @@ impl<'a> Evaluator<'a> {
 
     /// What evaluation produced (warnings and `#debug` text even on failure) and the
     /// errors, if any.
+    /// Starts with the files an earlier run (an animation's earlier frame) parsed.
+    pub fn reuse_includes(&mut self, cache: IncludeCache) {
+        self.include_cache = cache.for_next_run();
+    }
+
+    /// The files this run parsed, for the next.
+    pub fn take_includes(&mut self) -> IncludeCache {
+        std::mem::take(&mut self.include_cache)
+    }
+
     pub fn into_results(mut self) -> (Output, Vec<Diagnostic>) {
         self.close_all_files();
         self.out.loop_iterations = self.loop_iterations;

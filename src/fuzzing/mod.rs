@@ -77,7 +77,7 @@ pub fn render(data: &[u8]) -> bool {
     let Some(scene) = check(data) else { return false };
     let (w, h) = options().image;
     assert!(budget::image_bytes(w, h) < options().limits.max_memory);
-    let opts = RenderOptions { width: w, height: h, threads: Some(1), antialias: None };
+    let opts = RenderOptions { width: w, height: h, threads: Some(1), antialias: None, ..RenderOptions::default() };
     let Ok((image, _)) = render::render(scene, &opts, &|_| {}) else { return false };
     assert_eq!(image.pixels.len(), (w * h) as usize);
     let bytes = crate::image::encode(&image, 1.0);

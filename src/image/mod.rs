@@ -7,6 +7,7 @@
 //! ever opened.
 
 mod buffer;
+pub mod part;
 mod png;
 mod ppm;
 
@@ -174,18 +175,25 @@ pub fn is_same_file(a: &Path, b: &Path) -> bool {
     }
 }
 
-/// Writes `rgb` (8-bit, `width * height * 3` bytes) to `path` atomically.
-pub fn write(path: &Path, format: Format, width: u32, height: u32, rgb: &[u8]) -> std::io::Result<()> {
+/// Text to store in an image file, as (key, text): PPM comments, PNG text chunks.
+pub type Records<'a> = &'a [(&'a str, String)];
+
+/// Writes `rgb` (8-bit, `width * height * 3` bytes) to `path` atomically, with
+/// `records` in the file's header.
+pub fn write(
+    path: &Path,
+    format: Format,
+    (width, height): (u32, u32),
+    rgb: &[u8],
+    records: Records<'_>,
+) -> std::io::Result<()> {
     let (file, tmp) = create_temp(path)?;
     if let Ok(mut g) = IN_PROGRESS.lock() {
         *g = Some(tmp.clone());
     }
     let result = (|| {
         let mut out = BufWriter::new(file);
-        match format {
-            Format::Ppm => ppm::write(&mut out, width, height, rgb)?,
-            Format::Png => png::write(&mut out, width, height, rgb)?,
-        }
+        write_to(&mut out, format, (width, height), rgb, records)?;
         let file = out.into_inner().map_err(|e| e.into_error())?;
         file.sync_all()?;
         std::fs::rename(&tmp, path)
@@ -236,13 +244,24 @@ fn unpredictable() -> u64 {
     ))
 }
 
-/// Writes and flushes; a convenience for tests that compare bytes.
+/// Writes the image to a stream (standard output, a buffer).
+pub fn write_to(
+    out: &mut impl Write,
+    format: Format,
+    (width, height): (u32, u32),
+    rgb: &[u8],
+    records: Records<'_>,
+) -> std::io::Result<()> {
+    match format {
+        Format::Ppm => ppm::write(out, width, height, rgb, records),
+        Format::Png => png::write(out, width, height, rgb, records),
+    }
+}
+
+/// The file's bytes; a convenience for tests that compare them.
 pub fn to_bytes(format: Format, width: u32, height: u32, rgb: &[u8]) -> std::io::Result<Vec<u8>> {
     let mut out = Vec::new();
-    match format {
-        Format::Ppm => ppm::write(&mut out, width, height, rgb)?,
-        Format::Png => png::write(&mut out, width, height, rgb)?,
-    }
+    write_to(&mut out, format, (width, height), rgb, &[])?;
     out.flush()?;
     Ok(out)
 }

@@ -1,6 +1,6 @@
 //! Stage 4: rendering. Pixels are traced in square tiles on a rayon pool; each pixel
 //! depends only on its own coordinates, so the image is the same, bit for bit, for any
-//! number of threads.
+//! number of threads, and a region of the image is the same as that part of the whole.
 
 pub mod atmosphere;
 pub mod camera;
@@ -11,6 +11,8 @@ pub mod shading;
 pub mod surface;
 pub mod trace;
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use glam::DVec3;
@@ -57,14 +59,65 @@ impl RayCounts {
     }
 }
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct RenderOptions {
+    /// The size of the whole image.
     pub width: u32,
     pub height: u32,
     /// Worker threads; `None` uses every core.
     pub threads: Option<usize>,
     /// `None`: one ray through each pixel centre.
     pub antialias: Option<Antialias>,
+    /// Render only this part of the image; `None`: all of it.
+    pub region: Option<Region>,
+    /// Set from another thread to stop the render early.
+    pub cancel: Option<Arc<AtomicBool>>,
+}
+
+/// A rectangle of the image in pixels, from (x0, y0) to (x1, y1), the ends excluded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Region {
+    pub x0: u32,
+    pub y0: u32,
+    pub x1: u32,
+    pub y1: u32,
+}
+
+impl Region {
+    pub fn whole(width: u32, height: u32) -> Region {
+        Region { x0: 0, y0: 0, x1: width, y1: height }
+    }
+
+    pub fn width(&self) -> u32 {
+        self.x1 - self.x0
+    }
+
+    pub fn height(&self) -> u32 {
+        self.y1 - self.y0
+    }
+
+    pub fn pixels(&self) -> u64 {
+        u64::from(self.width()) * u64::from(self.height())
+    }
+
+    /// This region grown by `n` pixels on every side, within a `width` x `height` image.
+    fn grown(&self, n: u32, width: u32, height: u32) -> Region {
+        Region {
+            x0: self.x0.saturating_sub(n),
+            y0: self.y0.saturating_sub(n),
+            x1: (self.x1 + n).min(width),
+            y1: (self.y1 + n).min(height),
+        }
+    }
+
+    fn contains(&self, x: u32, y: u32) -> bool {
+        (self.x0..self.x1).contains(&x) && (self.y0..self.y1).contains(&y)
+    }
+
+    /// The index of pixel (x, y) in this region's row-major pixels.
+    fn index(&self, x: u32, y: u32) -> usize {
+        (y - self.y0) as usize * self.width() as usize + (x - self.x0) as usize
+    }
 }
 
 #[derive(Clone, Debug, Default)]
@@ -76,39 +129,75 @@ pub struct RenderStats {
     pub threads: usize,
 }
 
-/// Why a render could not start.
+/// Why a render did not finish.
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
     #[error("could not start {0} render threads: {1}")]
     Threads(usize, String),
+    #[error("the region {0:?} is not inside the {1}x{2} image")]
+    Region(Region, u32, u32),
+    #[error("the render was cancelled")]
+    Cancelled,
 }
 
-/// Renders the scene. `progress` is called with the number of pixels finished as
-/// each tile completes.
+/// A pool of render threads, kept for many renders (an animation's frames).
+pub struct Renderer {
+    pool: rayon::ThreadPool,
+}
+
+impl Renderer {
+    /// `threads`: `None` for one per core.
+    pub fn new(threads: Option<usize>) -> Result<Renderer, RenderError> {
+        // Reflection and refraction recurse up to max_trace_level (256) deep; give the
+        // workers room for that whatever the platform's default stack.
+        let mut builder = rayon::ThreadPoolBuilder::new().stack_size(RENDER_STACK);
+        if let Some(n) = threads {
+            builder = builder.num_threads(n);
+        }
+        let pool = builder.build().map_err(|e| RenderError::Threads(threads.unwrap_or(0), e.to_string()))?;
+        Ok(Renderer { pool })
+    }
+
+    /// Renders the scene, or the region of it that `opts` names; the image is that
+    /// region's size. `progress` is called with the number of pixels finished as each
+    /// tile completes.
+    pub fn render(
+        &self,
+        scene: Scene,
+        opts: &RenderOptions,
+        progress: &(dyn Fn(u64) + Sync),
+    ) -> Result<(Image, RenderStats), RenderError> {
+        let region = opts.region.unwrap_or(Region::whole(opts.width, opts.height));
+        if region.x0 >= region.x1 || region.y0 >= region.y1 || region.x1 > opts.width || region.y1 > opts.height {
+            return Err(RenderError::Region(region, opts.width, opts.height));
+        }
+        self.pool.install(|| {
+            let start = Instant::now();
+            let tracer = Tracer::new(scene);
+            let build = start.elapsed();
+            let start = Instant::now();
+            let view = View { tracer: &tracer, width: opts.width, height: opts.height, cancel: opts.cancel.as_deref() };
+            let (image, rays) = render_region(&view, region, opts.antialias, progress);
+            if view.cancelled() {
+                return Err(RenderError::Cancelled);
+            }
+            let stats = RenderStats { build, render: start.elapsed(), rays, threads: rayon::current_num_threads() };
+            Ok((image, stats))
+        })
+    }
+}
+
+/// Renders the scene on a pool of its own. `progress` is called with the number of
+/// pixels finished as each tile completes.
 pub fn render(
     scene: Scene,
     opts: &RenderOptions,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<(Image, RenderStats), RenderError> {
-    // Reflection and refraction recurse up to max_trace_level (256) deep; give the
-    // workers room for that whatever the platform's default stack.
-    let mut builder = rayon::ThreadPoolBuilder::new().stack_size(RENDER_STACK);
-    if let Some(n) = opts.threads {
-        builder = builder.num_threads(n);
-    }
-    let pool = builder.build().map_err(|e| RenderError::Threads(opts.threads.unwrap_or(0), e.to_string()))?;
-    pool.install(|| {
-        let start = Instant::now();
-        let tracer = Tracer::new(scene);
-        let build = start.elapsed();
-        let start = Instant::now();
-        let (image, rays) = render_with(&tracer, opts.width, opts.height, opts.antialias, progress);
-        let stats = RenderStats { build, render: start.elapsed(), rays, threads: rayon::current_num_threads() };
-        Ok((image, stats))
-    })
+    Renderer::new(opts.threads)?.render(scene, opts, progress)
 }
 
-/// Renders on the current rayon pool with an already built tracer.
+/// Renders the whole image on the current rayon pool with an already built tracer.
 pub fn render_with(
     tracer: &Tracer,
     width: u32,
@@ -116,64 +205,71 @@ pub fn render_with(
     antialias: Option<Antialias>,
     progress: &(dyn Fn(u64) + Sync),
 ) -> (Image, RayCounts) {
+    let view = View { tracer, width, height, cancel: None };
+    render_region(&view, Region::whole(width, height), antialias, progress)
+}
+
+fn render_region(
+    view: &View<'_>,
+    region: Region,
+    antialias: Option<Antialias>,
+    progress: &(dyn Fn(u64) + Sync),
+) -> (Image, RayCounts) {
     let mut counts = RayCounts::default();
-    let view = View { tracer, width, height };
     let pixels = match antialias {
-        None => pass(width, height, &mut counts, progress, |x, y, c| to_f32(trace_at(&view, x, y, (0.5, 0.5), c))),
-        Some(Antialias { grid, threshold: None }) => pass(width, height, &mut counts, progress, |x, y, c| {
+        None => pass(view, region, &mut counts, progress, |x, y, c| to_f32(trace_at(view, x, y, (0.5, 0.5), c))),
+        Some(Antialias { grid, threshold: None }) => pass(view, region, &mut counts, progress, |x, y, c| {
             let n = grid * grid;
-            let sum: DVec3 = (0..n).map(|i| trace_at(&view, x, y, sampler::sample_offset(x, y, i, grid), c)).sum();
+            let sum: DVec3 = (0..n).map(|i| trace_at(view, x, y, sampler::sample_offset(x, y, i, grid), c)).sum();
             to_f32(sum / f64::from(n))
         }),
-        Some(Antialias { grid, threshold: Some(t) }) => adaptive(&view, grid, t, &mut counts, progress),
+        Some(Antialias { grid, threshold: Some(t) }) => adaptive(view, region, grid, t, &mut counts, progress),
     };
-    (Image { width, height, pixels }, counts)
+    (Image { width: region.width(), height: region.height(), pixels }, counts)
 }
 
 /// POV-Ray's adaptive anti-aliasing (method 1): trace every pixel centre, then
-/// supersample each pixel that differs from its left or top neighbour by at least
-/// `threshold` (and that neighbour), averaging the centre with the n x n samples.
+/// supersample each pixel that differs from a neighbour (left, right, above or below)
+/// by at least `threshold`, averaging the centre with the n x n samples. The centres
+/// are traced one pixel beyond the region, so that its border pixels are decided as
+/// they are in the whole image.
 fn adaptive(
     view: &View<'_>,
+    region: Region,
     grid: u32,
     threshold: f64,
     counts: &mut RayCounts,
     progress: &(dyn Fn(u64) + Sync),
 ) -> Vec<[f32; 3]> {
     let (width, height) = (view.width, view.height);
-    let centres = pass(width, height, counts, progress, |x, y, c| to_f32(trace_at(view, x, y, (0.5, 0.5), c)));
-    let at = |x: u32, y: u32| DVec3::from_array(centres[(y * width + x) as usize].map(f64::from));
-    let mut marked = vec![false; centres.len()];
-    for y in 0..height {
-        for x in 0..width {
-            let here = at(x, y);
-            for (nx, ny) in [(x.wrapping_sub(1), y), (x, y.wrapping_sub(1))] {
-                if nx < width && ny < height && sampler::differs(here, at(nx, ny), threshold) {
-                    marked[(y * width + x) as usize] = true;
-                    marked[(ny * width + nx) as usize] = true;
-                }
-            }
-        }
-    }
+    let around = region.grown(1, width, height);
+    let centres = pass(view, around, counts, progress, |x, y, c| to_f32(trace_at(view, x, y, (0.5, 0.5), c)));
+    let at = |x: u32, y: u32| DVec3::from_array(centres[around.index(x, y)].map(f64::from));
+    let marked = |x: u32, y: u32| {
+        let here = at(x, y);
+        let neighbours = [(x.wrapping_sub(1), y), (x, y.wrapping_sub(1)), (x + 1, y), (x, y + 1)];
+        neighbours.into_iter().any(|(nx, ny)| around.contains(nx, ny) && sampler::differs(here, at(nx, ny), threshold))
+    };
     let n = grid * grid;
-    pass(width, height, counts, &|_| {}, |x, y, c| {
-        let i = (y * width + x) as usize;
-        if !marked[i] {
-            return centres[i];
+    pass(view, region, counts, &|_| {}, |x, y, c| {
+        if !marked(x, y) {
+            return centres[around.index(x, y)];
         }
         let sum: DVec3 = (0..n).map(|s| trace_at(view, x, y, sampler::sample_offset(x, y, s, grid), c)).sum();
         to_f32((at(x, y) + sum) / f64::from(n + 1))
     })
 }
 
-/// Runs `pixel` over the image in parallel tiles and returns the results in row order.
+/// Runs `pixel` over the region in parallel tiles and returns the results in row
+/// order. Once the render is cancelled, the tiles not yet started are left black.
 fn pass(
-    width: u32,
-    height: u32,
+    view: &View<'_>,
+    region: Region,
     counts: &mut RayCounts,
     progress: &(dyn Fn(u64) + Sync),
     pixel: impl Fn(u32, u32, &mut RayCounts) -> [f32; 3] + Sync,
 ) -> Vec<[f32; 3]> {
+    let (width, height) = (region.width(), region.height());
     let tiles: Vec<(u32, u32)> = (0..height.div_ceil(TILE))
         .flat_map(|ty| (0..width.div_ceil(TILE)).map(move |tx| (tx * TILE, ty * TILE)))
         .collect();
@@ -182,10 +278,13 @@ fn pass(
         .map(|&(x0, y0)| {
             let (w, h) = (TILE.min(width - x0), TILE.min(height - y0));
             let mut c = RayCounts::default();
+            if view.cancelled() {
+                return (vec![[0.0; 3]; (w * h) as usize], c);
+            }
             let mut out = Vec::with_capacity((w * h) as usize);
             for y in y0..y0 + h {
                 for x in x0..x0 + w {
-                    out.push(pixel(x, y, &mut c));
+                    out.push(pixel(region.x0 + x, region.y0 + y, &mut c));
                 }
             }
             progress(u64::from(w * h));
@@ -204,11 +303,18 @@ fn pass(
     pixels
 }
 
-/// The tracer and the image it renders into.
+/// The tracer and the whole image it renders into.
 struct View<'a> {
     tracer: &'a Tracer,
     width: u32,
     height: u32,
+    cancel: Option<&'a AtomicBool>,
+}
+
+impl View<'_> {
+    fn cancelled(&self) -> bool {
+        self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+    }
 }
 
 /// The colour of the primary ray through (x + dx, y + dy): (0.5, 0.5) is the centre of

@@ -43,8 +43,11 @@ pub fn centre_pixel(camera: &str, body: &str) -> [f64; 3] {
     let options = rayscene::eval::Options { image: (3, 3), ..rayscene::eval::Options::default() };
     let loaded = rayscene::load::load_scene_text("case.scn", &text, &options)
         .unwrap_or_else(|f| panic!("{}", render_reports(&f.diagnostics, &f.sources)));
-    let (image, _) =
-        render(loaded.value, &RenderOptions { width: 3, height: 3, threads: Some(1), antialias: None }, &|_| {})
-            .unwrap();
+    let (image, _) = render(
+        loaded.value,
+        &RenderOptions { width: 3, height: 3, threads: Some(1), antialias: None, ..RenderOptions::default() },
+        &|_| {},
+    )
+    .unwrap();
     image.pixels[4].map(f64::from)
 }
