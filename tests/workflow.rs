@@ -5,7 +5,7 @@
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 fn rayscene(args: &[&str], cwd: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_rayscene")).args(args).current_dir(cwd).output().expect("run rayscene")
@@ -286,6 +286,23 @@ fn scenes_come_from_stdin_and_images_go_to_stdout() {
     assert!(String::from_utf8_lossy(&o.stdout).contains("ok, 1 object"));
 }
 
+/// `-o -` is refused when standard output is a terminal; `script` (util-linux) gives
+/// the command one.
+#[test]
+fn an_image_is_not_written_to_a_terminal() {
+    if Command::new("script").arg("--version").output().is_err() {
+        eprintln!("skipped: `script` (util-linux) is not installed, so there is no terminal to test with");
+        return;
+    }
+    let dir = temp_dir("terminal");
+    let command =
+        format!("{} render {} -W 4 -H 4 -o -; echo status=$?", env!("CARGO_BIN_EXE_rayscene"), scene("whitted.scn"));
+    let o = Command::new("script").args(["-qec", &command, "/dev/null"]).current_dir(&dir).output().unwrap();
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("refusing to write an image to the terminal"), "{text}");
+    assert!(text.contains("status=2"), "{text}");
+}
+
 #[test]
 fn a_render_ends_with_one_line_unless_quiet() {
     let dir = temp_dir("closing");
@@ -378,18 +395,6 @@ fn an_include_folder_that_does_not_exist_warns() {
     assert!(stderr(&o).contains("warning: the include folder `nowhere` does not exist"), "{}", stderr(&o));
 }
 
-/// Waits until `check` holds, for at most `limit`.
-fn wait_for(limit: Duration, mut check: impl FnMut() -> bool) -> bool {
-    let start = Instant::now();
-    while start.elapsed() < limit {
-        if check() {
-            return true;
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    false
-}
-
 #[test]
 fn watch_renders_again_when_an_include_changes() {
     let dir = temp_dir("watch");
@@ -400,23 +405,39 @@ fn watch_renders_again_when_an_include_changes() {
     let mut child = Command::new(env!("CARGO_BIN_EXE_rayscene"))
         .args(["watch", "w.scn", "-W", "4", "-H", "4", "-o", "w.ppm"])
         .current_dir(&dir)
-        .stderr(Stdio::null())
+        .stderr(Stdio::piped())
         .spawn()
         .expect("start watch");
+    // Each render ends with "watching N files ..." once watch waits for the next change.
+    let (lines, waiting) = std::sync::mpsc::channel();
+    let stderr = child.stderr.take().unwrap();
+    std::thread::spawn(move || {
+        for line in std::io::BufRead::lines(std::io::BufReader::new(stderr)).map_while(Result::ok) {
+            let _ = lines.send(line);
+        }
+    });
+    let next_wait = || loop {
+        match waiting.recv_timeout(Duration::from_secs(30)) {
+            Ok(line) if line.starts_with("watching 2 files") => return true,
+            Ok(_) => {}
+            Err(_) => return false,
+        }
+    };
     let image = dir.join("w.ppm");
-    let first = wait_for(Duration::from_secs(30), || image.exists());
+    let first = next_wait() && image.exists();
     let before = std::fs::read(&image).ok();
     // A mistake keeps the last good image.
     std::fs::write(&inc, "#declare C = rgb <0, 0, 1>\n#declare = ;\n").unwrap();
-    std::thread::sleep(Duration::from_millis(700));
+    let failed_render_done = next_wait();
     let kept = std::fs::read(&image).ok() == before;
     std::fs::write(&inc, "#declare C = rgb <0, 0, 1>;\n").unwrap();
-    let changed = wait_for(Duration::from_secs(30), || std::fs::read(&image).ok().is_some_and(|b| Some(b) != before));
+    let changed = next_wait() && std::fs::read(&image).ok().is_some_and(|b| Some(b) != before);
     let _ = child.kill();
     let _ = child.wait();
     assert!(first, "watch wrote no first image");
+    assert!(failed_render_done, "watch did not try the scene again after the include changed");
     assert!(kept, "a failed render replaced the image");
-    assert!(changed, "watch did not render again after the include changed");
+    assert!(changed, "watch did not render again after the include was fixed");
     let bytes = std::fs::read(&image).unwrap();
     let header = b"P6\n4 4\n255\n".len();
     assert_eq!(&bytes[header..header + 3], &[0, 0, 255], "the new image has the new colour");

@@ -167,11 +167,11 @@ pub fn merge_command(a: MergeArgs) -> Outcome {
     }
     let parts: Vec<part::Part> = match a.parts.iter().map(|p| part::read_part(p)).collect() {
         Ok(parts) => parts,
-        Err(e) => return fail_plain(&e.to_string()),
+        Err(e) => return print::fail_coded("rayscene::merge", &e.to_string()),
     };
     let (w, h, rgb) = match part::merge(&parts) {
         Ok(whole) => whole,
-        Err(e) => return fail_plain(&e.to_string()),
+        Err(e) => return print::fail_coded("rayscene::merge", &e.to_string()),
     };
     if let Err(e) = image::write(&a.output, format, (w, h), &rgb, &[]) {
         return fail_plain(&format!("cannot write `{}`: {}", a.output.display(), rayscene::source::io_reason(&e)));

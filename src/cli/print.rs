@@ -73,7 +73,12 @@ pub fn report_failure(f: &Failure) -> ExitCode {
 
 /// Reports a problem with no place in a scene file; always ends the command with 1.
 pub fn fail_plain(message: &str) -> Outcome {
-    let _ = print_diagnostics(&[Diagnostic::global("rayscene::output", message)], &SourceMap::default());
+    fail_coded("rayscene::output", message)
+}
+
+/// `fail_plain` with the diagnostic's code.
+pub fn fail_coded(code: &'static str, message: &str) -> Outcome {
+    let _ = print_diagnostics(&[Diagnostic::global(code, message)], &SourceMap::default());
     Err(ExitCode::from(1))
 }
 
