@@ -542,15 +542,18 @@ impl Evaluator<'_> {
         Ok(out.into())
     }
 
-    /// A declared map: `#declare M = color_map { ... }`.
+    /// A declared map: `#declare M = color_map { ... }`. Its values are checked where
+    /// it is used, since an `average` takes them as weights of any size and order.
     pub(crate) fn map_value(&mut self, b: &Block) -> EvalResult<Value> {
-        let m = match b.kw {
-            Kw::ColorMap | Kw::ColourMap => MapValue::Pigments(self.colour_map(b)?),
-            Kw::PigmentMap => MapValue::Pigments(self.pigment_map(b)?),
-            Kw::NormalMap => MapValue::Normals(self.normal_map(b)?),
-            Kw::TextureMap => MapValue::Textures(self.texture_map(b)?),
-            _ => MapValue::Slopes(self.slope_map(b)?),
-        };
+        let m = self.weighted_if(true, |ev| {
+            Ok(match b.kw {
+                Kw::ColorMap | Kw::ColourMap => MapValue::Pigments(ev.colour_map(b)?),
+                Kw::PigmentMap => MapValue::Pigments(ev.pigment_map(b)?),
+                Kw::NormalMap => MapValue::Normals(ev.normal_map(b)?),
+                Kw::TextureMap => MapValue::Textures(ev.texture_map(b)?),
+                _ => MapValue::Slopes(ev.slope_map(b)?),
+            })
+        })?;
         Ok(Value::Map(Rc::new(m)))
     }
 

@@ -481,24 +481,8 @@ impl Evaluator<'_> {
                 );
             }
             let v = self.eval_float(&e.key)?;
-            // An `average` map's values are weights, in any order and of any size.
-            let out_of_order = !weights && entries.last().is_some_and(|last| v < last.0);
-            let out_of_range = !weights && !(0.0..=1.0).contains(&v);
-            if out_of_order || out_of_range {
-                let message = if out_of_range {
-                    format!("map values run from 0 to 1, this one is {v}")
-                } else {
-                    "map entries must be in increasing order".to_string()
-                };
-                let label = if out_of_range { "outside 0..1" } else { "smaller than the entry before" };
-                let d = Diagnostic::error("rayscene::map", message, e.key.span)
-                    .with_label(label)
-                    .with_help("write the entries with their values in increasing order, from 0 to 1");
-                if self.out.dialect == Some(Dialect::Pov) {
-                    self.warn(Diagnostic { severity: Severity::Warning, ..d });
-                } else {
-                    return Err(d.into());
-                }
+            if !weights {
+                self.check_map_value(v, entries.last().map(|l| l.0), e.key.span, false)?;
             }
             entries.push((v, e, item.span));
         }
@@ -507,6 +491,35 @@ impl Evaluator<'_> {
                 .map_err(|e| e.with_help("write entries as `[0.5 color rgb 1]`"));
         }
         Ok(MapEntries { entries })
+    }
+
+    /// Checks a map entry's value against the one before (`previous`): in 0..1 and not
+    /// smaller. An error, or a warning in a `.pov` scene, as in POV-Ray. `declared`: the
+    /// value is a declared map's, being used, and `span` is where it is used.
+    fn check_map_value(&mut self, v: f64, previous: Option<f64>, span: Span, declared: bool) -> EvalResult<()> {
+        let out_of_order = previous.is_some_and(|p| v < p);
+        let out_of_range = !(0.0..=1.0).contains(&v);
+        if !out_of_order && !out_of_range {
+            return Ok(());
+        }
+        let (message, label) = match (out_of_range, declared) {
+            (true, false) => (format!("map values run from 0 to 1, this one is {v}"), "outside 0..1"),
+            (false, false) => ("map entries must be in increasing order".into(), "smaller than the entry before"),
+            (true, true) => (format!("map values run from 0 to 1, and this declared map has {v}"), "this map"),
+            (false, true) => ("the entries of this declared map are not in increasing order".into(), "this map"),
+        };
+        let help = if declared {
+            "a map's values run from 0 to 1 in increasing order; only an `average` takes them as weights"
+        } else {
+            "write the entries with their values in increasing order, from 0 to 1"
+        };
+        let d = Diagnostic::error("rayscene::map", message, span).with_label(label).with_help(help);
+        if self.out.dialect == Some(Dialect::Pov) {
+            self.warn(Diagnostic { severity: Severity::Warning, ..d });
+            Ok(())
+        } else {
+            Err(d.into())
+        }
     }
 
     /// `color_map { [v colour] ... }` (or a declared colour map inside it).
@@ -565,7 +578,15 @@ impl Evaluator<'_> {
             && let ItemKind::Value(e) = &item.kind
         {
             let v = self.eval(e)?;
-            if let Value::Map(_) = v {
+            if let Value::Map(m) = &v {
+                // A declared map's values were left unchecked, for an `average`.
+                if !self.map_weights {
+                    let mut previous = None;
+                    for value in m.values() {
+                        self.check_map_value(value, previous, e.span, true)?;
+                        previous = Some(value);
+                    }
+                }
                 *declared = Some(v);
                 return Ok(MapEntries { entries: Vec::new() });
             }

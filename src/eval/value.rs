@@ -73,6 +73,19 @@ impl MapValue {
             MapValue::Slopes(_) => "a slope map",
         }
     }
+
+    /// The entries' values, in the order written.
+    pub fn values(&self) -> Vec<f64> {
+        fn of<T>(m: &[(f64, T)]) -> Vec<f64> {
+            m.iter().map(|(v, _)| *v).collect()
+        }
+        match self {
+            MapValue::Pigments(m) => of(m),
+            MapValue::Normals(m) => of(m),
+            MapValue::Textures(m) => of(m),
+            MapValue::Slopes(m) => of(m),
+        }
+    }
 }
 
 /// A vector of 2 to 5 components.

@@ -188,20 +188,24 @@ impl Scanner<'_> {
         self.pos += 1;
         while self.pos < self.src.len() {
             match self.src[self.pos] {
-                b'\\' if self.peek(1) != b'\n' => self.pos += 2,
+                b'\\' => self.pos += 2,
                 b'"' => {
                     self.pos += 1;
                     return;
                 }
-                b'\n' => break,
                 _ => self.pos += 1,
             }
         }
-        let end = self.pos.min(self.src.len());
+        // Strings may span lines, so this one runs to the end of the file; point at its
+        // first line.
+        let line_end = self.src[start..].iter().position(|&b| b == b'\n').map_or(self.src.len(), |n| start + n);
+        let end = line_end.min(self.src.len());
         self.errors.push(
             Diagnostic::error("rayscene::unterminated_string", "unterminated string", self.span(start, end))
                 .with_label("this string has no closing quote")
-                .with_help("add a `\"` before the end of the line; strings cannot span lines"),
+                .with_help(
+                    "add a `\"` where the string ends; strings may span lines, so it runs to the end of the file",
+                ),
         );
     }
 
@@ -457,7 +461,7 @@ fn directive_block_end(src: &[u8], start: usize) -> Option<usize> {
             b'/' if src.get(p + 1) == Some(&b'*') => p = block_comment_end(src, p).unwrap_or(src.len()),
             b'"' => {
                 p += 1;
-                while p < src.len() && src[p] != b'"' && src[p] != b'\n' {
+                while p < src.len() && src[p] != b'"' {
                     p += if src[p] == b'\\' { 2 } else { 1 };
                 }
                 p += 1;

@@ -91,7 +91,7 @@ fn string_end(src: &[u8], start: usize) -> usize {
     while p < src.len() {
         match src[p] {
             b'\\' => p += 2,
-            b'"' | b'\n' => return p + 1,
+            b'"' => return p + 1,
             _ => p += 1,
         }
     }

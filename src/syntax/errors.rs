@@ -139,7 +139,7 @@ fn hint(err: &pest::error::Error<Rule>, found: &Found<'_>) -> Option<String> {
 pub(super) fn rule_phrase(rule: Rule) -> &'static str {
     match rule {
         Rule::EOI => "the end of the file",
-        Rule::WHITESPACE | Rule::COMMENT | Rule::block_rest | Rule::block_comment => "a comment",
+        Rule::WHITESPACE | Rule::lone_hash | Rule::COMMENT | Rule::block_rest | Rule::block_comment => "a comment",
         Rule::ident_start | Rule::ident_char | Rule::ident => "a name",
         Rule::word | Rule::keyword | Rule::keyword_text | Rule::block_kw => "a keyword",
         Rule::number | Rule::number_core | Rule::exponent | Rule::bad_number => "a number",

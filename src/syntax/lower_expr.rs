@@ -64,7 +64,7 @@ impl Lowerer<'_> {
                 self.errors.push(
                     Diagnostic::error("rayscene::unterminated_string", "unterminated string", span)
                         .with_label("this string has no closing quote")
-                        .with_help("add a `\"` before the end of the line"),
+                        .with_help("add a `\"` where the string ends"),
                 );
                 Expr { kind: ExprKind::Str("".into()), span }
             }
