@@ -30,6 +30,7 @@ cases=(
   "csg10k|csg10k.pov|800|600||-A"
   "isosurface|isosurface.pov|640|480||-A"
   "patterns|patterns.pov|1920|1080||-A"
+  "lights|lights.pov|1920|1080||-A"
   "loops-anim|../scenes/loops.scn|320|240|--frames 1..100|-A +KFI1 +KFF100"
 )
 

@@ -177,13 +177,50 @@ fn square_to_disc(a: f64, b: f64) -> (f64, f64) {
 pub struct AreaSampler<'a, F: FnMut(u32, u32) -> DVec3> {
     area: &'a AreaLight,
     sample: F,
-    grid: Vec<Option<DVec3>>,
+    grid: Grid,
+}
+
+/// Grids up to this many points keep their samples on the stack: the sampler runs for
+/// every light at every shaded point.
+const INLINE_GRID: usize = 81;
+
+/// The samples taken so far, by grid index.
+enum Grid {
+    Inline { taken: u128, samples: [DVec3; INLINE_GRID] },
+    Heap(Vec<Option<DVec3>>),
+}
+
+impl Grid {
+    fn new(n: usize) -> Grid {
+        if n <= INLINE_GRID {
+            Grid::Inline { taken: 0, samples: [DVec3::ZERO; INLINE_GRID] }
+        } else {
+            Grid::Heap(vec![None; n])
+        }
+    }
+
+    fn get(&self, i: usize) -> Option<DVec3> {
+        match self {
+            Grid::Inline { taken, samples } => (taken >> i & 1 == 1).then(|| samples[i]),
+            Grid::Heap(v) => v[i],
+        }
+    }
+
+    fn set(&mut self, i: usize, c: DVec3) {
+        match self {
+            Grid::Inline { taken, samples } => {
+                *taken |= 1 << i;
+                samples[i] = c;
+            }
+            Grid::Heap(v) => v[i] = Some(c),
+        }
+    }
 }
 
 impl<'a, F: FnMut(u32, u32) -> DVec3> AreaSampler<'a, F> {
     pub fn new(area: &'a AreaLight, sample: F) -> Self {
         let n = (area.size1 * area.size2) as usize;
-        AreaSampler { area, sample, grid: vec![None; n] }
+        AreaSampler { area, sample, grid: Grid::new(n) }
     }
 
     /// The light's visibility (its shadow colour) over the whole grid.
@@ -193,11 +230,11 @@ impl<'a, F: FnMut(u32, u32) -> DVec3> AreaSampler<'a, F> {
 
     fn at(&mut self, u: u32, v: u32) -> DVec3 {
         let i = (v * self.area.size1 + u) as usize;
-        if let Some(c) = self.grid[i] {
+        if let Some(c) = self.grid.get(i) {
             return c;
         }
         let c = (self.sample)(u, v);
-        self.grid[i] = Some(c);
+        self.grid.set(i, c);
         c
     }
 

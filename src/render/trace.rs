@@ -274,7 +274,8 @@ impl Tracer {
         let light = &self.lights[i];
         match light.area {
             Some(area) if inc.area => AreaSampler::new(&area, |u, v| {
-                let q = lights::area_point(light, &area, p, u, v, lights::jitter(p, i, u, v));
+                let jitter = if area.jitter { lights::jitter(p, i, u, v) } else { (0.0, 0.0) };
+                let q = lights::area_point(light, &area, p, u, v, jitter);
                 // A parallel light's grid is centred where the point's own ray meets the
                 // light's plane, as in POV-Ray, so its shadows look alike everywhere.
                 let to = if light.parallel { inc.l * inc.dist + (q - light.location) } else { q - p };
