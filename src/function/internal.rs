@@ -2,10 +2,18 @@
 //! POV-Ray's documented definitions. Each takes x, y, z and then its own parameters;
 //! the surface is where the value is 0, the inside where it is negative.
 
+use crate::pattern::noise::{NoiseGenerator, noise};
+
 /// How many arguments internal function `id` takes (x, y, z included), or `None` if
 /// rayscene does not have it.
 pub fn arity(id: u16) -> Option<usize> {
     Some(match id {
+        // f_ph, f_r, f_th: the point's latitude angle, distance and longitude angle.
+        47 | 57 | 69 => 3,
+        // f_noise3d: solid noise with the default generator.
+        76 => 3,
+        // f_noise_generator: solid noise with the generator given.
+        78 => 4,
         // f_rounded_box: radius of curvature, then the box's half sizes.
         60 => 7,
         // f_sphere: radius.
@@ -102,12 +110,20 @@ pub fn name(id: u16) -> Option<&'static str> {
 }
 
 /// The internal functions rayscene has, for help lines.
-pub const AVAILABLE: &str = "internal(60) f_rounded_box, internal(61) f_sphere and internal(70) f_torus";
+pub const AVAILABLE: &str = "internal(47) f_ph, internal(57) f_r, internal(60) f_rounded_box, internal(61) \
+     f_sphere, internal(69) f_th, internal(70) f_torus, internal(76) f_noise3d and internal(78) f_noise_generator";
 
 /// Evaluates internal function `id`; `a` has `arity(id)` values.
 pub fn call(id: u16, a: &[f64]) -> f64 {
     let (x, y, z) = (a[0], a[1], a[2]);
     match id {
+        // The angle from the +y axis, 0 to pi, as POV-Ray gives it (f_ph(1, 1, 0) is pi/4).
+        47 => (x * x + z * z).sqrt().atan2(y),
+        57 => (x * x + y * y + z * z).sqrt(),
+        // The angle about y from +z towards +x (f_th(1, 0, 0) is pi/2).
+        69 => x.atan2(z),
+        76 => noise(glam::DVec3::new(x, y, z), NoiseGenerator::default()),
+        78 => noise(glam::DVec3::new(x, y, z), NoiseGenerator::from_number(a[3].round() as i64)),
         60 => rounded_box(x, y, z, a[3], a[4], a[5], a[6]),
         61 => (x * x + y * y + z * z).sqrt() - a[3],
         70 => {
@@ -125,4 +141,36 @@ fn rounded_box(x: f64, y: f64, z: f64, r: f64, sx: f64, sy: f64, sz: f64) -> f64
     let dy = (y.abs() - (sy - r)).max(0.0);
     let dz = (z.abs() - (sz - r)).max(0.0);
     (dx * dx + dy * dy + dz * dz).sqrt() - r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+    /// The values POV-Ray 3.7 prints for the same calls.
+    #[test]
+    fn angles_and_radius_match_pov_ray() {
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        assert!(close(call(69, &[1.0, 0.0, 0.0]), FRAC_PI_2));
+        assert!(close(call(69, &[0.0, 0.0, 1.0]), 0.0));
+        assert!(close(call(69, &[-1.0, 0.0, 0.0]), -FRAC_PI_2));
+        assert!(close(call(69, &[0.0, 5.0, -1.0]), PI));
+        assert!(close(call(47, &[0.0, 1.0, 0.0]), 0.0));
+        assert!(close(call(47, &[1.0, 1.0, 0.0]), FRAC_PI_4));
+        assert!(close(call(47, &[0.0, -1.0, 0.0]), PI));
+        assert!(close(call(57, &[1.0, 2.0, 2.0]), 3.0));
+    }
+
+    #[test]
+    fn noise_functions_use_their_generator() {
+        let p = [0.3, 0.7, 1.1];
+        let n = call(76, &p);
+        assert!((0.0..=1.0).contains(&n));
+        assert_eq!(n, call(78, &[0.3, 0.7, 1.1, 2.0]), "f_noise3d is generator 2, the default");
+        assert_ne!(call(78, &[0.3, 0.7, 1.1, 1.0]), call(78, &[0.3, 0.7, 1.1, 3.0]));
+        for id in [47, 57, 69, 76, 78] {
+            assert!(arity(id).is_some() && name(id).is_some(), "{id}");
+        }
+    }
 }
