@@ -13,9 +13,12 @@ use std::sync::Arc;
 use super::value::Value;
 use super::{EvalResult, Evaluator, error};
 use crate::diag::Span;
-use crate::function::{BinOp, Builder, F1, F2, Function, Op, internal};
+use crate::function::{BinOp, Builder, F1, F2, Function, GREY, Op, internal};
+use crate::scene::build::{StandalonePigment, over_budget, standalone_pattern};
+use crate::scene::graph::Pigment;
 use crate::syntax::ast::{BinaryOp, Expr, ExprKind, FunctionDef, Ident, UnaryOp};
 use crate::syntax::intern::Symbol;
+use crate::syntax::keywords::Kw;
 use crate::syntax::keywords::{Builtin, Constant, Member};
 
 /// Arguments a function may take.
@@ -78,16 +81,36 @@ impl Evaluator<'_> {
         Ok(Value::Function(Arc::new(b.finish(arity))))
     }
 
-    /// `function { pigment { ... } }` and `function { pattern { ... } }`.
+    /// `function { pigment { ... } }`: the pigment's colour at (x, y, z), and
+    /// `function { pattern { ... } }`: the pattern's value there, from 0 to 1.
     fn native_function(&mut self, b: &crate::syntax::ast::Block, _span: Span) -> EvalResult<Value> {
-        Err(crate::diag::Diagnostic::error(
-            super::UNAVAILABLE_FUNCTION,
-            format!("a function of a `{}` is not supported by rayscene", b.kw.text()),
-            b.keyword,
-        )
-        .with_label("not supported")
-        .with_help("write the function out with `function { ... }`")
-        .into())
+        let native: crate::function::Native = match b.kw {
+            Kw::Pigment => {
+                let pigment = self.pigment(b, Pigment::default())?;
+                let flat = StandalonePigment::new(&pigment, &self.memory).map_err(|e| over_budget(e, b.span))?;
+                Arc::new(move |p| flat.at(p))
+            }
+            Kw::Pattern => {
+                let Some((spec, list)) = standalone_pattern(&self.pigment(b, Pigment::default())?) else {
+                    return error("this `pattern` has no pattern", b.span, "no pattern")
+                        .map_err(|e| e.with_help("name one, as in `function { pattern { bozo scale 0.5 } }`"));
+                };
+                // A list pattern's value is the index it picks, as in POV-Ray.
+                Arc::new(move |p| {
+                    let v = if list { spec.block(p) as f64 } else { spec.evaluate(p) };
+                    [v, 0.0, 0.0, 0.0, 0.0]
+                })
+            }
+            _ => {
+                return error(
+                    format!("a function of a `{}` is not one POV-Ray has", b.kw.text()),
+                    b.keyword,
+                    "expected `pigment` or `pattern`",
+                )
+                .map_err(|e| e.with_help("write `function { pigment { ... } }` or `function { pattern { ... } }`"));
+            }
+        };
+        Ok(Value::Function(Arc::new(Function::native(native, b.kw == Kw::Pigment))))
     }
 
     /// `F(a, b, ...)` in the scene language: a float, or a colour for a pigment function.
@@ -384,16 +407,38 @@ impl Compiler {
             );
         }
         if let Some(m) = member {
-            return error(
-                format!("`.{}` of a function's result is not supported yet", m.text()),
-                span,
-                "not supported",
-            );
+            let Some(native) = f.colour_native().cloned() else {
+                return error(
+                    format!(
+                        "`.{}` takes a channel of a pigment function's colour, and `{}` is not one",
+                        m.text(),
+                        ev.name(name.sym)
+                    ),
+                    span,
+                    "not a pigment function",
+                );
+            };
+            self.args(ev, args)?;
+            let i = self.b.native(native);
+            self.b.push(Op::Native(i, channel(m)));
+            return Ok(());
         }
         self.args(ev, args)?;
         let i = self.b.callee(f);
         self.b.push(Op::Call(i));
         Ok(())
+    }
+}
+
+/// The colour channel `.m` takes, for [`Op::Native`].
+fn channel(m: Member) -> u8 {
+    match m {
+        Member::X | Member::U | Member::Red => 0,
+        Member::Y | Member::V | Member::Green => 1,
+        Member::Z | Member::Blue => 2,
+        Member::Filter => 3,
+        Member::T | Member::Transmit => 4,
+        Member::Gray | Member::Grey => GREY,
     }
 }
 

@@ -23,6 +23,8 @@ pub struct Function {
     max_stack: usize,
     /// Local slots, for the running variable of `sum` and `prod`.
     locals: usize,
+    /// A pigment function: a call in the scene gives the colour of `natives[0]`.
+    colour: bool,
 }
 
 impl std::fmt::Debug for Function {
@@ -116,9 +118,13 @@ pub enum Op {
     Call(u32),
     /// Calls internal function `id` with the top `argc` values.
     Internal(u16, u8),
-    /// Calls `natives[i]` at the point made of the top three values, keeping channel `c`.
+    /// Calls `natives[i]` at the point made of the top three values, keeping channel `c`
+    /// (0 to 4: red, green, blue, filter, transmit; [`GREY`]: their grey).
     Native(u32, u8),
 }
+
+/// The channel of [`Op::Native`] that is the grey of the colour's red, green and blue.
+pub const GREY: u8 = 5;
 
 /// Where a function is being assembled.
 #[derive(Default)]
@@ -197,6 +203,7 @@ impl Builder {
             natives: self.natives,
             max_stack: self.max_stack,
             locals: self.locals,
+            colour: false,
         }
     }
 }
@@ -218,9 +225,26 @@ impl Function {
         }
     }
 
-    /// A pigment function's colour: the one native it calls, with all five channels.
+    /// A function of x, y and z that evaluates `native` there: a pattern's value (in the
+    /// first channel), or with `colour` a pigment's colour.
+    pub fn native(native: Native, colour: bool) -> Function {
+        let mut b = Builder::default();
+        for i in 0..3 {
+            b.push(Op::Arg(i));
+        }
+        let i = b.native(native);
+        b.push(Op::Native(i, 0));
+        Function { colour, ..b.finish(3) }
+    }
+
+    /// A pigment function's evaluator, for a call that takes one of its channels.
+    pub fn colour_native(&self) -> Option<&Native> {
+        self.natives.first().filter(|_| self.colour)
+    }
+
+    /// A pigment function's colour, with all five channels; `None` for other functions.
     pub fn eval_colour(&self, args: &[f64]) -> Option<[f64; 5]> {
-        let native = self.natives.first()?;
+        let native = self.colour_native()?;
         let p = |i: usize| args.get(i).copied().unwrap_or(0.0);
         Some(native(glam::DVec3::new(p(0), p(1), p(2))))
     }
@@ -302,7 +326,12 @@ impl Function {
                 Op::Native(i, channel) => {
                     sp -= 3;
                     let p = glam::DVec3::new(stack[sp], stack[sp + 1], stack[sp + 2]);
-                    let v = (self.natives[i as usize])(p)[channel as usize];
+                    let c = (self.natives[i as usize])(p);
+                    let v = if channel == GREY {
+                        crate::colour::grey(glam::DVec3::new(c[0], c[1], c[2]))
+                    } else {
+                        c[channel as usize]
+                    };
                     push(stack, &mut sp, v);
                 }
             }

@@ -184,7 +184,9 @@ pub struct AreaSampler<'a, F: FnMut(u32, u32) -> DVec3> {
 /// every light at every shaded point.
 const INLINE_GRID: usize = 81;
 
-/// The samples taken so far, by grid index.
+/// The samples taken so far, by grid index. The inline variant is large on purpose: it
+/// lives on the stack for one shaded point, instead of a heap allocation per point.
+#[allow(clippy::large_enum_variant)]
 enum Grid {
     Inline { taken: u128, samples: [DVec3; INLINE_GRID] },
     Heap(Vec<Option<DVec3>>),

@@ -5,7 +5,9 @@
 pub mod atmosphere;
 pub mod camera;
 pub mod lights;
-pub mod pigment;
+/// Pigment evaluation lives with the flattened scene it reads, so that the interpreter
+/// can evaluate a pigment function too.
+pub use crate::scene::pigment;
 pub mod sampler;
 pub mod shading;
 pub mod surface;

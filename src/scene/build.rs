@@ -494,16 +494,62 @@ impl Materials {
 
     /// `world_from_frame` is where the pigment's enclosing space sits in the world.
     fn pigment(&mut self, p: &Pigment, world_from_frame: DAffine3, memory: &Memory) -> Result<FlatPigment, OverBudget> {
-        let world_from_pattern = world_from_frame * p.transform.matrix();
-        Ok(match &p.pattern {
-            Pattern::Solid(c) => FlatPigment::Solid(c.to_array().map(|v| v as f32)),
-            Pattern::Mapped(m) => {
-                let entries = flat_entries(&m.entries, |e| self.pigment(e, world_from_pattern, memory))?;
-                let node = PatternNode { spec: world_spec(&m.spec, world_from_pattern), entries };
-                budget::push(&mut self.patterns, node, memory)?;
-                FlatPigment::Pattern((self.patterns.len() - 1) as u32)
-            }
-        })
+        flatten_pigment(p, world_from_frame, &mut self.patterns, memory)
+    }
+}
+
+/// Flattens `p`, whose enclosing space sits at `world_from_frame`, appending its
+/// pattern nodes to `patterns`.
+fn flatten_pigment(
+    p: &Pigment,
+    world_from_frame: DAffine3,
+    patterns: &mut Vec<PatternNode<FlatPigment>>,
+    memory: &Memory,
+) -> Result<FlatPigment, OverBudget> {
+    let world_from_pattern = world_from_frame * p.transform.matrix();
+    Ok(match &p.pattern {
+        Pattern::Solid(c) => FlatPigment::Solid(c.to_array().map(|v| v as f32)),
+        Pattern::Mapped(m) => {
+            let entries = flat_entries(&m.entries, |e| flatten_pigment(e, world_from_pattern, patterns, memory))?;
+            let node = PatternNode { spec: world_spec(&m.spec, world_from_pattern), entries };
+            budget::push(patterns, node, memory)?;
+            FlatPigment::Pattern((patterns.len() - 1) as u32)
+        }
+    })
+}
+
+/// The pattern of a `pattern { ... }` block (read as a pigment), placed in the space it
+/// was declared in, for a pattern function; whether it picks from a list (`checker`,
+/// `hexagon`, `brick`), whose value is then the index it picks. `None` for a pigment
+/// with no pattern.
+pub fn standalone_pattern(p: &Pigment) -> Option<(PatternSpec, bool)> {
+    match &p.pattern {
+        Pattern::Solid(_) => None,
+        Pattern::Mapped(m) => {
+            let list = matches!(m.entries, Entries::List(_));
+            Some((world_spec(&m.spec, p.transform.matrix()), list))
+        }
+    }
+}
+
+/// A pigment flattened on its own, for a pigment function: evaluated at points of the
+/// space it was declared in.
+pub struct StandalonePigment {
+    root: FlatPigment,
+    patterns: Vec<PatternNode<FlatPigment>>,
+}
+
+impl StandalonePigment {
+    pub fn new(p: &Pigment, memory: &Memory) -> Result<StandalonePigment, OverBudget> {
+        let mut patterns = Vec::new();
+        let root = flatten_pigment(p, DAffine3::IDENTITY, &mut patterns, memory)?;
+        Ok(StandalonePigment { root, patterns })
+    }
+
+    /// The colour at `at`: red, green, blue, filter, transmit.
+    pub fn at(&self, at: DVec3) -> [f64; 5] {
+        let s = super::pigment::sample(self.root, at, &self.patterns);
+        [s.rgb.x, s.rgb.y, s.rgb.z, s.filter, s.transmit]
     }
 }
 

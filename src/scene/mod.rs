@@ -10,6 +10,7 @@ pub mod dump;
 pub mod flat;
 pub mod flatten;
 pub mod graph;
+pub mod pigment;
 pub mod shapes;
 
 pub use build::{GraphSink, SceneBuilder};

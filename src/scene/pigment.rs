@@ -1,4 +1,5 @@
-//! Evaluating a flattened pigment at a world-space point.
+//! Evaluating a flattened pigment at a world-space point: for the tracer, and for
+//! pigment functions (`function { pigment { ... } }`).
 
 use glam::DVec3;
 
