@@ -37,7 +37,9 @@ impl SceneArgs {
         Options {
             image: (self.width, self.height),
             clock: self.clock.map(Clock::still).unwrap_or_default(),
-            include_dirs: self.include.clone(),
+            // POV-Ray's own include folder comes after the -I folders (and before the
+            // built-in library), so that its textures.inc and shapes.inc work as they are.
+            include_dirs: self.include.iter().cloned().chain(rayscene::eval::installed_pov_include_dirs()).collect(),
             defines: self.define.clone(),
             limits: rayscene::eval::Limits {
                 max_loop_iterations: self.max_loop_iterations,

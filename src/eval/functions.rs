@@ -13,7 +13,7 @@ use std::sync::Arc;
 use super::value::Value;
 use super::{EvalResult, Evaluator, error};
 use crate::diag::Span;
-use crate::function::{BinOp, Builder, F1, F2, Function, GREY, Op, internal};
+use crate::function::{BinOp, Builder, F1, F2, Function, GREY, Op, Returns, internal};
 use crate::scene::build::{StandalonePigment, over_budget, standalone_pattern};
 use crate::scene::graph::Pigment;
 use crate::syntax::ast::{BinaryOp, Expr, ExprKind, FunctionDef, Ident, UnaryOp};
@@ -81,10 +81,25 @@ impl Evaluator<'_> {
         Ok(Value::Function(Arc::new(b.finish(arity))))
     }
 
-    /// `function { pigment { ... } }`: the pigment's colour at (x, y, z), and
-    /// `function { pattern { ... } }`: the pattern's value there, from 0 to 1.
+    /// `function { pigment { ... } }`: the pigment's colour at (x, y, z);
+    /// `function { pattern { ... } }`: the pattern's value there, from 0 to 1; and
+    /// `function { spline { ... } }`: the spline's vector at t.
     fn native_function(&mut self, b: &crate::syntax::ast::Block, _span: Span) -> EvalResult<Value> {
+        let (arity, returns) = match b.kw {
+            Kw::Pigment => (3, Returns::Colour),
+            Kw::Spline => (1, Returns::Vector(0)),
+            _ => (3, Returns::Float),
+        };
+        let mut returns = returns;
         let native: crate::function::Native = match b.kw {
+            Kw::Spline => {
+                let Value::Spline(s) = self.spline(b)? else {
+                    return error("this `spline` gives no spline", b.span, "not a spline");
+                };
+                let s: super::splines::Spline = (*s).clone();
+                returns = Returns::Vector(s.len);
+                Arc::new(move |p| s.at(p.x).v)
+            }
             Kw::Pigment => {
                 let pigment = self.pigment(b, Pigment::default())?;
                 let flat = StandalonePigment::new(&pigment, &self.memory).map_err(|e| over_budget(e, b.span))?;
@@ -105,12 +120,12 @@ impl Evaluator<'_> {
                 return error(
                     format!("a function of a `{}` is not one POV-Ray has", b.kw.text()),
                     b.keyword,
-                    "expected `pigment` or `pattern`",
+                    "expected `pigment`, `pattern` or `spline`",
                 )
-                .map_err(|e| e.with_help("write `function { pigment { ... } }` or `function { pattern { ... } }`"));
+                .map_err(|e| e.with_help("write `function { pigment { ... } }`, or of a `pattern` or a `spline`"));
             }
         };
-        Ok(Value::Function(Arc::new(Function::native(native, b.kw == Kw::Pigment))))
+        Ok(Value::Function(Arc::new(Function::native(native, arity, returns))))
     }
 
     /// `F(a, b, ...)` in the scene language: a float, or a colour for a pigment function.
@@ -132,9 +147,10 @@ impl Evaluator<'_> {
         for a in args {
             values.push(self.eval_float(a)?);
         }
-        Ok(match f.eval_colour(&values) {
-            Some(c) => Value::Colour(c),
-            None => Value::Float(f.eval(&values)),
+        Ok(match (f.returns, f.eval_channels(&values)) {
+            (Returns::Colour, Some(c)) => Value::Colour(c),
+            (Returns::Vector(n), Some(c)) => Value::Vector(super::value::Vector::new(&c[..n as usize])),
+            _ => Value::Float(f.eval(&values)),
         })
     }
 }
@@ -407,18 +423,22 @@ impl Compiler {
             );
         }
         if let Some(m) = member {
-            let Some(native) = f.colour_native().cloned() else {
+            let Some(native) = f.channel_native().cloned() else {
                 return error(
                     format!(
-                        "`.{}` takes a channel of a pigment function's colour, and `{}` is not one",
+                        "`.{}` takes a channel of a pigment or spline function's result, and `{}` is neither",
                         m.text(),
                         ev.name(name.sym)
                     ),
                     span,
-                    "not a pigment function",
+                    "neither a pigment nor a spline function",
                 );
             };
             self.args(ev, args)?;
+            // A native reads a point: the coordinates a spline function lacks are 0.
+            for _ in f.arity..3 {
+                self.b.push(Op::Const(0.0));
+            }
             let i = self.b.native(native);
             self.b.push(Op::Native(i, channel(m)));
             return Ok(());

@@ -18,6 +18,22 @@ use crate::syntax::ast::{Ast, Expr, Item, ItemKind};
 pub const BUILTIN_INCLUDES: &[(&str, &str)] =
     &[("colors.inc", include_str!("library/colors.inc")), ("finish.inc", include_str!("library/finish.inc"))];
 
+/// POV-Ray's own include folders, where POV-Ray is installed, for the search after the
+/// `-I` folders: those `POVRAY_INCLUDE` names (separated like `PATH`), or else the first
+/// of the usual install locations that exists.
+pub fn installed_pov_include_dirs() -> Vec<PathBuf> {
+    if let Some(list) = std::env::var_os("POVRAY_INCLUDE") {
+        return std::env::split_paths(&list).filter(|d| d.is_dir()).collect();
+    }
+    const USUAL: &[&str] = &[
+        "/usr/share/povray-3.7/include",
+        "/usr/local/share/povray-3.7/include",
+        "/opt/homebrew/share/povray-3.7/include",
+        "/usr/share/povray/include",
+    ];
+    USUAL.iter().map(PathBuf::from).find(|d| d.is_dir()).into_iter().collect()
+}
+
 /// Where a resolved include comes from.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 enum Origin {

@@ -397,6 +397,11 @@ impl Sink for PigmentBody {
                 match ev.eval(e)? {
                     // A declared pigment replaces the whole pigment.
                     Value::Pigment(p) => self.replace((*p).clone()),
+                    // `function { ... }`: the pattern is the function's value.
+                    Value::Function(f) => {
+                        self.draft.pattern = Some(function_pattern(&f, e.span)?);
+                        self.draft.at = Some(e.span);
+                    }
                     // A colour replaces the pattern; transforms are kept.
                     v => {
                         if let Value::Float(f) = v {
@@ -465,6 +470,24 @@ impl Sink for PigmentBody {
             _ => misplaced(item, &describe(item), "a pigment"),
         }
     }
+}
+
+/// A function of x, y and z as a pattern.
+fn function_pattern(
+    f: &std::sync::Arc<crate::function::Function>,
+    span: Span,
+) -> EvalResult<crate::pattern::patterns::Pattern> {
+    if f.arity != 3 {
+        return error(
+            format!("a function pattern takes x, y and z, and this function takes {}", f.arity),
+            span,
+            "not a function of x, y, z",
+        );
+    }
+    let f = f.clone();
+    let value = move |p: glam::DVec3| f.eval(&[p.x, p.y, p.z]);
+    let value = crate::pattern::patterns::ScalarFunction(std::sync::Arc::new(value));
+    Ok(crate::pattern::patterns::Pattern::Function(value))
 }
 
 /// Whether `s` is the pattern keyword just read into `draft` (not a modifier).

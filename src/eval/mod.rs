@@ -40,7 +40,7 @@ use std::rc::Rc;
 use std::time::Duration;
 
 pub use implicit::{GradientCheck, gradient_warnings};
-pub use include::{BUILTIN_INCLUDES, IncludeCache};
+pub use include::{BUILTIN_INCLUDES, IncludeCache, installed_pov_include_dirs};
 pub use value::Value;
 
 use crate::budget::{Account, Memory};

@@ -23,8 +23,18 @@ pub struct Function {
     max_stack: usize,
     /// Local slots, for the running variable of `sum` and `prod`.
     locals: usize,
-    /// A pigment function: a call in the scene gives the colour of `natives[0]`.
-    colour: bool,
+    /// What a call in the scene gives.
+    pub returns: Returns,
+}
+
+/// What a function gives when the scene calls it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Returns {
+    Float,
+    /// A pigment function: the colour its native gives, all five channels.
+    Colour,
+    /// A spline function: a vector of this many of its native's channels.
+    Vector(u8),
 }
 
 impl std::fmt::Debug for Function {
@@ -203,7 +213,7 @@ impl Builder {
             natives: self.natives,
             max_stack: self.max_stack,
             locals: self.locals,
-            colour: false,
+            returns: Returns::Float,
         }
     }
 }
@@ -225,26 +235,29 @@ impl Function {
         }
     }
 
-    /// A function of x, y and z that evaluates `native` there: a pattern's value (in the
-    /// first channel), or with `colour` a pigment's colour.
-    pub fn native(native: Native, colour: bool) -> Function {
+    /// A function of its `arity` (1 to 3) arguments that evaluates `native` at the point
+    /// they make (missing coordinates 0): as a float, its first channel; called by the
+    /// scene, what `returns` says.
+    pub fn native(native: Native, arity: u8, returns: Returns) -> Function {
         let mut b = Builder::default();
         for i in 0..3 {
-            b.push(Op::Arg(i));
+            b.push(if i < arity { Op::Arg(i) } else { Op::Const(0.0) });
         }
         let i = b.native(native);
         b.push(Op::Native(i, 0));
-        Function { colour, ..b.finish(3) }
+        Function { returns, ..b.finish(arity.into()) }
     }
 
-    /// A pigment function's evaluator, for a call that takes one of its channels.
-    pub fn colour_native(&self) -> Option<&Native> {
-        self.natives.first().filter(|_| self.colour)
+    /// The evaluator of a pigment or spline function, for a call that takes one of its
+    /// channels.
+    pub fn channel_native(&self) -> Option<&Native> {
+        self.natives.first().filter(|_| self.returns != Returns::Float)
     }
 
-    /// A pigment function's colour, with all five channels; `None` for other functions.
-    pub fn eval_colour(&self, args: &[f64]) -> Option<[f64; 5]> {
-        let native = self.colour_native()?;
+    /// All five channels of a pigment or spline function at `args`; `None` for other
+    /// functions.
+    pub fn eval_channels(&self, args: &[f64]) -> Option<[f64; 5]> {
+        let native = self.channel_native()?;
         let p = |i: usize| args.get(i).copied().unwrap_or(0.0);
         Some(native(glam::DVec3::new(p(0), p(1), p(2))))
     }

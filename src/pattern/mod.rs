@@ -29,7 +29,8 @@
 //!
 //! Not here: the built-in default colour maps of agate, bozo, brick, checker, hexagon, mandel,
 //! marble, radial, square, triangular and wood; `tiling` and `pavement`; `average`, `object`,
-//! `pigment_pattern`, `image_pattern`, `density_file`, `function` and `slope`.
+//! `pigment_pattern`, `image_pattern`, `density_file` and `slope`. A `function` pattern is
+//! [`patterns::Pattern::Function`], a closure over the compiled function.
 
 pub mod blocks;
 pub mod cellular;

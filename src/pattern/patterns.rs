@@ -92,6 +92,25 @@ pub enum Pattern {
     Wood,
     /// `wrinkles` as a pigment: ten octaves of noise.
     Wrinkles,
+    /// `function { ... }` of x, y and z.
+    Function(ScalarFunction),
+}
+
+/// A user function as a pattern, type-erased so that patterns do not depend on the
+/// function language. Two are equal only if they are the same function.
+#[derive(Clone)]
+pub struct ScalarFunction(pub std::sync::Arc<dyn Fn(DVec3) -> f64 + Send + Sync>);
+
+impl std::fmt::Debug for ScalarFunction {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("function")
+    }
+}
+
+impl PartialEq for ScalarFunction {
+    fn eq(&self, other: &ScalarFunction) -> bool {
+        std::sync::Arc::ptr_eq(&self.0, &other.0)
+    }
 }
 
 /// The two forms of `facets` (see [`super::normals::facets_size`] and
@@ -246,6 +265,12 @@ impl Pattern {
             Pattern::Waves => super::waves::waves(p, env),
             Pattern::Wood => wood(p, env),
             Pattern::Wrinkles => wrinkles(p, g),
+            // As POV-Ray gives it: values above 1 wrap here (2 gives 0, 1 stays 1), negative
+            // ones in the pipeline, like `gradient`'s.
+            Pattern::Function(f) => {
+                let v = (f.0)(p);
+                if v > 1.0 { fract(v) } else { v }
+            }
             _ => self.block_index(p) as f64,
         }
     }

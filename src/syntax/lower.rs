@@ -186,7 +186,18 @@ impl Lowerer<'_> {
     fn map_entry(&mut self, pair: Pair<'_, Rule>) -> MapEntry {
         let mut inner = pair.into_inner();
         let key = self.expr(inner.next().expect("map_entry: key"));
-        MapEntry { key, items: self.items(inner) }
+        let mut items = self.items(inner);
+        // `[function { ... } color_map { ... }]`: an entry without its value, as POV-Ray
+        // takes in an `average` map, weighs 1 and starts with the function.
+        if let ExprKind::Function(_) = &key.kind {
+            let span = key.span;
+            items.insert(0, Item { kind: ItemKind::Value(key), span });
+            return MapEntry {
+                key: Expr { kind: ExprKind::Number(1.0), span: Span { end: span.start, ..span } },
+                items,
+            };
+        }
+        MapEntry { key, items }
     }
 
     // ---------------------------------------------------------------------------------
