@@ -81,7 +81,13 @@ impl Lowerer<'_> {
                 let model = ColourModel::from_text(inner.next().expect("colour_ctor: model").as_str())
                     .expect("colour_model text is a ColourModel");
                 let value = self.expr(inner.next().expect("colour_ctor: value"));
-                Expr { kind: ExprKind::ColourModel(model, Box::new(value)), span }
+                let coloured = Expr { kind: ExprKind::ColourModel(model, Box::new(value)), span };
+                let channels = self.colour_components(inner);
+                if channels.is_empty() {
+                    coloured
+                } else {
+                    Expr { kind: ExprKind::Colour(Some(Box::new(coloured)), channels), span }
+                }
             }
             Rule::func_call => {
                 let mut inner = pair.into_inner();
@@ -289,16 +295,23 @@ impl Lowerer<'_> {
         for p in pair.into_inner() {
             match p.as_rule() {
                 Rule::colour_kw => {}
-                Rule::colour_component => {
-                    let mut inner = p.into_inner();
-                    let ch = Channel::from_text(inner.next().expect("component: channel").as_str())
-                        .expect("channel_kw text is a Channel");
-                    channels.push((ch, self.expr(inner.next().expect("component: value"))));
-                }
+                Rule::colour_component => channels.extend(self.colour_components(std::iter::once(p))),
                 _ => base = Some(Box::new(self.expr(p))),
             }
         }
         Expr { kind: ExprKind::Colour(base, channels), span }
+    }
+
+    /// `red 1 filter 0.5`: the channel settings of a colour, in order.
+    fn colour_components<'i>(&mut self, pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Vec<(Channel, Expr)> {
+        pairs
+            .map(|p| {
+                let mut inner = p.into_inner();
+                let ch = Channel::from_text(inner.next().expect("component: channel").as_str())
+                    .expect("channel_kw text is a Channel");
+                (ch, self.expr(inner.next().expect("component: value")))
+            })
+            .collect()
     }
 }
 
