@@ -263,3 +263,38 @@ fn no_image_and_no_reflection_hide_an_object_from_one_kind_of_ray() {
     assert_rgb(centre(&behind("no_image")), [0.0, 0.0, 1.0]);
     assert_rgb(centre(&behind("no_reflection")), [0.0, 0.0, 0.0]);
 }
+
+/// A white wall lit head-on through `irid { }`: both cosines are 1.
+fn irid_wall(irid: &str) -> String {
+    format!(
+        "plane {{ -z, 0 pigment {{ rgb 1 }} finish {{ ambient 0 diffuse 1 irid {{ {irid} }} }} }} {LIGHT_AT_CAMERA}"
+    )
+}
+
+#[test]
+fn irid_with_amount_0_changes_nothing() {
+    assert_grey(centre(&irid_wall("0 thickness 0.3")), 1.0);
+}
+
+#[test]
+fn irid_at_normal_incidence_follows_the_film_phase() {
+    // 1 + amount * cos(2 pi * thickness * (1 + 1) / wavelength), per default wavelength.
+    let expected = [0.70, 0.52, 0.48].map(|w: f64| 1.0 + 0.5 * (std::f64::consts::TAU * 0.25 * 2.0 / w).cos());
+    assert_rgb(centre(&irid_wall("0.5 thickness 0.25")), expected);
+    // A film of no thickness is in phase everywhere: the full amount is added.
+    assert_grey(centre(&irid_wall("0.5")), 1.5);
+}
+
+#[test]
+fn irid_wavelength_sets_the_channels_phases() {
+    // Half a wavelength of film, crossed twice: one whole period, in phase.
+    let scene = format!("global_settings {{ irid_wavelength rgb 0.5 }} {}", irid_wall("0.5 thickness 0.25"));
+    assert_grey(centre(&scene), 1.5);
+}
+
+#[test]
+fn irid_scales_highlights_too() {
+    // Head-on phong of size 1 gives 1; the film factor at thickness 0 is 1 + amount.
+    let wall = "plane { -z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 0 phong 1 phong_size 1 irid { 0.5 } } }";
+    assert_grey(centre(&format!("{wall} {LIGHT_AT_CAMERA}")), 1.5);
+}

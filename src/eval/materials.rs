@@ -18,8 +18,8 @@ use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
 use crate::pattern::warp::Warp;
 use crate::scene::graph::{
-    Colour, Entries, Fade, Finish, Interior, MAX_PATTERN_DEPTH, MapOf, Mapped, Normal, Pattern, Pigment, Reflection,
-    SlopeMap, Texture, Transform,
+    Colour, Entries, Fade, Finish, Interior, Irid, MAX_PATTERN_DEPTH, MapOf, Mapped, Normal, Pattern, Pigment,
+    Reflection, SlopeMap, Texture, Transform,
 };
 use crate::syntax::ast::{Block, Expr, ExprKind, Item, ItemKind, Setting};
 use crate::syntax::keywords::{Kw, TransformOp};
@@ -134,6 +134,17 @@ impl Evaluator<'_> {
                 Ok(Pigment::solid(c))
             }
         }
+    }
+
+    /// `irid { amount [thickness T] [turbulence U] }`: the amount is required.
+    fn irid(&mut self, b: &Block) -> EvalResult<Irid> {
+        let mut sink = IridBody { amount: None, irid: Irid::default() };
+        self.run(&b.items, &mut sink)?;
+        let Some(amount) = sink.amount else {
+            return error("`irid { }` needs its amount", b.span, "no amount")
+                .map_err(|e| e.with_help("write `irid { 0.25 thickness 0.5 }`: the amount comes first"));
+        };
+        Ok(Irid { amount, ..sink.irid })
     }
 
     fn reflection(&mut self, b: &Block) -> EvalResult<Reflection> {
@@ -792,6 +803,11 @@ impl Sink for FinishBody {
                 self.finish.reflection = ev.reflection(b)?;
                 Ok(())
             }
+            ItemKind::Block(b) if b.kw == Kw::Irid => {
+                self.unchanged = None;
+                self.finish.irid = ev.irid(b)?;
+                Ok(())
+            }
             _ => misplaced(item, &describe(item), "a finish"),
         }
     }
@@ -877,6 +893,38 @@ impl Sink for ReflectionBody<'_> {
             Kw::Metallic => self.r.metallic = if s.args.is_empty() { 1.0 } else { ev.setting_float(s)? },
             _ => return misplaced(item, &describe(item), "a reflection block"),
         }
+        Ok(())
+    }
+}
+
+/// The items of an `irid { }` block: the amount as a bare value, then settings.
+struct IridBody {
+    amount: Option<f64>,
+    irid: Irid,
+}
+
+impl Sink for IridBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if let ItemKind::Value(e) = &item.kind
+            && self.amount.is_none()
+        {
+            self.amount = Some(ev.eval_float_named(e, "iridescence amount")?);
+            return Ok(());
+        }
+        let ItemKind::Setting(s) = &item.kind else {
+            return misplaced(item, &describe(item), "an irid block");
+        };
+        let slot = match s.kw {
+            Kw::Thickness => &mut self.irid.thickness,
+            Kw::Turbulence => &mut self.irid.turbulence,
+            _ => return misplaced(item, &describe(item), "an irid block"),
+        };
+        let v = ev.setting_float(s)?;
+        if v < 0.0 {
+            return error(format!("`{}` cannot be negative", s.kw.text()), s.args[0].span, "below 0")
+                .map_err(|e| e.with_help("the film's thickness and its variation are 0 or more"));
+        }
+        *slot = v;
         Ok(())
     }
 }

@@ -377,6 +377,18 @@ impl Sink for GlobalBody {
                 }
                 ev.out.settings.number_of_waves = n as u32;
             }
+            Kw::IridWavelength => {
+                let w = ev.setting_rgb(s)?;
+                if w.min_element() <= 0.0 {
+                    return error(
+                        "`irid_wavelength` must be greater than 0 in every channel",
+                        s.args[0].span,
+                        "not positive",
+                    )
+                    .map_err(|e| e.with_help("POV-Ray's default is rgb <0.70, 0.52, 0.48>"));
+                }
+                ev.out.settings.irid_wavelength = w;
+            }
             _ => return misplaced(item, &describe(item), "global_settings"),
         }
         Ok(())

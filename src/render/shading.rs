@@ -18,6 +18,7 @@ use glam::DVec3;
 
 use super::lights::{self, Incidence};
 use super::pigment::Sample;
+use crate::pattern::turbulence::Turbulence;
 use crate::scene::flat::Light;
 use crate::scene::flat::{Finish, GlobalSettings, Reflection};
 
@@ -58,14 +59,15 @@ pub fn local_light(
                         let from = lights::area_point(light, &area, s.point, u, v, lights::jitter(s.point, i, u, v));
                         if let Some(mut inc) = lights::incidence_from(light, from, s.point) {
                             inc.colour *= share;
-                            colour += lit_by(s, light, &inc, || *shadow.get_or_insert_with(|| visible(i, &centre)));
+                            colour +=
+                                lit_by(s, settings, light, &inc, || *shadow.get_or_insert_with(|| visible(i, &centre)));
                         }
                     }
                 }
             }
             _ => {
                 if let Some(inc) = lights::incidence(light, s.point) {
-                    colour += lit_by(s, light, &inc, || visible(i, &inc));
+                    colour += lit_by(s, settings, light, &inc, || visible(i, &inc));
                 }
             }
         }
@@ -75,7 +77,13 @@ pub fn local_light(
 
 /// The diffuse and highlight terms of one light arriving as `inc`, `shadow()` giving
 /// how much of it gets through.
-fn lit_by(s: &Surface<'_>, light: &Light, inc: &Incidence, shadow: impl FnOnce() -> DVec3) -> DVec3 {
+fn lit_by(
+    s: &Surface<'_>,
+    settings: &GlobalSettings,
+    light: &Light,
+    inc: &Incidence,
+    shadow: impl FnOnce() -> DVec3,
+) -> DVec3 {
     let (f, c, l) = (s.finish, s.pigment.rgb, inc.l);
     let opacity = 1.0 - s.pigment.filter - s.pigment.transmit;
     let n_dot_l = s.normal.dot(l);
@@ -94,11 +102,12 @@ fn lit_by(s: &Surface<'_>, light: &Light, inc: &Incidence, shadow: impl FnOnce()
     }
     let (k, cos) = if back { (f.diffuse_back, -n_dot_l) } else { (f.diffuse, n_dot_l) };
     let shaded = if f.brilliance == 1.0 { cos } else { cos.powf(f.brilliance) };
-    let mut colour = opacity * k * shaded * c * lc;
+    let film = if f.irid.amount != 0.0 { iridescence(s, settings, cos) } else { DVec3::ONE };
+    let mut colour = opacity * k * shaded * c * lc * film;
     if light.shadowless || back {
         return colour;
     }
-    let hc = metallic_tint(lc, c, f.metallic, n_dot_l);
+    let hc = metallic_tint(lc, c, f.metallic, n_dot_l) * film;
     if f.phong > 0.0 {
         let r = s.dir - 2.0 * s.dir.dot(s.normal) * s.normal;
         let r_dot_l = r.dot(l);
@@ -114,6 +123,28 @@ fn lit_by(s: &Surface<'_>, light: &Light, inc: &Incidence, shadow: impl FnOnce()
         }
     }
     colour
+}
+
+/// The thin-film factor on a light's diffuse term (see [`crate::scene::graph::Irid`]),
+/// per channel; `cos_light` is the cosine between the normal and the light.
+fn iridescence(s: &Surface<'_>, settings: &GlobalSettings, cos_light: f64) -> DVec3 {
+    let irid = &s.finish.irid;
+    let cos_eye = -s.dir.dot(s.normal);
+    let thickness = if irid.turbulence == 0.0 {
+        irid.thickness
+    } else {
+        // As in POV-Ray, the film thickens by `turbulence` times the scalar turbulence
+        // (default octaves, omega and lambda) at the point.
+        irid.thickness + irid.turbulence * Turbulence::default().scalar(s.point, settings.noise_generator)
+    };
+    interference(irid.amount, thickness, cos_light + cos_eye, settings.irid_wavelength)
+}
+
+/// `1 + amount * cos(2 pi * thickness * cos_sum / w)` for each wavelength `w`.
+fn interference(amount: f64, thickness: f64, cos_sum: f64, wavelength: DVec3) -> DVec3 {
+    let phase = std::f64::consts::TAU * thickness * cos_sum;
+    let wave = |w: f64| 1.0 + amount * (phase / w).cos();
+    DVec3::new(wave(wavelength.x), wave(wavelength.y), wave(wavelength.z))
 }
 
 /// The approximate metal Fresnel term POV-Ray uses to tint highlights and reflections:

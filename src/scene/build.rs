@@ -357,7 +357,7 @@ struct Materials {
     texture_maps: Vec<PatternNode<u32>>,
     fades: Vec<Fade>,
     /// Equal finishes are stored once.
-    finish_ids: HashMap<[u64; 26], u32>,
+    finish_ids: HashMap<[u64; 29], u32>,
     /// The finish of the previous object, which the next one very often shares; the
     /// `Rc` keeps its address from being reused.
     last_finish: Option<(Rc<Finish>, u32)>,
@@ -483,7 +483,7 @@ impl Materials {
         let id = self.finishes.len() as u32;
         budget::push(&mut self.finishes, *f, memory)?;
         // The map's entry: the key and the id, and about as much again for the table.
-        memory.grow(Account::Tables, 2 * std::mem::size_of::<([u64; 26], u32)>() as u64)?;
+        memory.grow(Account::Tables, 2 * std::mem::size_of::<([u64; 29], u32)>() as u64)?;
         self.finish_ids.insert(key, id);
         Ok(id)
     }

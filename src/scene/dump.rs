@@ -202,6 +202,9 @@ impl SceneDump {
             num(settings.adc_bailout),
             num(settings.assumed_gamma)
         );
+        if settings.irid_wavelength != GlobalSettings::default().irid_wavelength {
+            let _ = writeln!(out, "global_settings irid_wavelength {}", vec3(settings.irid_wavelength));
+        }
         for p in sky {
             let _ = writeln!(out, "sky_sphere pigment {}", pigment_text(p, &DAffine3::IDENTITY));
         }
@@ -396,6 +399,15 @@ fn finish_text(f: &Finish) -> String {
         }
         s.push('}');
         parts.push(format!("reflection {s}"));
+    }
+    let i = &f.irid;
+    if *i != d.irid {
+        parts.push(format!(
+            "irid {{{} thickness {} turbulence {}}}",
+            num(i.amount),
+            num(i.thickness),
+            num(i.turbulence)
+        ));
     }
     if parts.is_empty() { "(default)".into() } else { parts.join(" ") }
 }

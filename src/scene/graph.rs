@@ -253,6 +253,20 @@ pub struct Finish {
     /// `crand`: up to this much is taken off the lit colour at random, point by point
     /// (a grainy look; the randomness is a hash of the point, the same on every run).
     pub crand: f64,
+    /// `irid { }`: thin-film interference on the diffuse light.
+    pub irid: Irid,
+}
+
+/// `irid { amount thickness T turbulence U }`: a thin transparent film over the surface.
+/// Each light's diffuse term is multiplied, per channel of wavelength `w`, by
+/// `1 + amount * cos(2 pi * thickness * (cos_light + cos_eye) / w)`, where the cosines
+/// are those of the angles between the normal and the light and eye directions
+/// (measured against POV-Ray 3.7). `turbulence` varies the thickness over the surface.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Irid {
+    pub amount: f64,
+    pub thickness: f64,
+    pub turbulence: f64,
 }
 
 impl Default for Finish {
@@ -271,13 +285,14 @@ impl Default for Finish {
             reflection: Reflection::default(),
             conserve_energy: false,
             crand: 0.0,
+            irid: Irid::default(),
         }
     }
 }
 
 impl Finish {
     /// The finish's exact bit pattern, for sharing equal finishes between objects.
-    pub fn key(&self) -> [u64; 26] {
+    pub fn key(&self) -> [u64; 29] {
         let r = &self.reflection;
         let v = [
             self.ambient.x,
@@ -306,6 +321,9 @@ impl Finish {
             r.metallic,
             f64::from(u8::from(self.conserve_energy)),
             self.crand,
+            self.irid.amount,
+            self.irid.thickness,
+            self.irid.turbulence,
         ];
         v.map(f64::to_bits)
     }
@@ -629,6 +647,9 @@ pub struct GlobalSettings {
     pub noise_generator: crate::pattern::noise::NoiseGenerator,
     /// The sources that `waves` and `ripples` sum.
     pub number_of_waves: u32,
+    /// `irid_wavelength`: the wavelengths of red, green and blue for `irid`, in the
+    /// same units as the film's thickness.
+    pub irid_wavelength: DVec3,
 }
 
 impl Default for GlobalSettings {
@@ -640,6 +661,7 @@ impl Default for GlobalSettings {
             assumed_gamma: 1.0,
             noise_generator: crate::pattern::noise::NoiseGenerator::default(),
             number_of_waves: 10,
+            irid_wavelength: DVec3::new(0.70, 0.52, 0.48),
         }
     }
 }

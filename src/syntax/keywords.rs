@@ -753,7 +753,7 @@ kw_table! {
     True "true" Info::expr();
     Ttf "ttf" Info::set(1, 4, TEXT).absorbing();
     TurbDepth "turb_depth" Info::set(1, 1, FOG);
-    Turbulence "turbulence" Info::set(1, 1, "a pattern, `warp { }` or `fog { }`");
+    Turbulence "turbulence" Info::set(1, 1, "a pattern, `warp { }`, `fog { }` or `irid { }`");
     Type "type" Info::set(1, 1, "`bicubic_patch { }` or `magnet`");
     U "u" Info::expr();
     USteps "u_steps" Info::set(1, 1, PATCH);
