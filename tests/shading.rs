@@ -298,3 +298,33 @@ fn irid_scales_highlights_too() {
     let wall = "plane { -z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 0 phong 1 phong_size 1 irid { 0.5 } } }";
     assert_grey(centre(&format!("{wall} {LIGHT_AT_CAMERA}")), 1.5);
 }
+
+/// The wall's centre in the shadow of a half-transparent sphere whose centre is `offset`
+/// off the shadow ray, with `interior { caustics C }`.
+fn shadow_with_caustics(offset: f64, caustics: f64) -> [f64; 3] {
+    let camera = "camera { location <10, 0, -10> look_at <0, 0, 0> }";
+    let body = format!(
+        "plane {{ -z, 0 pigment {{ rgb 1 }} finish {{ ambient 0 diffuse 0.5 }} }}
+        light_source {{ <0, 0, -10>, rgb 1 }}
+        sphere {{ <{offset}, 0, -5>, 1 pigment {{ rgbt <1, 1, 1, 0.6> }} finish {{ ambient 0 diffuse 0 }}
+            interior {{ ior 1.5 caustics {caustics} }} }}"
+    );
+    centre_with_camera(camera, &body)
+}
+
+#[test]
+fn caustics_0_changes_nothing() {
+    assert_grey(shadow_with_caustics(0.0, 0.0), 0.5 * 0.6 * 0.6);
+}
+
+#[test]
+fn caustics_brighten_the_shadow_where_the_surface_faces_the_light() {
+    // Through the centre both crossings face the light: each lets twice as much through.
+    assert_grey(shadow_with_caustics(0.0, 1.0), 0.5 * 0.6 * 0.6 * 4.0);
+    // Off centre each crossing's cosine is sqrt(1 - d^2), raised to 45 times the power.
+    let gain = |caustics: f64| 1.0 + (1.0f64 - 0.1 * 0.1).sqrt().powf(45.0 * caustics);
+    assert_grey(shadow_with_caustics(0.1, 1.0), 0.5 * 0.36 * gain(1.0).powi(2));
+    // A higher power narrows the bright spot.
+    assert_grey(shadow_with_caustics(0.1, 2.0), 0.5 * 0.36 * gain(2.0).powi(2));
+    assert!(gain(2.0) < gain(1.0));
+}

@@ -1101,6 +1101,15 @@ impl Sink for InteriorBody {
                 self.interior.ior = ior;
                 Ok(())
             }
+            ItemKind::Setting(s) if s.kw == Kw::Caustics => {
+                let c = ev.setting_float(s)?;
+                if c < 0.0 {
+                    return error("`caustics` cannot be negative", s.args[0].span, "below 0")
+                        .map_err(|e| e.with_help("0 turns faked caustics off; about 0.5 to 1 gives a bright spot"));
+                }
+                self.interior.caustics = c;
+                Ok(())
+            }
             _ => misplaced(item, &describe(item), "an interior"),
         }
     }

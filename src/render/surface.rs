@@ -11,7 +11,7 @@ use glam::DVec3;
 use super::pigment::{self, Pick, Sample};
 use crate::pattern::normals;
 use crate::scene::Scene;
-use crate::scene::flat::{Finish, FlatEntries, FlatNormal, FlatPigment, Material, NONE, PatternNode};
+use crate::scene::flat::{Finish, FlatEntries, FlatNormal, FlatPigment, Inside, Material, NONE, PatternNode};
 use crate::scene::graph::Fade;
 
 /// Texture layers nest (maps of layered textures of maps ...) at most this deep;
@@ -25,7 +25,7 @@ pub struct Materials {
     pub patterns: Vec<PatternNode<FlatPigment>>,
     pub normals: Vec<FlatNormal>,
     pub texture_maps: Vec<PatternNode<u32>>,
-    pub fades: Vec<Fade>,
+    pub insides: Vec<Inside>,
     /// `opaque[m]`: material m never lets light through, so a shadow ray can stop at it.
     opaque: Vec<bool>,
 }
@@ -50,7 +50,7 @@ impl Materials {
             patterns: std::mem::take(&mut scene.patterns),
             normals: std::mem::take(&mut scene.normals),
             texture_maps: std::mem::take(&mut scene.texture_maps),
-            fades: std::mem::take(&mut scene.fades),
+            insides: std::mem::take(&mut scene.insides),
             opaque: Vec::new(),
         };
         m.opaque = (0..m.list.len() as u32).map(|i| m.opaque_material(i, 0)).collect();
@@ -59,8 +59,17 @@ impl Materials {
 
     /// How light fades inside objects of `material`, if it does.
     pub fn fade(&self, material: u32) -> Option<&Fade> {
-        let i = self.list[material as usize].fade;
-        (i != NONE).then(|| &self.fades[i as usize])
+        self.inside(material).and_then(|i| i.fade.as_ref())
+    }
+
+    /// The faked caustics of objects of `material`; 0 for none.
+    pub fn caustics(&self, material: u32) -> f64 {
+        self.inside(material).map_or(0.0, |i| i.caustics)
+    }
+
+    fn inside(&self, material: u32) -> Option<&Inside> {
+        let i = self.list[material as usize].inside;
+        (i != NONE).then(|| &self.insides[i as usize])
     }
 
     pub fn is_opaque(&self, material: u32) -> bool {

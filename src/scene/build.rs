@@ -11,11 +11,11 @@ use std::time::{Duration, Instant};
 use glam::{DAffine3, DVec3};
 
 use super::camera;
-use super::flat::{Camera, FlatEntries, FlatNormal, FlatPigment, Light, Material, NONE, PatternNode, Scene};
+use super::flat::{Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE, PatternNode, Scene};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
 use super::graph::{
-    Atmosphere, CameraSpec, Colour, Entries, Fade, Finish, GlobalSettings, Interior, Nested, Normal, ObjectNode,
-    Pattern, Pigment, Texture,
+    Atmosphere, CameraSpec, Colour, Entries, Finish, GlobalSettings, Interior, Nested, Normal, ObjectNode, Pattern,
+    Pigment, Texture,
 };
 use crate::budget::{self, Account, Memory, OverBudget};
 use crate::diag::{Diagnostic, Span};
@@ -131,7 +131,7 @@ impl SceneBuilder {
                     .map_err(|e| over_budget(e, Span::default()))?,
             );
         }
-        let Materials { list, finishes, mut patterns, mut normals, mut texture_maps, fades, .. } = self.materials;
+        let Materials { list, finishes, mut patterns, mut normals, mut texture_maps, insides, .. } = self.materials;
         let specs = patterns
             .iter_mut()
             .map(|n| &mut n.spec)
@@ -156,7 +156,7 @@ impl SceneBuilder {
             patterns,
             normals,
             texture_maps,
-            fades,
+            insides,
             fogs: atmosphere.fogs.clone(),
             sky,
         })
@@ -355,7 +355,7 @@ struct Materials {
     patterns: Vec<PatternNode<FlatPigment>>,
     normals: Vec<FlatNormal>,
     texture_maps: Vec<PatternNode<u32>>,
-    fades: Vec<Fade>,
+    insides: Vec<Inside>,
     /// Equal finishes are stored once.
     finish_ids: HashMap<[u64; 29], u32>,
     /// The finish of the previous object, which the next one very often shares; the
@@ -398,9 +398,12 @@ impl Materials {
                 self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)?
             }
         };
-        if let Some(fade) = o.interior.and_then(|i| i.fade).filter(|f| f.distance > 0.0 && f.power > 0.0) {
-            budget::push(&mut self.fades, fade, memory)?;
-            self.list[id as usize].fade = (self.fades.len() - 1) as u32;
+        if let Some(interior) = o.interior {
+            let fade = interior.fade.filter(|f| f.distance > 0.0 && f.power > 0.0);
+            if fade.is_some() || interior.caustics != 0.0 {
+                budget::push(&mut self.insides, Inside { fade, caustics: interior.caustics }, memory)?;
+                self.list[id as usize].inside = (self.insides.len() - 1) as u32;
+            }
         }
         Ok(id)
     }

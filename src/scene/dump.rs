@@ -236,7 +236,8 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
         }
     }
     if let Some(i) = o.interior {
-        let _ = writeln!(out, "{indent}interior ior {}", num(i.ior));
+        let caustics = if i.caustics == 0.0 { String::new() } else { format!(" caustics {}", num(i.caustics)) };
+        let _ = writeln!(out, "{indent}interior ior {}{caustics}", num(i.ior));
     }
     for (set, word) in [(o.no_shadow, "no_shadow"), (o.no_image, "no_image"), (o.no_reflection, "no_reflection")] {
         if set {

@@ -66,15 +66,24 @@ pub struct Material {
     /// Index into `Scene::texture_maps`, or [`NONE`]: when set, it decides the
     /// surface instead of this material's pigment, finish and normal.
     pub texture_map: u32,
-    /// Index into `Scene::fades`, or [`NONE`]: how light fades inside the object.
-    pub fade: u32,
+    /// Index into `Scene::insides`, or [`NONE`]: how light fades inside the object and
+    /// its faked caustics.
+    pub inside: u32,
 }
 
 impl Material {
     /// A plain material of one texture layer.
     pub fn plain(pigment: FlatPigment, finish: u32, ior: f32) -> Material {
-        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, fade: NONE }
+        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, inside: NONE }
     }
+}
+
+/// An interior's effects on light other than its index of refraction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inside {
+    pub fade: Option<super::graph::Fade>,
+    /// See [`super::graph::Interior::caustics`].
+    pub caustics: f64,
 }
 
 /// The resolved camera. For the perspective camera, rays leave `location` towards
@@ -172,8 +181,8 @@ pub struct Scene {
     pub normals: Vec<FlatNormal>,
     /// Texture maps; entries are indices into `materials`.
     pub texture_maps: Vec<PatternNode<u32>>,
-    /// The interiors' fades.
-    pub fades: Vec<super::graph::Fade>,
+    /// What interiors do to light beyond bending it.
+    pub insides: Vec<Inside>,
     /// Fogs in the order written.
     pub fogs: Vec<super::graph::Fog>,
     /// The sky sphere's pigments, bottom first.

@@ -396,6 +396,10 @@ pub struct Interior {
     /// `fade_distance`, `fade_power` and `fade_color`: light travelling `s` inside keeps
     /// `F + (1 - F) / (1 + (s / distance)^power)` of itself (POV_REFERENCE §4).
     pub fade: Option<Fade>,
+    /// `caustics C`: faked caustics. A shadow ray crossing the surface where its normal
+    /// makes a cosine `c` with the ray lets `1 + c^(45 C)` times the usual light through
+    /// (measured against POV-Ray 3.7); 0 turns it off.
+    pub caustics: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -419,7 +423,7 @@ impl Fade {
 
 impl Default for Interior {
     fn default() -> Interior {
-        Interior { ior: 1.0, fade: None }
+        Interior { ior: 1.0, fade: None, caustics: 0.0 }
     }
 }
 
