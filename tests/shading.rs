@@ -263,3 +263,68 @@ fn no_image_and_no_reflection_hide_an_object_from_one_kind_of_ray() {
     assert_rgb(centre(&behind("no_image")), [0.0, 0.0, 1.0]);
     assert_rgb(centre(&behind("no_reflection")), [0.0, 0.0, 0.0]);
 }
+
+/// A white wall lit head-on through `irid { }`: both cosines are 1.
+fn irid_wall(irid: &str) -> String {
+    format!(
+        "plane {{ -z, 0 pigment {{ rgb 1 }} finish {{ ambient 0 diffuse 1 irid {{ {irid} }} }} }} {LIGHT_AT_CAMERA}"
+    )
+}
+
+#[test]
+fn irid_with_amount_0_changes_nothing() {
+    assert_grey(centre(&irid_wall("0 thickness 0.3")), 1.0);
+}
+
+#[test]
+fn irid_at_normal_incidence_follows_the_film_phase() {
+    // 1 + amount * cos(2 pi * thickness * (1 + 1) / wavelength), per default wavelength.
+    let expected = [0.70, 0.52, 0.48].map(|w: f64| 1.0 + 0.5 * (std::f64::consts::TAU * 0.25 * 2.0 / w).cos());
+    assert_rgb(centre(&irid_wall("0.5 thickness 0.25")), expected);
+    // A film of no thickness is in phase everywhere: the full amount is added.
+    assert_grey(centre(&irid_wall("0.5")), 1.5);
+}
+
+#[test]
+fn irid_wavelength_sets_the_channels_phases() {
+    // Half a wavelength of film, crossed twice: one whole period, in phase.
+    let scene = format!("global_settings {{ irid_wavelength rgb 0.5 }} {}", irid_wall("0.5 thickness 0.25"));
+    assert_grey(centre(&scene), 1.5);
+}
+
+#[test]
+fn irid_scales_highlights_too() {
+    // Head-on phong of size 1 gives 1; the film factor at thickness 0 is 1 + amount.
+    let wall = "plane { -z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 0 phong 1 phong_size 1 irid { 0.5 } } }";
+    assert_grey(centre(&format!("{wall} {LIGHT_AT_CAMERA}")), 1.5);
+}
+
+/// The wall's centre in the shadow of a half-transparent sphere whose centre is `offset`
+/// off the shadow ray, with `interior { caustics C }`.
+fn shadow_with_caustics(offset: f64, caustics: f64) -> [f64; 3] {
+    let camera = "camera { location <10, 0, -10> look_at <0, 0, 0> }";
+    let body = format!(
+        "plane {{ -z, 0 pigment {{ rgb 1 }} finish {{ ambient 0 diffuse 0.5 }} }}
+        light_source {{ <0, 0, -10>, rgb 1 }}
+        sphere {{ <{offset}, 0, -5>, 1 pigment {{ rgbt <1, 1, 1, 0.6> }} finish {{ ambient 0 diffuse 0 }}
+            interior {{ ior 1.5 caustics {caustics} }} }}"
+    );
+    centre_with_camera(camera, &body)
+}
+
+#[test]
+fn caustics_0_changes_nothing() {
+    assert_grey(shadow_with_caustics(0.0, 0.0), 0.5 * 0.6 * 0.6);
+}
+
+#[test]
+fn caustics_brighten_the_shadow_where_the_surface_faces_the_light() {
+    // Through the centre both crossings face the light: each lets twice as much through.
+    assert_grey(shadow_with_caustics(0.0, 1.0), 0.5 * 0.6 * 0.6 * 4.0);
+    // Off centre each crossing's cosine is sqrt(1 - d^2), raised to 45 times the power.
+    let gain = |caustics: f64| 1.0 + (1.0f64 - 0.1 * 0.1).sqrt().powf(45.0 * caustics);
+    assert_grey(shadow_with_caustics(0.1, 1.0), 0.5 * 0.36 * gain(1.0).powi(2));
+    // A higher power narrows the bright spot.
+    assert_grey(shadow_with_caustics(0.1, 2.0), 0.5 * 0.36 * gain(2.0).powi(2));
+    assert!(gain(2.0) < gain(1.0));
+}

@@ -202,6 +202,9 @@ impl SceneDump {
             num(settings.adc_bailout),
             num(settings.assumed_gamma)
         );
+        if settings.irid_wavelength != GlobalSettings::default().irid_wavelength {
+            let _ = writeln!(out, "global_settings irid_wavelength {}", vec3(settings.irid_wavelength));
+        }
         for p in sky {
             let _ = writeln!(out, "sky_sphere pigment {}", pigment_text(p, &DAffine3::IDENTITY));
         }
@@ -233,7 +236,8 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
         }
     }
     if let Some(i) = o.interior {
-        let _ = writeln!(out, "{indent}interior ior {}", num(i.ior));
+        let caustics = if i.caustics == 0.0 { String::new() } else { format!(" caustics {}", num(i.caustics)) };
+        let _ = writeln!(out, "{indent}interior ior {}{caustics}", num(i.ior));
     }
     for (set, word) in [(o.no_shadow, "no_shadow"), (o.no_image, "no_image"), (o.no_reflection, "no_reflection")] {
         if set {
@@ -396,6 +400,15 @@ fn finish_text(f: &Finish) -> String {
         }
         s.push('}');
         parts.push(format!("reflection {s}"));
+    }
+    let i = &f.irid;
+    if *i != d.irid {
+        parts.push(format!(
+            "irid {{{} thickness {} turbulence {}}}",
+            num(i.amount),
+            num(i.thickness),
+            num(i.turbulence)
+        ));
     }
     if parts.is_empty() { "(default)".into() } else { parts.join(" ") }
 }
