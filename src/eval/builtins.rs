@@ -92,6 +92,7 @@ impl Evaluator<'_> {
             B::Select => return self.select(args, span),
             B::Vstr => return self.vstr(args, span),
             B::Dimensions | B::DimensionSize => return self.dimensions(f, args, span),
+            B::Trace | B::Inside | B::MinExtent | B::MaxExtent => return self.object_query(f, args, span),
             _ => {}
         }
         let (min, max) = arity(f);
@@ -419,7 +420,7 @@ impl Call<'_> {
     }
 }
 
-fn vec3(v: DVec3) -> Value {
+pub(super) fn vec3(v: DVec3) -> Value {
     Value::Vector(Vector::from_vec3(v))
 }
 

@@ -26,6 +26,7 @@ mod modifiers;
 mod objects;
 mod params;
 mod patterns;
+mod queries;
 mod scope;
 mod settings;
 mod splines;

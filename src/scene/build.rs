@@ -95,6 +95,13 @@ impl SceneBuilder {
         }
     }
 
+    /// The flattened objects so far, bounded and unbounded, and the store they refer
+    /// to; for a probe of one object.
+    pub(super) fn into_objects(mut self) -> Result<(Vec<Instance>, Vec<Instance>, ShapeStore), Diagnostic> {
+        self.flush()?;
+        Ok((self.objects, self.unbounded, self.store))
+    }
+
     fn flush(&mut self) -> Result<(), Diagnostic> {
         let start = Instant::now();
         let pending = std::mem::take(&mut self.pending);

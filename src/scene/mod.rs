@@ -11,6 +11,7 @@ pub mod flat;
 pub mod flatten;
 pub mod graph;
 pub mod pigment;
+pub mod probe;
 pub mod shapes;
 
 pub use build::{GraphSink, SceneBuilder};
