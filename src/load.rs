@@ -210,14 +210,8 @@ pub fn dump_scene_input(input: &Input, options: &Options) -> Result<Loaded<Strin
         let ev = parse_and_evaluate(&input, &options, &mut dump)?;
         let out = ev.out;
         let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
-        let text = dump.finish(
-            out.camera.as_ref(),
-            out.background,
-            &out.settings,
-            &out.atmosphere.sky,
-            options.image,
-            dialect,
-        );
+        let text =
+            dump.finish(out.camera.as_ref(), out.background, &out.settings, &out.atmosphere, options.image, dialect);
         finish(ev.sources, out.warnings, out.debug, ev.stats, text)
     })
 }

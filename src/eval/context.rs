@@ -20,6 +20,7 @@ impl Sink for SceneItems {
                 }
                 Kw::Background => ev.background(b),
                 Kw::Fog => ev.fog(b),
+                Kw::Rainbow => ev.rainbow(b),
                 Kw::SkySphere => ev.sky_sphere(b),
                 Kw::GlobalSettings => ev.global_settings(b),
                 kw if kw.is_object() => {

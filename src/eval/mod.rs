@@ -26,6 +26,7 @@ mod modifiers;
 mod objects;
 mod params;
 mod patterns;
+mod rainbow;
 mod scope;
 mod settings;
 mod splines;

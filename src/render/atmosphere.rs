@@ -6,7 +6,7 @@ use glam::DVec3;
 use super::pigment::{self, Sample};
 use crate::geometry::Ray;
 use crate::scene::flat::{FlatPigment, PatternNode};
-use crate::scene::graph::Fog;
+use crate::scene::graph::{Colour, Fog, Rainbow, RainbowArc};
 
 /// How much of the light along `ray` over `dist` (infinite for a ray that hits
 /// nothing) survives the fogs, and the fogs' own light added: the seen colour becomes
@@ -28,6 +28,82 @@ pub fn through_fogs(fogs: &[Fog], ray: &Ray, dist: f64) -> (DVec3, DVec3) {
         added += (1.0 - k) * fog.colour.rgb;
     }
     (kept, added)
+}
+
+/// How the rainbows change the light along `ray` over `dist`, as `(kept, added)` like
+/// `through_fogs`; each is applied to the colour in the order written.
+pub fn through_rainbows(rainbows: &[Rainbow], ray: &Ray, dist: f64) -> (DVec3, DVec3) {
+    let dir = ray.dir.normalize_or_zero();
+    rainbows.iter().fold((DVec3::ONE, DVec3::ZERO), |(kept, added), r| {
+        let (k, a) = rainbow(r, dir, dist);
+        (k * kept, k * added + a)
+    })
+}
+
+/// One rainbow seen along the unit direction `dir`: a fog of the colour map's colour
+/// at the ray's place across the band, faded at the ends of its arc. Unlike a fog's,
+/// its filter only acts on the light it takes away, `filter * (1 - k)`.
+fn rainbow(r: &Rainbow, dir: DVec3, dist: f64) -> (DVec3, DVec3) {
+    let untouched = (DVec3::ONE, DVec3::ZERO);
+    let theta = dir.dot(r.direction).clamp(-1.0, 1.0).acos().to_degrees();
+    // Jitter moves the band's edges too, so it comes before the test for the band.
+    let jitter = if r.jitter > 0.0 { r.jitter * (2.0 * direction_hash(dir) - 1.0) } else { 0.0 };
+    let index = (theta - (r.angle - r.width / 2.0)) / r.width + jitter;
+    if !(0.0..=1.0).contains(&index) {
+        return untouched;
+    }
+    let fade = r.arc.map_or(1.0, |arc| arc_fade(&arc, r.direction, dir));
+    if fade <= 0.0 {
+        return untouched;
+    }
+    let c = map_colour(&r.colours, index);
+    let k = if dist.is_finite() { (-dist / r.distance).exp() } else { 0.0 };
+    let k = k.max(c.transmit);
+    let filter = c.filter * (1.0 - k);
+    let kept = k * (DVec3::splat(1.0 - filter) + filter * c.rgb);
+    let added = (1.0 - k) * c.rgb;
+    (DVec3::splat(1.0 - fade) + fade * kept, fade * added)
+}
+
+/// How much of a rainbow shows along `dir` for its arc: 1 within `falloff_angle / 2`
+/// of `up` around the direction, 0 beyond `arc_angle / 2`, and a smooth step between.
+fn arc_fade(arc: &RainbowArc, direction: DVec3, dir: DVec3) -> f64 {
+    let across = dir - dir.dot(direction) * direction;
+    let right = direction.cross(arc.up);
+    let phi = across.dot(right).atan2(across.dot(arc.up)).to_degrees().abs();
+    let (half_arc, half_falloff) = (arc.arc_angle / 2.0, arc.falloff_angle / 2.0);
+    if phi >= half_arc {
+        0.0
+    } else if phi <= half_falloff {
+        1.0
+    } else {
+        let t = (half_arc - phi) / (half_arc - half_falloff);
+        t * t * (3.0 - 2.0 * t)
+    }
+}
+
+/// A colour map's colour at `v`: below the first entry or above the last, that entry;
+/// between two, a linear blend.
+fn map_colour(map: &[(f64, Colour)], v: f64) -> Colour {
+    let mix = |a: [f64; 5], b: [f64; 5], t: f64| std::array::from_fn(|i| a[i] + (b[i] - a[i]) * t);
+    match pigment::map_lookup(map, v) {
+        pigment::Pick::One(c) => *c,
+        pigment::Pick::Blend(a, b, t) => Colour::from_array(mix(a.to_array(), b.to_array(), t)),
+        pigment::Pick::Average(_) => unreachable!("a map lookup picks one entry or a blend"),
+    }
+}
+
+/// A number in [0, 1) that depends only on the direction: jitter that is the same on
+/// every run and every thread.
+fn direction_hash(dir: DVec3) -> f64 {
+    let mut h: u64 = 0x9e37_79b9_7f4a_7c15;
+    for c in dir.to_array() {
+        h = (h ^ c.to_bits()).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        h ^= h >> 31;
+    }
+    h = h.wrapping_mul(0x94d0_49bb_1331_11eb);
+    h ^= h >> 29;
+    (h >> 11) as f64 / (1u64 << 53) as f64
 }
 
 /// The fog's optical depth along a ray starting at height `h0`, rising `dh` per unit,
@@ -93,5 +169,91 @@ mod tests {
         let ray = Ray::new(DVec3::ZERO, DVec3::Y);
         let (k, _) = through_fogs(&[fog(1.0, Some(g))], &ray, f64::INFINITY);
         assert!((k.x - (-(1.0 + up)).exp()).abs() < 1e-12);
+    }
+
+    /// A rainbow around +z at 20 degrees, 10 wide: red inside, green half clear in the
+    /// middle, blue outside.
+    fn bow(arc: Option<RainbowArc>) -> Rainbow {
+        let c = |r, g, b, f, t| Colour::from_array([r, g, b, f, t]);
+        Rainbow {
+            direction: DVec3::Z,
+            angle: 20.0,
+            width: 10.0,
+            distance: 1e7,
+            jitter: 0.0,
+            colours: vec![
+                (0.0, c(1.0, 0.0, 0.0, 0.0, 0.0)),
+                (0.5, c(0.0, 1.0, 0.0, 0.4, 0.5)),
+                (1.0, c(0.0, 0.0, 1.0, 0.0, 0.0)),
+            ],
+            arc,
+        }
+    }
+
+    /// The unit direction `theta` degrees from +z, `phi` degrees around it from +y.
+    fn at(theta: f64, phi: f64) -> Ray {
+        let (t, p) = (theta.to_radians(), phi.to_radians());
+        Ray::new(DVec3::ZERO, DVec3::new(t.sin() * p.sin(), t.sin() * p.cos(), t.cos()))
+    }
+
+    fn close(a: DVec3, b: DVec3) -> bool {
+        (a - b).abs().max_element() < 1e-9
+    }
+
+    #[test]
+    fn a_ray_at_the_rainbow_angle_takes_the_middle_colour_as_a_fog() {
+        let (kept, added) = through_rainbows(&[bow(None)], &at(20.0, 30.0), f64::INFINITY);
+        // k = transmit 0.5; the filter acts on the half taken away: 0.4 * 0.5 = 0.2, so
+        // kept = 0.5 * (0.8 + 0.2 * rgb) and added = 0.5 * rgb.
+        assert!(close(kept, DVec3::new(0.4, 0.5, 0.4)), "{kept}");
+        assert!(close(added, DVec3::new(0.0, 0.5, 0.0)), "{added}");
+    }
+
+    #[test]
+    fn rays_outside_the_band_are_untouched() {
+        for theta in [14.9, 25.1, 90.0, 180.0] {
+            assert_eq!(through_rainbows(&[bow(None)], &at(theta, 0.0), f64::INFINITY), (DVec3::ONE, DVec3::ZERO));
+        }
+        // Just inside the inner edge: the first entry, opaque red.
+        let (kept, added) = through_rainbows(&[bow(None)], &at(15.001, 0.0), f64::INFINITY);
+        assert!(kept.max_element() < 1e-3 && (added - DVec3::X).length() < 1e-3);
+    }
+
+    #[test]
+    fn a_near_object_shows_the_rainbow_by_its_distance() {
+        let mut r = bow(None);
+        r.distance = 10.0;
+        let (kept, added) = through_rainbows(&[r], &at(15.001, 0.0), 10.0);
+        let k = (-1.0f64).exp();
+        assert!((kept - DVec3::splat(k)).abs().max_element() < 1e-3);
+        assert!((added.x - (1.0 - k)).abs() < 1e-3);
+    }
+
+    #[test]
+    fn arc_angle_cuts_the_rainbow_and_falloff_fades_it() {
+        let arc = RainbowArc { up: DVec3::Y, arc_angle: 120.0, falloff_angle: 60.0 };
+        let seen = |phi| through_rainbows(&[bow(Some(arc))], &at(15.001, phi), f64::INFINITY).1.x;
+        assert!((seen(0.0) - 1.0).abs() < 1e-3);
+        assert!((seen(-25.0) - 1.0).abs() < 1e-3);
+        // Halfway through the falloff (from 30 to 60 degrees): a smooth step's middle.
+        assert!((seen(45.0) - 0.5).abs() < 1e-3);
+        assert_eq!(seen(61.0), 0.0);
+        assert_eq!(seen(90.0), 0.0);
+        assert_eq!(seen(180.0), 0.0);
+    }
+
+    #[test]
+    fn rainbows_apply_in_order_and_jitter_is_repeatable() {
+        let mut green = bow(None);
+        green.colours = vec![(0.0, Colour::rgb(DVec3::Y))];
+        // Opaque red, then opaque green over it: green.
+        let (kept, added) = through_rainbows(&[bow(None), green], &at(15.001, 0.0), f64::INFINITY);
+        assert!(kept.max_element() < 1e-12 && close(added, DVec3::Y));
+        let mut j = bow(None);
+        j.jitter = 0.2;
+        let ray = at(20.0, 10.0);
+        assert_eq!(through_rainbows(&[j.clone()], &ray, 5.0), through_rainbows(&[j], &ray, 5.0));
+        let h = direction_hash(ray.dir);
+        assert!((0.0..1.0).contains(&h) && h != direction_hash(at(20.0, 11.0).dir));
     }
 }

@@ -18,7 +18,7 @@ use crate::geometry::{Hit, Instance, Interval, Ray, ShapeStore};
 use crate::scene::Scene;
 use crate::scene::flat::NONE;
 use crate::scene::flat::{Camera, FlatPigment, GlobalSettings, Light};
-use crate::scene::graph::Fog;
+use crate::scene::graph::{Fog, Rainbow};
 
 /// Straight passes through ior-1 surfaces allowed for one ray, a guard against rays
 /// that make no progress.
@@ -58,6 +58,7 @@ pub struct Tracer {
     pub lights: Vec<Light>,
     pub background: DVec3,
     fogs: Vec<Fog>,
+    rainbows: Vec<Rainbow>,
     sky: Vec<FlatPigment>,
     pub settings: GlobalSettings,
     pub camera: Camera,
@@ -195,6 +196,7 @@ impl Tracer {
             lights: std::mem::take(&mut scene.lights),
             background: scene.background,
             fogs: std::mem::take(&mut scene.fogs),
+            rainbows: std::mem::take(&mut scene.rainbows),
             sky: std::mem::take(&mut scene.sky),
             settings: scene.settings,
             camera: scene.camera,
@@ -300,6 +302,14 @@ impl Tracer {
         self.shadow(p, dir, dist)
     }
 
+    /// What the rainbows and then the fogs do to the light along `ray` over `dist`, as
+    /// `(kept, added)`: the seen colour becomes `kept * colour + added`.
+    fn atmosphere(&self, ray: &Ray, dist: f64) -> (DVec3, DVec3) {
+        let (rk, ra) = atmosphere::through_rainbows(&self.rainbows, ray, dist);
+        let (fk, fa) = atmosphere::through_fogs(&self.fogs, ray, dist);
+        (fk * rk, fk * ra + fa)
+    }
+
     /// The colour seen along `ray`. Passing straight through surfaces of ior 1 is a loop
     /// rather than a recursion, so those passes cost no stack; only reflection and
     /// refraction recurse, at most `max_trace_level` deep.
@@ -322,8 +332,8 @@ impl Tracer {
             }
             counts.pixel_rays += 1;
             let hit = self.nearest(&ray, Interval::RAY, state.sight);
-            if !self.fogs.is_empty() {
-                let (kept, added) = atmosphere::through_fogs(&self.fogs, &ray, hit.map_or(f64::INFINITY, |h| h.t));
+            if !self.fogs.is_empty() || !self.rainbows.is_empty() {
+                let (kept, added) = self.atmosphere(&ray, hit.map_or(f64::INFINITY, |h| h.t));
                 total += through * added;
                 through *= kept;
             }

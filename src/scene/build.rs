@@ -158,6 +158,7 @@ impl SceneBuilder {
             texture_maps,
             fades,
             fogs: atmosphere.fogs.clone(),
+            rainbows: atmosphere.rainbows.clone(),
             sky,
         })
     }

@@ -10,7 +10,10 @@ use super::build::GraphSink;
 use super::camera;
 use super::flat::{Light, LightKind};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, flatten};
-use super::graph::{CameraSpec, Colour, Entries, Finish, GlobalSettings, ObjectNode, Pattern, Pigment, Texture};
+use super::graph::{
+    Atmosphere, CameraSpec, Colour, Entries, Finish, Fog, GlobalSettings, ObjectNode, Pattern, Pigment, Rainbow,
+    Texture,
+};
 use crate::budget::{Account, Memory, OverBudget};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
@@ -166,7 +169,7 @@ impl SceneDump {
         camera: Option<&CameraSpec>,
         background: Colour,
         settings: &GlobalSettings,
-        sky: &[Pigment],
+        atmosphere: &Atmosphere,
         image: (u32, u32),
         dialect: crate::eval::Dialect,
     ) -> Result<String, Diagnostic> {
@@ -202,14 +205,55 @@ impl SceneDump {
             num(settings.adc_bailout),
             num(settings.assumed_gamma)
         );
-        for p in sky {
+        for p in &atmosphere.sky {
             let _ = writeln!(out, "sky_sphere pigment {}", pigment_text(p, &DAffine3::IDENTITY));
+        }
+        for r in &atmosphere.rainbows {
+            out.push_str(&rainbow_text(r));
+        }
+        for f in &atmosphere.fogs {
+            out.push_str(&fog_text(f));
         }
         out.push_str(&self.lights);
         out.push_str(&self.objects);
         let _ = writeln!(out, "{} objects, {} lights", self.object_count, self.light_count);
         Ok(out)
     }
+}
+
+/// A rainbow's lines: its band, colours and arc.
+fn rainbow_text(r: &Rainbow) -> String {
+    let mut out = format!(
+        "rainbow direction {} angle {} width {} distance {} jitter {}\n",
+        vec3(r.direction),
+        num(r.angle),
+        num(r.width),
+        num(r.distance),
+        num(r.jitter)
+    );
+    for (v, c) in &r.colours {
+        let _ = writeln!(out, "  [{} {}]", num(*v), colour_text(c));
+    }
+    if let Some(a) = r.arc {
+        let _ = writeln!(
+            out,
+            "  arc up {} arc_angle {} falloff_angle {}",
+            vec3(a.up),
+            num(a.arc_angle),
+            num(a.falloff_angle)
+        );
+    }
+    out
+}
+
+/// A fog's line.
+fn fog_text(f: &Fog) -> String {
+    let mut out = format!("fog distance {} {}", num(f.distance), colour_text(&f.colour));
+    if let Some(g) = f.ground {
+        let _ = write!(out, " ground offset {} alt {} up {}", num(g.offset), num(g.alt), vec3(g.up));
+    }
+    out.push('\n');
+    out
 }
 
 fn shape_text(shape: &Shape) -> String {

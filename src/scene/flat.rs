@@ -176,6 +176,8 @@ pub struct Scene {
     pub fades: Vec<super::graph::Fade>,
     /// Fogs in the order written.
     pub fogs: Vec<super::graph::Fog>,
+    /// Rainbows in the order written.
+    pub rainbows: Vec<super::graph::Rainbow>,
     /// The sky sphere's pigments, bottom first.
     pub sky: Vec<FlatPigment>,
 }

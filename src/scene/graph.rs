@@ -649,6 +649,8 @@ impl Default for GlobalSettings {
 pub struct Atmosphere {
     /// Applied in the order written.
     pub fogs: Vec<Fog>,
+    /// Applied in the order written, before the fogs.
+    pub rainbows: Vec<Rainbow>,
     /// The sky's pigments, bottom first; each is evaluated at the ray's direction.
     pub sky: Vec<Pigment>,
 }
@@ -663,6 +665,35 @@ pub struct Fog {
     /// through, however far; filter tints the light it lets through.
     pub colour: Colour,
     pub ground: Option<GroundFog>,
+}
+
+/// A rainbow: a fog seen only by rays whose angle to `direction` lies within
+/// `width / 2` of `angle`; that angle picks its colour from `colours`, 0 at the inner
+/// edge and 1 at the outer one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rainbow {
+    /// Unit vector.
+    pub direction: DVec3,
+    /// Degrees.
+    pub angle: f64,
+    /// Degrees.
+    pub width: f64,
+    pub distance: f64,
+    /// The largest shift of the colour map index, either way.
+    pub jitter: f64,
+    pub colours: Vec<(f64, Colour)>,
+    pub arc: Option<RainbowArc>,
+}
+
+/// Where a rainbow is cut: its arc spans `arc_angle` degrees centred on `up` (around
+/// the rainbow's direction), fading out over the outer `(arc_angle - falloff_angle) / 2`
+/// at each end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RainbowArc {
+    /// Unit vector perpendicular to the rainbow's direction.
+    pub up: DVec3,
+    pub arc_angle: f64,
+    pub falloff_angle: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
