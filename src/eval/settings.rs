@@ -8,7 +8,8 @@ use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
 use crate::scene::graph::{
-    AreaSpec, CameraKind, CameraSpec, Fog, GroundFog, LightKind, LightSpec, ObjectKind, ObjectNode, Pigment,
+    AreaSpec, CameraKind, CameraSpec, Fog, FogTurbulence, GroundFog, LightKind, LightSpec, ObjectKind, ObjectNode,
+    Pigment,
 };
 use crate::syntax::ast::{Block, Item, ItemKind, Setting};
 use crate::syntax::keywords::Kw;
@@ -384,9 +385,20 @@ impl Sink for GlobalBody {
 }
 
 impl Evaluator<'_> {
-    /// `fog { [fog_type 1|2] distance D colour [fog_offset O fog_alt A up V] }`.
+    /// `fog { [fog_type 1|2] distance D colour [fog_offset O fog_alt A up V]
+    /// [turbulence T turb_depth D octaves N omega W lambda L] }`.
     pub(crate) fn fog(&mut self, b: &Block) -> EvalResult<()> {
-        let mut sink = FogBody { distance: None, colour: None, kind: 1.0, offset: 0.0, alt: 1.0, up: DVec3::Y };
+        let mut sink = FogBody {
+            distance: None,
+            colour: None,
+            kind: 1.0,
+            offset: 0.0,
+            alt: 1.0,
+            up: DVec3::Y,
+            turbulence: None,
+            turb: crate::pattern::turbulence::Turbulence::default(),
+            turb_depth: 0.5,
+        };
         self.run(&b.items, &mut sink)?;
         let Some(distance) = sink.distance else {
             return error("`fog { }` needs its `distance`", b.span, "no distance").map_err(|e| {
@@ -402,7 +414,11 @@ impl Evaluator<'_> {
             up: sink.up.try_normalize().unwrap_or(DVec3::Y),
         });
         let colour = sink.colour.unwrap_or(crate::scene::graph::Colour::BLACK);
-        self.out.atmosphere.fogs.push(Fog { distance, colour, ground });
+        let turbulence = sink.turbulence.map(|amount| FogTurbulence {
+            turbulence: crate::pattern::turbulence::Turbulence { amount, ..sink.turb },
+            depth: sink.turb_depth,
+        });
+        self.out.atmosphere.fogs.push(Fog { distance, colour, ground, turbulence });
         Ok(())
     }
 
@@ -431,6 +447,10 @@ struct FogBody {
     offset: f64,
     alt: f64,
     up: DVec3,
+    /// The amount, if the fog is stirred at all; `turb` holds its octaves, omega and lambda.
+    turbulence: Option<DVec3>,
+    turb: crate::pattern::turbulence::Turbulence,
+    turb_depth: f64,
 }
 
 impl Sink for FogBody {
@@ -455,6 +475,17 @@ impl Sink for FogBody {
                     self.alt = a;
                 }
                 Kw::Up => self.up = ev.setting_vec3(s)?,
+                Kw::Turbulence => self.turbulence = Some(ev.setting_vec3(s)?),
+                Kw::TurbDepth => self.turb_depth = ev.setting_float(s)?,
+                Kw::Octaves => {
+                    let n = ev.setting_float(s)?;
+                    if !(1.0..=10.0).contains(&n) {
+                        return error("`octaves` must be between 1 and 10", s.args[0].span, "out of range");
+                    }
+                    self.turb.octaves = n as u32;
+                }
+                Kw::Omega => self.turb.omega = ev.setting_float(s)?,
+                Kw::Lambda => self.turb.lambda = ev.setting_float(s)?,
                 _ => return misplaced(item, &describe(item), "a fog"),
             },
             _ => return misplaced(item, &describe(item), "a fog"),

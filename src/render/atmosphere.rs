@@ -5,8 +5,9 @@ use glam::DVec3;
 
 use super::pigment::{self, Sample};
 use crate::geometry::Ray;
+use crate::pattern::noise::NoiseGenerator;
 use crate::scene::flat::{FlatPigment, PatternNode};
-use crate::scene::graph::{Colour, Fog, Rainbow, RainbowArc};
+use crate::scene::graph::{Colour, Fog, FogTurbulence, Rainbow, RainbowArc};
 
 /// How much of the light along `ray` over `dist` (infinite for a ray that hits
 /// nothing) survives the fogs, and the fogs' own light added: the seen colour becomes
@@ -21,6 +22,7 @@ pub fn through_fogs(fogs: &[Fog], ray: &Ray, dist: f64) -> (DVec3, DVec3) {
             None => dist,
             Some(g) => ground_depth(g.offset, g.alt, ray.origin.dot(g.up), ray.dir.dot(g.up), dist),
         };
+        let depth = fog.turbulence.map_or(depth, |t| depth * stirred(&t, ray, dist, fog.distance));
         let k = if depth.is_finite() { (-depth / fog.distance).exp() } else { 0.0 };
         let k = k.max(fog.colour.transmit);
         let filter = fog.colour.filter;
@@ -28,6 +30,19 @@ pub fn through_fogs(fogs: &[Fog], ray: &Ray, dist: f64) -> (DVec3, DVec3) {
         added += (1.0 - k) * fog.colour.rgb;
     }
     (kept, added)
+}
+
+/// How much of a stirred fog's optical depth is left along `ray` over `dist`:
+/// `exp(-turb_depth * T / 2.7)`, where `T` is the turbulence (about 1 on average with the
+/// default omega, more with a larger one) at the point `turb_depth` of the way along the
+/// ray, scaled by the turbulence amount; a ray that hits nothing is sampled as if it
+/// ended at the fog's `distance`. The scale was chosen so that the thinning's mean and
+/// spread match POV-Ray's renders: about a sixth of the fog gone at `turb_depth 0.5`.
+fn stirred(t: &FogTurbulence, ray: &Ray, dist: f64, fog_distance: f64) -> f64 {
+    let reach = if dist.is_finite() { dist } else { fog_distance };
+    let at = (ray.origin + ray.dir * (t.depth * reach)) * t.turbulence.amount;
+    let turb = t.turbulence.scalar(at, NoiseGenerator::default());
+    (-t.depth * turb / 2.7).exp()
 }
 
 /// How the rainbows change the light along `ray` over `dist`, as `(kept, added)` like
@@ -137,7 +152,7 @@ mod tests {
     use crate::scene::graph::{Colour, GroundFog};
 
     fn fog(distance: f64, ground: Option<GroundFog>) -> Fog {
-        Fog { distance, colour: Colour::rgb(DVec3::new(0.5, 0.5, 0.5)), ground }
+        Fog { distance, colour: Colour::rgb(DVec3::new(0.5, 0.5, 0.5)), ground, turbulence: None }
     }
 
     #[test]
@@ -255,5 +270,26 @@ mod tests {
         assert_eq!(through_rainbows(&[j.clone()], &ray, 5.0), through_rainbows(&[j], &ray, 5.0));
         let h = direction_hash(ray.dir);
         assert!((0.0..1.0).contains(&h) && h != direction_hash(at(20.0, 11.0).dir));
+    }
+
+    #[test]
+    fn turbulence_thins_a_fog_more_the_deeper_it_reaches() {
+        use crate::pattern::turbulence::Turbulence;
+        let stir = |depth| FogTurbulence { turbulence: Turbulence::with_amount(DVec3::splat(0.5)), depth };
+        let ray = Ray::new(DVec3::new(0.3, 0.2, 0.1), DVec3::Z);
+        let mut f = fog(10.0, None);
+        let (plain, _) = through_fogs(&[f], &ray, 10.0);
+        // No reach into the fog: untouched.
+        f.turbulence = Some(stir(0.0));
+        assert_eq!(through_fogs(&[f], &ray, 10.0).0, plain);
+        // The depth is scaled by exp(-turb_depth * T / 2.7), T the turbulence at the point
+        // turb_depth of the way along the ray, scaled by the amount.
+        f.turbulence = Some(stir(0.5));
+        let t = Turbulence::with_amount(DVec3::splat(0.5))
+            .scalar((ray.origin + ray.dir * 5.0) * 0.5, NoiseGenerator::default());
+        assert!(t > 0.0);
+        let want = (-(10.0 * (-0.5 * t / 2.7f64).exp()) / 10.0).exp();
+        let (kept, _) = through_fogs(&[f], &ray, 10.0);
+        assert!((kept.x - want).abs() < 1e-12 && kept.x > plain.x);
     }
 }

@@ -252,6 +252,18 @@ fn fog_text(f: &Fog) -> String {
     if let Some(g) = f.ground {
         let _ = write!(out, " ground offset {} alt {} up {}", num(g.offset), num(g.alt), vec3(g.up));
     }
+    if let Some(t) = f.turbulence {
+        let turb = &t.turbulence;
+        let _ = write!(
+            out,
+            " turbulence {} turb_depth {} octaves {} omega {} lambda {}",
+            vec3(turb.amount),
+            num(t.depth),
+            turb.octaves,
+            num(turb.omega),
+            num(turb.lambda)
+        );
+    }
     out.push('\n');
     out
 }

@@ -665,6 +665,16 @@ pub struct Fog {
     /// through, however far; filter tints the light it lets through.
     pub colour: Colour,
     pub ground: Option<GroundFog>,
+    /// `turbulence` stirs the fog: it thins along each ray by the turbulence found
+    /// `turb_depth` of the way along it.
+    pub turbulence: Option<FogTurbulence>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FogTurbulence {
+    /// `amount` scales the point the turbulence is evaluated at.
+    pub turbulence: crate::pattern::turbulence::Turbulence,
+    pub depth: f64,
 }
 
 /// A rainbow: a fog seen only by rays whose angle to `direction` lies within
