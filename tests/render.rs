@@ -74,3 +74,47 @@ fn scenes_match_their_references() {
     }
     assert!(failures.is_empty(), "render mismatches:\n{}", failures.join("\n"));
 }
+
+/// The linear colours of `scene` (text) rendered at 64x48 without anti-aliasing.
+fn render_text(name: &str, scene: &str) -> Vec<[f32; 3]> {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let path = dir.join(format!("{name}.pov"));
+    std::fs::write(&path, scene).unwrap();
+    let options = Options { image: (WIDTH, HEIGHT), ..Options::default() };
+    let loaded = rayscene::load::load_scene(&path, &options)
+        .unwrap_or_else(|f| panic!("{name}:\n{}", common::render_reports(&f.diagnostics, &f.sources)));
+    let opts =
+        RenderOptions { width: WIDTH, height: HEIGHT, threads: Some(2), antialias: None, ..RenderOptions::default() };
+    rayscene::render::render(loaded.value, &opts, &|_| {}).expect("render").0.pixels
+}
+
+/// A rainbow around the view direction whose middle passes through pixel (48, 23); its
+/// middle colour is green, half clear, over a grey background.
+fn rainbow_scene(arc: &str) -> String {
+    // Pixel 48's centre is 0.34375 across for a 4/3 right vector and direction 1, and
+    // pixel 23's is 1/96 up: the middle of the band is at that ray's angle to z.
+    let angle = (0.34375f64.hypot(1.0 / 96.0)).atan().to_degrees();
+    format!(
+        "camera {{ location 0 look_at z }}
+         background {{ rgb 0.2 }}
+         rainbow {{ direction z angle {angle} width 10 {arc}
+           color_map {{ [0 rgb <1, 0, 0>] [0.4 rgbt <0, 1, 0, 0.5>] [0.6 rgbt <0, 1, 0, 0.5>] [1 rgb <0, 0, 1>] }} }}"
+    )
+}
+
+#[test]
+fn a_rainbow_mixes_its_middle_colour_in_as_a_fog_and_its_arc_cuts_it() {
+    let close = |p: [f32; 3], want: [f32; 3]| p.iter().zip(want).all(|(a, b)| (a - b).abs() < 1e-5);
+    let at = |pixels: &[[f32; 3]], x: usize, y: usize| pixels[y * WIDTH as usize + x];
+    let full = render_text("rainbow_full", &rainbow_scene(""));
+    // Half the background kept (the colour's transmit), half the green added.
+    assert!(close(at(&full, 48, 23), [0.1, 0.6, 0.1]), "{:?}", at(&full, 48, 23));
+    // The centre of the image is inside the ring, outside the band: untouched.
+    assert!(close(at(&full, 32, 23), [0.2, 0.2, 0.2]));
+    // An arc of 120 degrees centred on up (y) does not reach the pixel, almost level with
+    // the centre; centred on x it does.
+    let cut = render_text("rainbow_cut", &rainbow_scene("arc_angle 120"));
+    assert!(close(at(&cut, 48, 23), [0.2, 0.2, 0.2]));
+    let turned = render_text("rainbow_turned", &rainbow_scene("arc_angle 120 up x"));
+    assert!(close(at(&turned, 48, 23), [0.1, 0.6, 0.1]));
+}
