@@ -46,6 +46,7 @@ impl Evaluator<'_> {
             Kw::Transform => Value::Transform(Rc::new(self.transform_block(b)?)),
             Kw::Camera => Value::Camera(Rc::new(self.camera(b)?)),
             Kw::SkySphere => Value::SkySphere(Rc::new(self.sky_pigments(b)?)),
+            Kw::Rainbow => Value::Rainbow(Rc::new(self.rainbow_spec(b)?)),
             Kw::Spline => self.spline(b)?,
             other => {
                 if other.info().unsupported {

@@ -1,8 +1,10 @@
-//! `rainbow { }`: a fog-like arc of colour around a direction.
+//! `rainbow { }`: a fog-like arc of colour around a direction, declarable and used as
+//! `rainbow { Name ... }`.
 
 use glam::DVec3;
 
 use super::context::{describe, misplaced};
+use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::Span;
 use crate::scene::graph::{Colour, Pattern, Rainbow, RainbowArc};
@@ -17,11 +19,16 @@ impl Evaluator<'_> {
     /// `rainbow { direction V angle A width W color_map { } [distance D] [jitter J]
     /// [up V] [arc_angle A] [falloff_angle F] }`.
     pub(crate) fn rainbow(&mut self, b: &Block) -> EvalResult<()> {
-        let mut sink = RainbowBody::default();
-        self.run(&b.items, &mut sink)?;
-        let rainbow = sink.finish(b.span)?;
+        let rainbow = self.rainbow_spec(b)?;
         self.out.atmosphere.rainbows.push(rainbow);
         Ok(())
+    }
+
+    /// The rainbow a `rainbow { }` block describes, which may start from a declared one.
+    pub(crate) fn rainbow_spec(&mut self, b: &Block) -> EvalResult<Rainbow> {
+        let mut sink = RainbowBody::default();
+        self.run(&b.items, &mut sink)?;
+        sink.finish(b.span)
     }
 }
 
@@ -105,7 +112,36 @@ impl Sink for RainbowBody {
                 self.colours = Some(solid_colours(ev, b)?);
                 Ok(())
             }
+            ItemKind::Value(e) => match ev.eval(e)? {
+                Value::Rainbow(declared) => {
+                    self.start_from(&declared, e.span);
+                    Ok(())
+                }
+                other => error(
+                    format!("a rainbow can start from a declared rainbow, and this is {}", other.type_name()),
+                    e.span,
+                    "not a rainbow",
+                ),
+            },
             _ => misplaced(item, &describe(item), "a rainbow"),
+        }
+    }
+}
+
+impl RainbowBody {
+    /// Every setting of a declared rainbow, as if written at `span`; later items
+    /// change them.
+    fn start_from(&mut self, r: &Rainbow, span: Span) {
+        self.direction = Some((r.direction, span));
+        self.angle = Some(r.angle);
+        self.width = Some(r.width);
+        self.distance = Some(r.distance);
+        self.jitter = r.jitter;
+        self.colours = Some(r.colours.clone());
+        if let Some(arc) = r.arc {
+            self.up = Some((arc.up, span));
+            self.arc_angle = Some(arc.arc_angle);
+            self.falloff_angle = Some((arc.falloff_angle, span));
         }
     }
 }

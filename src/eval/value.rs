@@ -33,6 +33,7 @@ pub enum Value {
     Camera(Rc<CameraSpec>),
     /// A declared `sky_sphere`: its pigments, innermost first.
     SkySphere(Rc<Vec<crate::scene::graph::Pigment>>),
+    Rainbow(Rc<crate::scene::graph::Rainbow>),
     Macro(Arc<MacroDef>),
     /// More than five numbers in one `< >`: the coefficients of `matrix`, `cubic`,
     /// `quartic` or `poly`, which no arithmetic applies to.
@@ -137,6 +138,7 @@ impl Value {
             Value::Transform(_) => "a transform".into(),
             Value::Camera(_) => "a camera".into(),
             Value::SkySphere(_) => "a sky_sphere".into(),
+            Value::Rainbow(_) => "a rainbow".into(),
             Value::Macro(_) => "a macro".into(),
             Value::Coefficients(c) => format!("a list of {} numbers", c.len()),
             Value::Function(_) => "a function".into(),
@@ -167,6 +169,7 @@ impl Value {
             (Value::Transform(a), Value::Transform(b)) => Rc::ptr_eq(a, b),
             (Value::Camera(a), Value::Camera(b)) => Rc::ptr_eq(a, b),
             (Value::SkySphere(a), Value::SkySphere(b)) => Rc::ptr_eq(a, b),
+            (Value::Rainbow(a), Value::Rainbow(b)) => Rc::ptr_eq(a, b),
             (Value::Macro(a), Value::Macro(b)) => Arc::ptr_eq(a, b),
             (Value::File(a), Value::File(b)) => a == b,
             _ => false,
