@@ -14,7 +14,7 @@ use crate::scene::graph::{Colour, Fog, FogTurbulence, Rainbow, RainbowArc};
 /// `kept * colour + added`. As in POV-Ray, each fog keeps `k = exp(-depth / distance)`
 /// of the light (at least its colour's transmit), tinted by its filter, and adds
 /// `(1 - k)` of its colour; the fogs' losses multiply and their colours add.
-pub fn through_fogs(fogs: &[Fog], ray: &Ray, dist: f64) -> (DVec3, DVec3) {
+pub fn through_fogs(fogs: &[Fog], ray: &Ray, dist: f64, generator: NoiseGenerator) -> (DVec3, DVec3) {
     let mut kept = DVec3::ONE;
     let mut added = DVec3::ZERO;
     for fog in fogs {
@@ -22,7 +22,7 @@ pub fn through_fogs(fogs: &[Fog], ray: &Ray, dist: f64) -> (DVec3, DVec3) {
             None => dist,
             Some(g) => ground_depth(g.offset, g.alt, ray.origin.dot(g.up), ray.dir.dot(g.up), dist),
         };
-        let depth = fog.turbulence.map_or(depth, |t| depth * stirred(&t, ray, dist, fog.distance));
+        let depth = fog.turbulence.map_or(depth, |t| depth * stirred(&t, ray, dist, fog.distance, generator));
         let k = if depth.is_finite() { (-depth / fog.distance).exp() } else { 0.0 };
         let k = k.max(fog.colour.transmit);
         let filter = fog.colour.filter;
@@ -36,12 +36,12 @@ pub fn through_fogs(fogs: &[Fog], ray: &Ray, dist: f64) -> (DVec3, DVec3) {
 /// `exp(-turb_depth * T / 2.7)`, where `T` is the turbulence (about 1 on average with the
 /// default omega, more with a larger one) at the point `turb_depth` of the way along the
 /// ray, scaled by the turbulence amount; a ray that hits nothing is sampled as if it
-/// ended at the fog's `distance`. The scale was chosen so that the thinning's mean and
+/// ended at the fog's `distance`; the noise is the scene's `noise_generator`. The scale was chosen so that the thinning's mean and
 /// spread match POV-Ray's renders: about a sixth of the fog gone at `turb_depth 0.5`.
-fn stirred(t: &FogTurbulence, ray: &Ray, dist: f64, fog_distance: f64) -> f64 {
+fn stirred(t: &FogTurbulence, ray: &Ray, dist: f64, fog_distance: f64, generator: NoiseGenerator) -> f64 {
     let reach = if dist.is_finite() { dist } else { fog_distance };
     let at = (ray.origin + ray.dir * (t.depth * reach)) * t.turbulence.amount;
-    let turb = t.turbulence.scalar(at, NoiseGenerator::default());
+    let turb = t.turbulence.scalar(at, generator);
     (-t.depth * turb / 2.7).exp()
 }
 
@@ -158,12 +158,12 @@ mod tests {
     #[test]
     fn constant_fog_keeps_exp_minus_distance() {
         let ray = Ray::new(DVec3::ZERO, DVec3::Z);
-        let (k, added) = through_fogs(&[fog(10.0, None)], &ray, 10.0);
+        let (k, added) = through_fogs(&[fog(10.0, None)], &ray, 10.0, NoiseGenerator::default());
         let e = (-1.0f64).exp();
         assert!((k - DVec3::splat(e)).abs().max_element() < 1e-12);
         assert!((added - DVec3::splat(0.5 * (1.0 - e))).abs().max_element() < 1e-12);
         // A ray to infinity sees only fog.
-        let (k, _) = through_fogs(&[fog(10.0, None)], &ray, f64::INFINITY);
+        let (k, _) = through_fogs(&[fog(10.0, None)], &ray, f64::INFINITY, NoiseGenerator::default());
         assert_eq!(k, DVec3::ZERO);
     }
 
@@ -182,7 +182,7 @@ mod tests {
         // The same going down.
         assert!((ground_depth(1.0, 0.5, 2.0, -1.0, 2.0) - want).abs() < 1e-12);
         let ray = Ray::new(DVec3::ZERO, DVec3::Y);
-        let (k, _) = through_fogs(&[fog(1.0, Some(g))], &ray, f64::INFINITY);
+        let (k, _) = through_fogs(&[fog(1.0, Some(g))], &ray, f64::INFINITY, NoiseGenerator::default());
         assert!((k.x - (-(1.0 + up)).exp()).abs() < 1e-12);
     }
 
@@ -278,10 +278,10 @@ mod tests {
         let stir = |depth| FogTurbulence { turbulence: Turbulence::with_amount(DVec3::splat(0.5)), depth };
         let ray = Ray::new(DVec3::new(0.3, 0.2, 0.1), DVec3::Z);
         let mut f = fog(10.0, None);
-        let (plain, _) = through_fogs(&[f], &ray, 10.0);
+        let (plain, _) = through_fogs(&[f], &ray, 10.0, NoiseGenerator::default());
         // No reach into the fog: untouched.
         f.turbulence = Some(stir(0.0));
-        assert_eq!(through_fogs(&[f], &ray, 10.0).0, plain);
+        assert_eq!(through_fogs(&[f], &ray, 10.0, NoiseGenerator::default()).0, plain);
         // The depth is scaled by exp(-turb_depth * T / 2.7), T the turbulence at the point
         // turb_depth of the way along the ray, scaled by the amount.
         f.turbulence = Some(stir(0.5));
@@ -289,7 +289,7 @@ mod tests {
             .scalar((ray.origin + ray.dir * 5.0) * 0.5, NoiseGenerator::default());
         assert!(t > 0.0);
         let want = (-(10.0 * (-0.5 * t / 2.7f64).exp()) / 10.0).exp();
-        let (kept, _) = through_fogs(&[f], &ray, 10.0);
+        let (kept, _) = through_fogs(&[f], &ray, 10.0, NoiseGenerator::default());
         assert!((kept.x - want).abs() < 1e-12 && kept.x > plain.x);
     }
 }

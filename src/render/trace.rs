@@ -306,7 +306,7 @@ impl Tracer {
     /// `(kept, added)`: the seen colour becomes `kept * colour + added`.
     fn atmosphere(&self, ray: &Ray, dist: f64) -> (DVec3, DVec3) {
         let (rk, ra) = atmosphere::through_rainbows(&self.rainbows, ray, dist);
-        let (fk, fa) = atmosphere::through_fogs(&self.fogs, ray, dist);
+        let (fk, fa) = atmosphere::through_fogs(&self.fogs, ray, dist, self.settings.noise_generator);
         (fk * rk, fk * ra + fa)
     }
 
