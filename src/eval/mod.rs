@@ -27,6 +27,7 @@ mod objects;
 mod params;
 mod patterns;
 mod queries;
+mod rainbow;
 mod scope;
 mod settings;
 mod splines;

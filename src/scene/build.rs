@@ -165,6 +165,7 @@ impl SceneBuilder {
             texture_maps,
             insides,
             fogs: atmosphere.fogs.clone(),
+            rainbows: atmosphere.rainbows.clone(),
             sky,
         })
     }

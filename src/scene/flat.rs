@@ -185,6 +185,8 @@ pub struct Scene {
     pub insides: Vec<Inside>,
     /// Fogs in the order written.
     pub fogs: Vec<super::graph::Fog>,
+    /// Rainbows in the order written.
+    pub rainbows: Vec<super::graph::Rainbow>,
     /// The sky sphere's pigments, bottom first.
     pub sky: Vec<FlatPigment>,
 }
