@@ -781,7 +781,7 @@ impl Sink for NormalBody {
     }
 }
 
-fn channel(kw: Kw) -> Option<usize> {
+pub(super) fn channel(kw: Kw) -> Option<usize> {
     match kw {
         Kw::Red => Some(0),
         Kw::Green => Some(1),
@@ -792,7 +792,7 @@ fn channel(kw: Kw) -> Option<usize> {
     }
 }
 
-fn set_channel(c: &mut Colour, kw: Kw, v: f64) {
+pub(super) fn set_channel(c: &mut Colour, kw: Kw, v: f64) {
     let mut a = c.to_array();
     if let Some(i) = channel(kw) {
         a[i] = v;

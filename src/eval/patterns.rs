@@ -407,7 +407,8 @@ impl Sink for WarpBody {
         };
         let mapping = |kind| Mapping { kind, orientation: DVec3::Z, dist_exp: 0.0, major_radius: 1.0 };
         let warp = match s.kw {
-            Kw::Turbulence => {
+            // Inside a black hole, `turbulence` is the hole's own, read by `modify`.
+            Kw::Turbulence if !matches!(self.warp, Some(Warp::BlackHole(_))) => {
                 let amount = ev.setting_vec3(s)?;
                 Warp::Turbulence(Turbulence { amount, ..self.turbulence })
             }
@@ -522,6 +523,26 @@ impl Evaluator<'_> {
         }
     }
 
+    /// A colour written as channel settings alone (`red 1 blue 0.4`), over black; `None`
+    /// if the items are anything else.
+    fn channels_only(&mut self, items: &[Item]) -> EvalResult<Option<crate::scene::graph::Colour>> {
+        let all_channels = !items.is_empty()
+            && items
+                .iter()
+                .all(|i| matches!(&i.kind, ItemKind::Setting(s) if super::materials::channel(s.kw).is_some()));
+        if !all_channels {
+            return Ok(None);
+        }
+        let mut c = crate::scene::graph::Colour::BLACK;
+        for i in items {
+            if let ItemKind::Setting(s) = &i.kind {
+                let v = self.setting_float(s)?;
+                super::materials::set_channel(&mut c, s.kw, v);
+            }
+        }
+        Ok(Some(c))
+    }
+
     /// `color_map { [v colour] ... }` (or a declared colour map inside it).
     pub(crate) fn colour_map(&mut self, b: &Block) -> EvalResult<MapOf<Pigment>> {
         let mut declared = None;
@@ -542,6 +563,11 @@ impl Evaluator<'_> {
                     _ => None,
                 })
                 .collect();
+            if let Some(c) = self.channels_only(&e.items)? {
+                // `[0.5 blue 0.4]`: channel settings alone, over black, as POV-Ray reads them.
+                out.push((v, Pigment::solid(c)));
+                continue;
+            }
             match values.as_deref() {
                 Some([c]) => out.push((v, Pigment::solid(self.eval_colour(c)?))),
                 // POV-Ray's older form `[v1, v2 colour1 colour2]`: two entries.

@@ -121,6 +121,10 @@ impl Lowerer<'_> {
             Rule::read_dir => ItemKind::Read(Box::new(self.read_dir(pair))),
             Rule::write_dir => ItemKind::Write(Box::new(self.write_dir(pair))),
             Rule::map_entry => ItemKind::MapEntry(Box::new(self.map_entry(pair))),
+            // POV-Ray still reads the old `default { }`, without the `#`, as `#default`.
+            Rule::block if block_keyword(&pair) == "default" => {
+                ItemKind::Default(self.items(pair.into_inner().skip(1)))
+            }
             Rule::block => ItemKind::Block(self.block(pair)?),
             Rule::number_list => ItemKind::NumberList(Box::new(self.number_list(pair))),
             Rule::setting => ItemKind::Setting(self.setting(pair)?),
@@ -268,6 +272,11 @@ fn value_as_item(e: Expr) -> Item {
         ExprKind::Block(b) => Item { kind: ItemKind::Block(*b), span },
         kind => Item { kind: ItemKind::Value(Expr { kind, span }), span },
     }
+}
+
+/// The keyword a block starts with.
+fn block_keyword<'i>(pair: &Pair<'i, Rule>) -> &'i str {
+    pair.clone().into_inner().next().map_or("", |k| k.as_str())
 }
 
 /// "`phong` does not open a block", saying what the word is instead.
