@@ -328,3 +328,46 @@ fn caustics_brighten_the_shadow_where_the_surface_faces_the_light() {
     assert_grey(shadow_with_caustics(0.1, 2.0), 0.5 * 0.36 * gain(2.0).powi(2));
     assert!(gain(2.0) < gain(1.0));
 }
+
+/// An orthographic camera 2 units wide looking along +z at a backdrop, black for x below
+/// `edge` and white above, with a slab of dispersive glass turned by `rotation` about y
+/// in between: each band's view is shifted sideways by its own index.
+const SLAB_CAMERA: &str = "camera { orthographic location <0, 0, -10> look_at 0 right x*2 up y*2 }";
+
+fn slab(rotation: f64, edge: f64, bands: u32) -> String {
+    format!(
+        "plane {{ -z, -5 pigment {{ gradient x color_map {{ [0 rgb 0] [0.5 rgb 0] [0.5 rgb 1] [1 rgb 1] }} \
+           scale 40 translate ({edge} - 20)*x }} finish {{ ambient 1 diffuse 0 }} }}
+         box {{ <-3, -3, -0.5>, <3, 3, 0.5> rotate {rotation}*y pigment {{ rgbt 1 }} finish {{ ambient 0 diffuse 0 }}
+           interior {{ ior 1.5 dispersion 1.5 dispersion_samples {bands} }} }}"
+    )
+}
+
+/// The bands' colours together.
+fn bands_together(bands: &[rayscene::render::dispersion::Band]) -> [f64; 3] {
+    bands.iter().map(|b| b.colour()).sum::<glam::DVec3>().to_array()
+}
+
+/// The sideways shift of a ray crossing a slab of thickness 1 at 45 degrees.
+fn slab_shift(ior: f64) -> f64 {
+    let incidence = std::f64::consts::FRAC_PI_4;
+    let refraction = (incidence.sin() / ior).asin();
+    (incidence - refraction).sin() / refraction.cos()
+}
+
+#[test]
+fn dispersion_splits_white_light_into_its_bands() {
+    use rayscene::render::dispersion::Band;
+    // Head-on nothing bends: every band sees the same white, and the bands sum to
+    // POV-Ray's white, <0.9938, 1, 0.9962>.
+    let white: glam::DVec3 = (0..7).map(|index| Band { index, count: 7 }.colour()).sum();
+    assert_rgb(common::centre_pixel(SLAB_CAMERA, &slab(0.0, -0.5, 7)), white.to_array());
+    // At 45 degrees the rays land shifted towards +x, violet (which bends most)
+    // farthest: with the edge between the two bands' landing points, only the violet
+    // band sees white; with it beyond both, neither does.
+    let (violet, red) = (Band { index: 0, count: 2 }, Band { index: 1, count: 2 });
+    let (far, near) = (slab_shift(violet.ior(1.5, 1.5)), slab_shift(red.ior(1.5, 1.5)));
+    assert_rgb(common::centre_pixel(SLAB_CAMERA, &slab(45.0, (far + near) / 2.0, 2)), violet.colour().to_array());
+    assert_rgb(common::centre_pixel(SLAB_CAMERA, &slab(45.0, far + 0.01, 2)), [0.0; 3]);
+    assert_rgb(common::centre_pixel(SLAB_CAMERA, &slab(45.0, near - 0.01, 2)), bands_together(&[violet, red]));
+}

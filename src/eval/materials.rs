@@ -1124,6 +1124,24 @@ impl Sink for InteriorBody {
                 self.interior.ior = ior;
                 Ok(())
             }
+            ItemKind::Setting(s) if s.kw == Kw::Dispersion => {
+                let d = ev.setting_float(s)?;
+                if d <= 0.0 {
+                    return error("`dispersion` must be greater than 0", s.args[0].span, "not positive")
+                        .map_err(|e| e.with_help("1 is no dispersion; 1.01 to 1.1 give a prismatic fringe"));
+                }
+                self.interior.dispersion = d;
+                Ok(())
+            }
+            ItemKind::Setting(s) if s.kw == Kw::DispersionSamples => {
+                let n = ev.setting_float(s)?;
+                if !(2.0..=1000.0).contains(&n) {
+                    return error("`dispersion_samples` takes 2 to 1000 bands", s.args[0].span, "out of range")
+                        .map_err(|e| e.with_help("the default is 7; more bands give a smoother spectrum"));
+                }
+                self.interior.dispersion_samples = n as u32;
+                Ok(())
+            }
             ItemKind::Setting(s) if s.kw == Kw::Caustics => {
                 let c = ev.setting_float(s)?;
                 if c < 0.0 {

@@ -4,6 +4,7 @@
 
 pub mod atmosphere;
 pub mod camera;
+pub mod dispersion;
 pub mod lights;
 /// Pigment evaluation lives with the flattened scene it reads, so that the interpreter
 /// can evaluate a pigment function too.

@@ -67,6 +67,11 @@ impl Materials {
         self.inside(material).map_or(0.0, |i| i.caustics)
     }
 
+    /// The dispersion of objects of `material` and its number of bands, if it has any.
+    pub fn dispersion(&self, material: u32) -> Option<(f64, u32)> {
+        self.inside(material).filter(|i| i.dispersion != 1.0).map(|i| (i.dispersion, i.dispersion_samples))
+    }
+
     fn inside(&self, material: u32) -> Option<&Inside> {
         let i = self.list[material as usize].inside;
         (i != NONE).then(|| &self.insides[i as usize])

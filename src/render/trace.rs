@@ -9,6 +9,7 @@ use glam::DVec3;
 
 use super::RayCounts;
 use super::atmosphere;
+use super::dispersion::Band;
 use super::lights::{self, AreaSampler, Incidence};
 use super::pigment;
 use super::shading::{self, Surface};
@@ -72,11 +73,20 @@ pub struct RayState {
     pub media: Media,
     pub straight_passes: u32,
     pub sight: Sight,
+    /// The band of the spectrum a ray split by dispersion carries; `None` for white light.
+    pub band: Option<Band>,
 }
 
 impl RayState {
     pub fn primary() -> RayState {
-        RayState { level: 1, weight: 1.0, media: Media::default(), straight_passes: 0, sight: Sight::Camera }
+        RayState {
+            level: 1,
+            weight: 1.0,
+            media: Media::default(),
+            straight_passes: 0,
+            sight: Sight::Camera,
+            band: None,
+        }
     }
 }
 
@@ -423,15 +433,26 @@ impl Tracer {
             colour += l.weight * (lit - DVec3::splat(grain));
         }
         let material = &self.materials.list[at.hit.material as usize];
+        // A dispersive object's index, for the band a split ray carries.
+        let dispersion = self.materials.dispersion(at.hit.material);
+        let own_ior = match (dispersion, state.band) {
+            (Some((d, _)), Some(band)) => band.ior(f64::from(material.ior), d),
+            _ => f64::from(material.ior),
+        };
         let (ior_from, ior_to, passage) = if at.entering {
             let passage = Passage::Enter { medium: at.hit.medium, material: at.hit.material };
-            (state.media.ior(&self.materials), f64::from(material.ior), passage)
+            (state.media.ior(&self.materials), own_ior, passage)
         } else {
             let after = state.media.ior_after_leaving(at.hit.medium, &self.materials);
-            (f64::from(material.ior), after, Passage::Leave { medium: at.hit.medium })
+            (own_ior, after, Passage::Leave { medium: at.hit.medium })
         };
         let top = surface(&layers[0]);
-        let crossing = Crossing { cos_i: -d.dot(top.normal), surface: top, ior_from, ior_to, passage };
+        let splits = dispersion.filter(|_| state.band.is_none()).map(|(d, n)| Split {
+            dispersion: d,
+            bands: n.min(u32::from(u16::MAX)) as u16,
+            ior: f64::from(material.ior),
+        });
+        let crossing = Crossing { cos_i: -d.dot(top.normal), surface: top, ior_from, ior_to, passage, splits };
         let (refl, exponent) = reflectivity(&crossing, layers);
         // Under conserve_energy, what the surface reflects it does not also let through.
         let through =
@@ -466,6 +487,10 @@ impl Tracer {
             return Transmission::Straight(None);
         }
         let weight = state.weight * filtered.max_element();
+        // Dispersion splits the light even at an index of 1, whose bands still bend.
+        if let Some(split) = x.splits {
+            return self.disperse(x, split, filtered, weight, state, counts);
+        }
         let eta = x.ior_from / x.ior_to;
         if (eta - 1.0).abs() < 1e-10 {
             // No bend: the ray continues at the same trace level.
@@ -484,12 +509,57 @@ impl Tracer {
                     media: state.media,
                     straight_passes: 0,
                     sight: Sight::Refracted,
+                    band: state.band,
                 };
                 next.media.pass(x.passage);
                 Transmission::Refracted(filtered * self.trace(&Ray::new(x.surface.point, t), next, counts))
             }
             None => Transmission::TotalInternal,
         }
+    }
+
+    /// White light refracting through a dispersive surface: one ray per band of the
+    /// spectrum, each with its band's index and carrying its band's colour. A band
+    /// that cannot get through is reflected whole, as total internal reflection is.
+    fn disperse(
+        &self,
+        x: &Crossing<'_>,
+        split: Split,
+        filtered: DVec3,
+        weight: f64,
+        state: &RayState,
+        counts: &mut RayCounts,
+    ) -> Transmission {
+        let mut sum = DVec3::ZERO;
+        for index in 0..split.bands {
+            let band = Band { index, count: split.bands };
+            let ior = band.ior(split.ior, split.dispersion);
+            let (from, to) = match x.passage {
+                Passage::Enter { .. } => (x.ior_from, ior),
+                Passage::Leave { .. } => (ior, x.ior_to),
+            };
+            let mut next = RayState {
+                level: state.level + 1,
+                weight,
+                media: state.media,
+                straight_passes: 0,
+                sight: Sight::Refracted,
+                band: Some(band),
+            };
+            let seen = match shading::refract(x.surface.dir, x.surface.normal, x.cos_i, from / to) {
+                Some(t) => {
+                    counts.refracted += 1;
+                    next.media.pass(x.passage);
+                    filtered * self.trace(&Ray::new(x.surface.point, t), next, counts)
+                }
+                None => {
+                    counts.reflected += 1;
+                    self.trace(&x.mirror(), RayState { sight: Sight::Reflected, media: state.media, ..next }, counts)
+                }
+            };
+            sum += band.colour() * seen;
+        }
+        Transmission::Refracted(sum)
     }
 
     /// The light the layers' `reflection` mirrors, one level deeper.
@@ -555,6 +625,17 @@ struct Crossing<'a> {
     ior_from: f64,
     ior_to: f64,
     passage: Passage,
+    /// White light crossing a dispersive surface splits into bands.
+    splits: Option<Split>,
+}
+
+/// How white light splits at a dispersive surface: the object's index and dispersion,
+/// and the number of bands.
+#[derive(Clone, Copy)]
+struct Split {
+    dispersion: f64,
+    bands: u16,
+    ior: f64,
 }
 
 impl Crossing<'_> {

@@ -408,8 +408,14 @@ impl Materials {
         };
         if let Some(interior) = o.interior {
             let fade = interior.fade.filter(|f| f.distance > 0.0 && f.power > 0.0);
-            if fade.is_some() || interior.caustics != 0.0 {
-                budget::push(&mut self.insides, Inside { fade, caustics: interior.caustics }, memory)?;
+            if fade.is_some() || interior.caustics != 0.0 || interior.dispersion != 1.0 {
+                let inside = Inside {
+                    fade,
+                    caustics: interior.caustics,
+                    dispersion: interior.dispersion,
+                    dispersion_samples: interior.dispersion_samples,
+                };
+                budget::push(&mut self.insides, inside, memory)?;
                 self.list[id as usize].inside = (self.insides.len() - 1) as u32;
             }
         }

@@ -293,7 +293,12 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
     }
     if let Some(i) = o.interior {
         let caustics = if i.caustics == 0.0 { String::new() } else { format!(" caustics {}", num(i.caustics)) };
-        let _ = writeln!(out, "{indent}interior ior {}{caustics}", num(i.ior));
+        let dispersion = if i.dispersion == 1.0 {
+            String::new()
+        } else {
+            format!(" dispersion {} dispersion_samples {}", num(i.dispersion), i.dispersion_samples)
+        };
+        let _ = writeln!(out, "{indent}interior ior {}{caustics}{dispersion}", num(i.ior));
     }
     for (set, word) in [(o.no_shadow, "no_shadow"), (o.no_image, "no_image"), (o.no_reflection, "no_reflection")] {
         if set {

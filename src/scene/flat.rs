@@ -84,6 +84,9 @@ pub struct Inside {
     pub fade: Option<super::graph::Fade>,
     /// See [`super::graph::Interior::caustics`].
     pub caustics: f64,
+    /// See [`super::graph::Interior::dispersion`]; 1 for none.
+    pub dispersion: f64,
+    pub dispersion_samples: u32,
 }
 
 /// The resolved camera. For the perspective camera, rays leave `location` towards

@@ -400,6 +400,10 @@ pub struct Interior {
     /// makes a cosine `c` with the ray lets `1 + c^(45 C)` times the usual light through
     /// (measured against POV-Ray 3.7); 0 turns it off.
     pub caustics: f64,
+    /// `dispersion D`: the ratio of the index of refraction for violet to that for red;
+    /// 1 for none. `dispersion_samples`: the bands the light is split into (at least 2).
+    pub dispersion: f64,
+    pub dispersion_samples: u32,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -423,7 +427,7 @@ impl Fade {
 
 impl Default for Interior {
     fn default() -> Interior {
-        Interior { ior: 1.0, fade: None, caustics: 0.0 }
+        Interior { ior: 1.0, fade: None, caustics: 0.0, dispersion: 1.0, dispersion_samples: 7 }
     }
 }
 
