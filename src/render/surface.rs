@@ -68,6 +68,7 @@ impl Materials {
     }
 
     /// The dispersion of objects of `material` and its number of bands, if it has any.
+    #[inline]
     pub fn dispersion(&self, material: u32) -> Option<(f64, u32)> {
         self.inside(material).filter(|i| i.dispersion != 1.0).map(|i| (i.dispersion, i.dispersion_samples))
     }

@@ -434,10 +434,12 @@ impl Tracer {
         }
         let material = &self.materials.list[at.hit.material as usize];
         // A dispersive object's index, for the band a split ray carries.
-        let dispersion = self.materials.dispersion(at.hit.material);
-        let own_ior = match (dispersion, state.band) {
-            (Some((d, _)), Some(band)) => band.ior(f64::from(material.ior), d),
-            _ => f64::from(material.ior),
+        let own_ior = match state.band {
+            Some(band) => match self.materials.dispersion(at.hit.material) {
+                Some((d, _)) => band.ior(f64::from(material.ior), d),
+                None => f64::from(material.ior),
+            },
+            None => f64::from(material.ior),
         };
         let (ior_from, ior_to, passage) = if at.entering {
             let passage = Passage::Enter { medium: at.hit.medium, material: at.hit.material };
@@ -447,12 +449,8 @@ impl Tracer {
             (own_ior, after, Passage::Leave { medium: at.hit.medium })
         };
         let top = surface(&layers[0]);
-        let splits = dispersion.filter(|_| state.band.is_none()).map(|(d, n)| Split {
-            dispersion: d,
-            bands: n.min(u32::from(u16::MAX)) as u16,
-            ior: f64::from(material.ior),
-        });
-        let crossing = Crossing { cos_i: -d.dot(top.normal), surface: top, ior_from, ior_to, passage, splits };
+        let crossing =
+            Crossing { cos_i: -d.dot(top.normal), surface: top, ior_from, ior_to, passage, material: at.hit.material };
         let (refl, exponent) = reflectivity(&crossing, layers);
         // Under conserve_energy, what the surface reflects it does not also let through.
         let through =
@@ -487,8 +485,12 @@ impl Tracer {
             return Transmission::Straight(None);
         }
         let weight = state.weight * filtered.max_element();
-        // Dispersion splits the light even at an index of 1, whose bands still bend.
-        if let Some(split) = x.splits {
+        // Dispersion splits white light, even at an index of 1, whose bands still bend.
+        if state.band.is_none()
+            && let Some((dispersion, bands)) = self.materials.dispersion(x.material)
+        {
+            let ior = f64::from(self.materials.list[x.material as usize].ior);
+            let split = Split { dispersion, bands: bands.min(u32::from(u16::MAX)) as u16, ior };
             return self.disperse(x, split, filtered, weight, state, counts);
         }
         let eta = x.ior_from / x.ior_to;
@@ -625,8 +627,8 @@ struct Crossing<'a> {
     ior_from: f64,
     ior_to: f64,
     passage: Passage,
-    /// White light crossing a dispersive surface splits into bands.
-    splits: Option<Split>,
+    /// The material of the surface: white light crossing a dispersive one splits.
+    material: u32,
 }
 
 /// How white light splits at a dispersive surface: the object's index and dispersion,
