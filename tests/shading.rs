@@ -371,3 +371,17 @@ fn dispersion_splits_white_light_into_its_bands() {
     assert_rgb(common::centre_pixel(SLAB_CAMERA, &slab(45.0, far + 0.01, 2)), [0.0; 3]);
     assert_rgb(common::centre_pixel(SLAB_CAMERA, &slab(45.0, near - 0.01, 2)), bands_together(&[violet, red]));
 }
+
+/// A camera's `normal { }` tilts each ray as a surface normal is tilted, the pattern
+/// evaluated at the unit direction: a gradient along y tilts rays by a constant amount,
+/// so the camera sees a vertical ramp shifted, and amount 0 changes nothing.
+#[test]
+fn a_camera_normal_tilts_the_rays() {
+    let camera = |normal: &str| format!("camera {{ location <0, 0, -4> look_at 0 {normal} }}");
+    let ramp = "plane { -z, -2 pigment { gradient y color_map { [0 rgb 0] [1 rgb 1] } scale 8 translate -4*y } \
+                finish { ambient 1 diffuse 0 } }";
+    let flat = common::centre_pixel(&camera(""), ramp);
+    assert_rgb(common::centre_pixel(&camera("normal { gradient y 0 }"), ramp), flat);
+    let tilted = common::centre_pixel(&camera("normal { gradient y 0.5 scale 4 }"), ramp);
+    assert!((tilted[0] - flat[0]).abs() > 0.01, "the ray was not tilted: {tilted:?} against {flat:?}");
+}

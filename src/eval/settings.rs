@@ -216,6 +216,10 @@ impl Sink for CameraBody {
                 other => error(format!("expected a camera, found {}", other.type_name()), e.span, "not a camera"),
             },
             ItemKind::Setting(s) => camera_setting(ev, spec, s, item),
+            ItemKind::Block(b) if b.kw == Kw::Normal => {
+                spec.normal = Some(ev.normal(b, spec.normal.clone())?);
+                Ok(())
+            }
             _ => misplaced(item, &describe(item), "a camera"),
         }
     }

@@ -125,6 +125,7 @@ mod tests {
             angle: angle_deg.to_radians(),
             angle_v: (angle_deg / 2.0).to_radians(),
             blur: None,
+            normal: crate::scene::flat::NONE,
         }
     }
 

@@ -328,6 +328,7 @@ fn trace_at(view: &View<'_>, x: u32, y: u32, (dx, dy): (f64, f64), counts: &mut 
     let Some(ray) = camera::primary_ray(&tracer.camera, f64::from(x) + dx, f64::from(y) + dy, w, h) else {
         return DVec3::ZERO;
     };
+    let ray = tracer.tilt_camera_ray(ray);
     match &tracer.camera.blur {
         None => {
             counts.primary += 1;

@@ -325,6 +325,18 @@ impl Tracer {
         (fk * rk, fk * ra + fa)
     }
 
+    /// A camera ray tilted by the camera's `normal { }`, if it has one: the ray's
+    /// direction is the normal the pattern perturbs, evaluated at the point the unit
+    /// direction names.
+    pub fn tilt_camera_ray(&self, ray: Ray) -> Ray {
+        if self.camera.normal == NONE {
+            return ray;
+        }
+        let d = ray.dir.normalize();
+        let tilted = surface::perturb(&self.materials.normals, self.camera.normal, d, d);
+        Ray::new(ray.origin, tilted.normalize_or(d))
+    }
+
     /// The colour seen along `ray`. Passing straight through surfaces of ior 1 is a loop
     /// rather than a recursion, so those passes cost no stack; only reflection and
     /// refraction recurse, at most `max_trace_level` deep.

@@ -129,7 +129,12 @@ impl SceneBuilder {
         dialect: crate::eval::Dialect,
     ) -> Result<Scene, Diagnostic> {
         self.flush()?;
-        let camera: Camera = camera::resolve(camera.unwrap_or(&CameraSpec::default()), image, dialect)?;
+        let spec = camera.unwrap_or(&CameraSpec::default()).clone();
+        let mut camera: Camera = camera::resolve(&spec, image, dialect)?;
+        if let Some(n) = &spec.normal {
+            camera.normal =
+                self.materials.normal(n, DAffine3::IDENTITY, &self.memory).map_err(|e| over_budget(e, spec.span))?;
+        }
         let mut sky = Vec::with_capacity(atmosphere.sky.len());
         for p in &atmosphere.sky {
             sky.push(

@@ -58,6 +58,7 @@ pub fn resolve(spec: &CameraSpec, (width, height): (u32, u32), dialect: Dialect)
         angle: angle_h.to_radians(),
         angle_v: angle_v.to_radians(),
         blur,
+        normal: super::flat::NONE,
     };
     if let Some(t) = spec.transform {
         camera.location = t.transform_point3(camera.location);

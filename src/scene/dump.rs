@@ -181,6 +181,10 @@ impl SceneDump {
         let _ = writeln!(out, "  direction {}", vec3(c.direction));
         let _ = writeln!(out, "  right {}", vec3(c.right));
         let _ = writeln!(out, "  up {}", vec3(c.up));
+        if let Some(n) = camera.and_then(|c| c.normal.as_ref()) {
+            let frame = n.transform.matrix();
+            let _ = writeln!(out, "  normal {} amount {}{}", spec_text(&n.spec), num(n.amount), frame_text(&frame));
+        }
         if c.kind != crate::scene::flat::CameraKind::Perspective {
             let _ = writeln!(out, "  {:?} angle {} {}", c.kind, num(c.angle.to_degrees()), num(c.angle_v.to_degrees()));
         }

@@ -105,6 +105,9 @@ pub struct Camera {
     /// The spherical camera's vertical field, in radians.
     pub angle_v: f64,
     pub blur: Option<FocalBlur>,
+    /// Index into `Scene::normals` of the pattern that tilts every camera ray, or
+    /// [`NONE`].
+    pub normal: u32,
 }
 
 pub use super::graph::CameraKind;

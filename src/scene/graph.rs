@@ -614,6 +614,8 @@ pub struct CameraSpec {
     pub sky: Option<DVec3>,
     /// Applied after everything else.
     pub transform: Option<DAffine3>,
+    /// `normal { }`: a pattern that tilts every camera ray.
+    pub normal: Option<Rc<Normal>>,
     pub span: Span,
 }
 
