@@ -40,6 +40,20 @@ pub fn options() -> Options {
 /// printer. The tree (or the errors) must be the same when the file is read in many
 /// small stretches on several threads.
 pub fn parse(data: &[u8]) {
+    // On a stack as large as the loader's: an accepted expression of 10,000 terms is a
+    // tree that deep, and printing it recurses as deep.
+    std::thread::scope(|scope| {
+        let reading = std::thread::Builder::new()
+            .stack_size(syntax::PARSE_STACK)
+            .spawn_scoped(scope, || parse_here(data))
+            .expect("start the reading thread");
+        if let Err(panic) = reading.join() {
+            std::panic::resume_unwind(panic);
+        }
+    });
+}
+
+fn parse_here(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
     let file = crate::diag::FileId(0);
     let read = |plan: ReadPlan| {
