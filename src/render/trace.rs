@@ -601,8 +601,6 @@ impl Tracer {
     }
 }
 
-/// The layers' reflectivity at a crossing, and the exponent of the first that reflects.
-#[inline(always)]
 /// Faked caustics: a shadow ray crossing a surface whose normal `n` makes a cosine `c`
 /// with it lets `1 + c^(45 caustics)` times the light through, brightening a
 /// transparent object's shadow where its surface faces the light.
@@ -610,6 +608,8 @@ pub fn caustic_gain(caustics: f64, n_dot_dir: f64) -> f64 {
     1.0 + n_dot_dir.abs().min(1.0).powf(45.0 * caustics)
 }
 
+/// The layers' reflectivity at a crossing, and the exponent of the first that reflects.
+#[inline(always)]
 fn reflectivity(x: &Crossing<'_>, layers: &[Layer<'_>]) -> (DVec3, Option<f64>) {
     let mut refl = DVec3::ZERO;
     let mut exponent = None;
