@@ -88,6 +88,12 @@ impl RayState {
             band: None,
         }
     }
+
+    /// The state of a ray refracted from this one, one level deeper, before it passes
+    /// the surface's media.
+    fn refracted(&self, weight: f64, band: Option<Band>) -> RayState {
+        RayState { level: self.level + 1, weight, media: self.media, straight_passes: 0, sight: Sight::Refracted, band }
+    }
 }
 
 /// What kind of ray looks for a hit, for the objects hidden from it. A ray that passes
@@ -517,14 +523,7 @@ impl Tracer {
         match shading::refract(x.surface.dir, x.surface.normal, x.cos_i, eta) {
             Some(t) => {
                 counts.refracted += 1;
-                let mut next = RayState {
-                    level: state.level + 1,
-                    weight,
-                    media: state.media,
-                    straight_passes: 0,
-                    sight: Sight::Refracted,
-                    band: state.band,
-                };
+                let mut next = state.refracted(weight, state.band);
                 next.media.pass(x.passage);
                 Transmission::Refracted(filtered * self.trace(&Ray::new(x.surface.point, t), next, counts))
             }
@@ -552,14 +551,7 @@ impl Tracer {
                 Passage::Enter { .. } => (x.ior_from, ior),
                 Passage::Leave { .. } => (ior, x.ior_to),
             };
-            let mut next = RayState {
-                level: state.level + 1,
-                weight,
-                media: state.media,
-                straight_passes: 0,
-                sight: Sight::Refracted,
-                band: Some(band),
-            };
+            let mut next = state.refracted(weight, Some(band));
             let seen = match shading::refract(x.surface.dir, x.surface.normal, x.cos_i, from / to) {
                 Some(t) => {
                     counts.refracted += 1;
