@@ -56,16 +56,23 @@ impl SceneArgs {
         }
     }
 
-    /// The scene for `check` and `dump`: a file, or standard input.
-    fn input(&self) -> Result<Input, ExitCode> {
+    /// The scene: a file, or standard input read now (which must be UTF-8 text).
+    pub fn input(&self) -> Result<Input, ExitCode> {
         if self.scene.as_os_str() != "-" {
             return Ok(Input::File(self.scene.clone()));
         }
-        let mut text = String::new();
-        if let Err(e) = std::io::Read::read_to_string(&mut std::io::stdin().lock(), &mut text) {
-            fail_plain(&format!("cannot read the scene from standard input: {}", rayscene::source::io_reason(&e)))?;
+        let mut bytes = Vec::new();
+        if let Err(e) = std::io::Read::read_to_end(&mut std::io::stdin().lock(), &mut bytes) {
+            return Err(fail_plain(&format!(
+                "cannot read the scene from standard input: {}",
+                rayscene::source::io_reason(&e)
+            ))
+            .unwrap_err());
         }
-        Ok(Input::Text { name: "<stdin>".into(), text })
+        String::from_utf8(bytes).map(|text| Input::Text { name: "<stdin>".into(), text }).map_err(|e| {
+            let at = e.utf8_error().valid_up_to();
+            fail_plain(&format!("the scene on standard input is not UTF-8 text (byte {at} is not)")).unwrap_err()
+        })
     }
 }
 

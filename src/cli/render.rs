@@ -2,7 +2,7 @@
 //! (every mistake found before anything is read), then the job's frames loaded,
 //! rendered and written.
 
-use std::io::{IsTerminal, Read};
+use std::io::IsTerminal;
 use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -97,7 +97,7 @@ pub fn plan(a: &RenderArgs) -> Result<Job, ExitCode> {
     let memory_limit = s.max_memory.unwrap_or_else(budget::default_limit);
     check_image_size(s.width, s.height, memory_limit)?;
     warn_missing_include_dirs(s)?;
-    let input = read_input(s)?;
+    let input = s.input()?;
     let target = target(a)?;
     let frames = frames(a)?;
     let region = region(a)?;
@@ -123,25 +123,6 @@ pub fn plan(a: &RenderArgs) -> Result<Job, ExitCode> {
     };
     check_outputs(&job, &s.scene)?;
     Ok(job)
-}
-
-/// The scene: a file, or standard input read now.
-fn read_input(s: &SceneArgs) -> Result<Input, ExitCode> {
-    if s.scene.as_os_str() != "-" {
-        return Ok(Input::File(s.scene.clone()));
-    }
-    let mut bytes = Vec::new();
-    if let Err(e) = std::io::stdin().lock().read_to_end(&mut bytes) {
-        fail_plain(&format!("cannot read the scene from standard input: {}", rayscene::source::io_reason(&e)))?;
-    }
-    match String::from_utf8(bytes) {
-        Ok(text) => Ok(Input::Text { name: "<stdin>".into(), text }),
-        Err(e) => {
-            let at = e.utf8_error().valid_up_to();
-            fail_plain(&format!("the scene on standard input is not UTF-8 text (byte {at} is not)"))?;
-            unreachable!("fail_plain always ends the command")
-        }
-    }
 }
 
 fn warn_missing_include_dirs(s: &SceneArgs) -> Outcome {

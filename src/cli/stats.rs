@@ -39,12 +39,7 @@ impl Totals {
         self.render += r.render;
         self.write += write;
         self.files_parsed += load.files_parsed;
-        let c = &r.rays;
-        self.rays.primary += c.primary;
-        self.rays.shadow += c.shadow;
-        self.rays.reflected += c.reflected;
-        self.rays.refracted += c.refracted;
-        self.rays.truncated_samples += c.truncated_samples;
+        self.rays.add(&r.rays);
         self.threads = r.threads;
         (self.objects, self.lights) = (objects, lights);
     }

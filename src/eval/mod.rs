@@ -304,6 +304,9 @@ pub struct Evaluator<'a> {
     pub(crate) memory: Memory,
     /// Bytes of strings made since the live strings were last counted.
     pub(crate) new_string_bytes: usize,
+    /// Objects asked about by `trace`, `inside` and the extents, flattened once each (by
+    /// the object's address, the object kept alive so the address stays its own).
+    pub(crate) probes: HashMap<usize, (Rc<crate::scene::graph::ObjectNode>, Rc<crate::scene::probe::Probe>)>,
     /// Files opened by `#fopen`, by handle; `None` once closed.
     pub(crate) files: Vec<Option<files::OpenFile>>,
     /// File identifiers whose file closed itself at its end, which `#fclose` accepts.
@@ -337,6 +340,7 @@ impl<'a> Evaluator<'a> {
             macro_depth: 0,
             include_stack: Vec::new(),
             include_cache: IncludeCache::default(),
+            probes: HashMap::new(),
             rand_streams: Vec::new(),
             version: 3.7,
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),

@@ -1,12 +1,16 @@
 //! The scene language's questions about an object: `trace`, `inside`, `min_extent`
 //! and `max_extent`, answered on the object flattened on its own.
 
+use std::rc::Rc;
+
 use glam::DVec3;
 
 use super::builtins::vec3;
 use super::value::Value;
 use super::{EvalResult, Evaluator, error};
 use crate::diag::Span;
+use crate::scene::graph::ObjectNode;
+use crate::scene::probe::Probe;
 use crate::syntax::ast::{Expr, ExprKind};
 use crate::syntax::keywords::Builtin;
 
@@ -45,7 +49,7 @@ impl Evaluator<'_> {
                 .map_err(|e| e.with_help("declare the object first: `#declare Ground = plane { y, 0 }`"));
             }
         };
-        let probe = crate::scene::probe::Probe::new(&node, &self.memory)?;
+        let probe = self.probe(&node)?;
         match f {
             B::Trace => {
                 let origin = self.eval_vec3(&args[1], "the ray's origin")?;
@@ -77,5 +81,19 @@ impl Evaluator<'_> {
             B::MinExtent => Ok(vec3(probe.extent().0)),
             _ => Ok(vec3(probe.extent().1)),
         }
+    }
+}
+
+impl Evaluator<'_> {
+    /// `node` flattened on its own, once per object however often it is asked about
+    /// (`trace` in a loop placing things on a terrain).
+    fn probe(&mut self, node: &Rc<ObjectNode>) -> EvalResult<Rc<Probe>> {
+        let key = Rc::as_ptr(node) as usize;
+        if let Some((_, probe)) = self.probes.get(&key) {
+            return Ok(probe.clone());
+        }
+        let probe = Rc::new(Probe::new(node, &self.memory)?);
+        self.probes.insert(key, (node.clone(), probe.clone()));
+        Ok(probe)
     }
 }

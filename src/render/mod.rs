@@ -53,7 +53,8 @@ impl RayCounts {
         self.primary + self.shadow + self.reflected + self.refracted
     }
 
-    fn add(&mut self, o: &RayCounts) {
+    /// Adds `o`'s counts to these.
+    pub fn add(&mut self, o: &RayCounts) {
         self.primary += o.primary;
         self.shadow += o.shadow;
         self.reflected += o.reflected;

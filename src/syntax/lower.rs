@@ -122,7 +122,7 @@ impl Lowerer<'_> {
             Rule::write_dir => ItemKind::Write(Box::new(self.write_dir(pair))),
             Rule::map_entry => ItemKind::MapEntry(Box::new(self.map_entry(pair))),
             // POV-Ray still reads the old `default { }`, without the `#`, as `#default`.
-            Rule::block if block_keyword(&pair) == "default" => {
+            Rule::block if pair.as_str().starts_with("default") && block_keyword(&pair) == "default" => {
                 ItemKind::Default(self.items(pair.into_inner().skip(1)))
             }
             Rule::block => ItemKind::Block(self.block(pair)?),
