@@ -167,22 +167,11 @@ fn frames_on_this_thread(
         let evaluate = start.elapsed();
         includes = ev.take_includes();
         let (out, errors) = ev.into_results();
-        let stats = LoadStats {
-            parse: std::mem::take(&mut parse) + out.include_parse_time,
-            evaluate: evaluate.saturating_sub(out.include_parse_time),
-            flatten: Duration::ZERO,
-            loop_iterations: out.loop_iterations,
-            table_bytes: 0,
-            files_parsed: u64::from(first) + out.includes_parsed,
-        };
-        first = false;
-        let result = if errors.is_empty() {
-            build_scene(builder, Evaluated { out, stats, sources: sources.clone() }, &options)
-        } else {
-            let mut diagnostics = out.warnings;
-            diagnostics.extend(errors);
-            Err(Failure { sources: sources.clone(), diagnostics, debug: out.debug })
-        };
+        // The scene was parsed once, before the first frame: its time and count go there.
+        let scene_files = u64::from(std::mem::take(&mut first));
+        let times = (std::mem::take(&mut parse), evaluate);
+        let result = evaluated(out, errors, sources.clone(), times, scene_files)
+            .and_then(|ev| build_scene(builder, ev, &options));
         if !each(result) {
             return;
         }
@@ -310,10 +299,24 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
         Ok(results) => results,
         Err(diagnostics) => return Err(Failure { sources, diagnostics, debug: String::new() }),
     };
-    if !errors.is_empty() || !syntax_errors.is_empty() {
+    let mut errors = errors;
+    errors.extend(syntax_errors);
+    evaluated(out, errors, sources, (parse, evaluate), 1)
+}
+
+/// The end of an evaluation: the failure if there were errors (after the warnings),
+/// else the output with its times; `parse` and `evaluate` include the include files'
+/// parsing, which is moved to `parse`. `scene_files` is 1 if the scene itself was parsed.
+fn evaluated(
+    out: eval::Output,
+    errors: Vec<Diagnostic>,
+    sources: SourceMap,
+    (parse, evaluate): (Duration, Duration),
+    scene_files: u64,
+) -> Result<Evaluated, Failure> {
+    if !errors.is_empty() {
         let mut diagnostics = out.warnings;
         diagnostics.extend(errors);
-        diagnostics.extend(syntax_errors);
         return Err(Failure { sources, diagnostics, debug: out.debug });
     }
     let stats = LoadStats {
@@ -322,7 +325,7 @@ fn parse_and_evaluate(input: &Input, options: &Options, sink: &mut dyn GraphSink
         flatten: Duration::ZERO,
         loop_iterations: out.loop_iterations,
         table_bytes: 0,
-        files_parsed: 1 + out.includes_parsed,
+        files_parsed: scene_files + out.includes_parsed,
     };
     Ok(Evaluated { out, stats, sources })
 }
