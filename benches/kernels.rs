@@ -105,5 +105,17 @@ fn parse_and_evaluate(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, primitives, bvh, parse_and_evaluate);
+/// Solid noise: the improved noise under every generator, and the vector noise behind bumps
+/// and turbulence.
+fn noise(c: &mut Criterion) {
+    use rayscene::pattern::noise::{dnoise, improved_noise};
+    let points: Vec<DVec3> =
+        (0..1024).map(|i| DVec3::new(i as f64 * 0.37, (i % 17) as f64 * 1.3 - 9.0, i as f64 * -0.11)).collect();
+    let mut g = c.benchmark_group("noise");
+    g.bench_function("improved", |b| b.iter(|| points.iter().map(|&p| improved_noise(black_box(p))).sum::<f64>()));
+    g.bench_function("dnoise", |b| b.iter(|| points.iter().map(|&p| dnoise(black_box(p)).x).sum::<f64>()));
+    g.finish();
+}
+
+criterion_group!(benches, primitives, bvh, parse_and_evaluate, noise);
 criterion_main!(benches);

@@ -133,3 +133,37 @@ fn an_average_weighs_its_entries_by_their_values() {
     let got = centre(&format!("pigment {{ average pigment_map {{ [1 rgb <1, 0, 0>] [3 rgb <0, 0, 1>] }} }} {MATTE}"));
     assert_near(got, DVec3::new(0.25, 0.0, 0.75));
 }
+
+/// The centre's colour with the pattern moved so that the centre sits at `at` in pattern
+/// space, with no map given.
+fn default_map_at(pattern: &str, at: DVec3) -> DVec3 {
+    centre(&format!("pigment {{ {pattern} translate <{}, {}, {}> }} {MATTE}", -at.x, -at.y, -at.z))
+}
+
+#[test]
+fn patterns_with_a_default_map_use_povrays_colours() {
+    // marble: x = 0.225 is 0.45 after the triangle wave, half way along pale to deep red.
+    assert_near(default_map_at("marble", DVec3::new(0.225, 0.0, 0.0)), DVec3::new(0.9, 0.44, 0.44));
+    // marble above 0.9: the black veins.
+    assert_near(default_map_at("marble", DVec3::new(0.47, 0.0, 0.0)), DVec3::ZERO);
+    // wood: radius 0.2 is 0.4 (light brown), radius 0.4 is 0.8 (dark brown).
+    assert_near(default_map_at("wood", DVec3::new(0.2, 0.0, 0.0)), DVec3::new(0.666, 0.312, 0.2));
+    assert_near(default_map_at("wood", DVec3::new(0.0, 0.4, 0.0)), DVec3::new(0.4, 0.1333, 0.066));
+    // radial: -x is 0.5, between yellow at 0.333 and magenta at 0.666.
+    let t = (0.5 - 0.333) / 0.333;
+    assert_near(default_map_at("radial", DVec3::new(-1.0, 0.0, 0.0)), DVec3::new(1.0, 1.0 - t, t));
+    // mandel: inside the set (value 1) is cyan; far outside (value 0) black.
+    assert_near(default_map_at("mandel 25", DVec3::new(-0.1, 0.1, 0.0)), DVec3::new(0.0, 1.0, 1.0));
+    assert_near(default_map_at("mandel 25", DVec3::new(3.0, 0.0, 0.0)), DVec3::ZERO);
+    // A pattern without a map of its own runs black to white: gradient x at 0.3.
+    assert_near(default_map_at("gradient x", DVec3::new(0.3, 0.0, 0.0)), DVec3::splat(0.3));
+}
+
+#[test]
+fn bozo_without_a_map_shows_only_its_four_colours() {
+    let colours = [DVec3::ONE, DVec3::new(0.0, 1.0, 0.0), DVec3::new(0.0, 0.0, 1.0), DVec3::new(1.0, 0.0, 0.0)];
+    for i in 0..12 {
+        let got = default_map_at("bozo", DVec3::new(i as f64 * 0.37, i as f64 * -0.21, 0.5));
+        assert!(colours.iter().any(|c| (got - *c).abs().max_element() < 1e-4), "bozo gave {got}");
+    }
+}

@@ -310,7 +310,7 @@ impl PigmentBody {
                 _ if spec.pattern == crate::pattern::patterns::Pattern::Average => {
                     return average_without_map(span, "pigment_map");
                 }
-                _ => Entries::Map(grey_ramp()),
+                _ => Entries::Map(default_map(&spec.pattern)),
             },
         };
         let mapped = Mapped::new(spec, entries).or_else(|_| too_deep(span))?;
@@ -347,10 +347,59 @@ fn push_warp(draft: &mut PatternDraft, transform: &mut Transform, w: Warp) {
     draft.warps.push(w);
 }
 
-/// POV-Ray's default map for continuous patterns: black to white.
-fn grey_ramp() -> MapOf<Pigment> {
-    Rc::from(vec![(0.0, Pigment::solid(Colour::BLACK)), (1.0, Pigment::solid(Colour::rgb(DVec3::ONE)))])
+/// The map a continuous pattern uses without one: black to white, except for the six
+/// patterns that POV-Ray 3.7 gives a map of their own. Their entries were read back from
+/// POV-Ray's renders, pairing each pixel's colour with the pattern's value there (the same
+/// pattern under a black-to-white map, written as 16-bit linear data).
+fn default_map(p: &crate::pattern::patterns::Pattern) -> MapOf<Pigment> {
+    use crate::pattern::fractals::FractalKind;
+    use crate::pattern::patterns::Pattern as P;
+    let entries: &[(f64, [f64; 3])] = match p {
+        P::Agate { .. } => &DEFAULT_AGATE,
+        P::Bozo => &DEFAULT_BOZO,
+        P::Fractal(f) if f.kind == FractalKind::Mandel => &DEFAULT_MANDEL,
+        P::Marble => &DEFAULT_MARBLE,
+        P::Radial => &DEFAULT_RADIAL,
+        P::Wood => &DEFAULT_WOOD,
+        _ => &[(0.0, [0.0; 3]), (1.0, [1.0; 3])],
+    };
+    entries.iter().map(|&(v, c)| (v, Pigment::solid(Colour::rgb(DVec3::from_array(c))))).collect()
 }
+
+const CYAN: [f64; 3] = [0.0, 1.0, 1.0];
+const MAGENTA: [f64; 3] = [1.0, 0.0, 1.0];
+const YELLOW: [f64; 3] = [1.0, 1.0, 0.0];
+/// Brown and white, smooth.
+const DEFAULT_AGATE: [(f64, [f64; 3]); 6] = [
+    (0.0, [1.0, 1.0, 1.0]),
+    (0.5, [0.95, 0.75, 0.5]),
+    (0.5, [0.9, 0.7, 0.5]),
+    (0.6, [0.9, 0.7, 0.4]),
+    (0.6, [1.0, 0.7, 0.4]),
+    (1.0, [0.6, 0.3, 0.0]),
+];
+/// White, green, blue and red bands with sharp edges.
+const DEFAULT_BOZO: [(f64, [f64; 3]); 8] = [
+    (0.0, [1.0, 1.0, 1.0]),
+    (0.4, [1.0, 1.0, 1.0]),
+    (0.4, [0.0, 1.0, 0.0]),
+    (0.6, [0.0, 1.0, 0.0]),
+    (0.6, [0.0, 0.0, 1.0]),
+    (0.8, [0.0, 0.0, 1.0]),
+    (0.8, [1.0, 0.0, 0.0]),
+    (1.0, [1.0, 0.0, 0.0]),
+];
+/// Black inside, then cyan, yellow, magenta and back to cyan close to the set.
+const DEFAULT_MANDEL: [(f64, [f64; 3]); 6] =
+    [(0.0, [0.0; 3]), (0.001, [0.0; 3]), (0.001, CYAN), (0.012, YELLOW), (0.015, MAGENTA), (0.1, CYAN)];
+/// Pale to deep red, then black veins.
+const DEFAULT_MARBLE: [(f64, [f64; 3]); 4] =
+    [(0.0, [0.9, 0.8, 0.8]), (0.9, [0.9, 0.08, 0.08]), (0.9, [0.0; 3]), (1.0, [0.0; 3])];
+/// Cyan, yellow, magenta and round to cyan again.
+const DEFAULT_RADIAL: [(f64, [f64; 3]); 4] = [(0.0, CYAN), (0.333, YELLOW), (0.666, MAGENTA), (1.0, CYAN)];
+/// Light and dark brown rings with sharp edges.
+const DEFAULT_WOOD: [(f64, [f64; 3]); 4] =
+    [(0.0, [0.666, 0.312, 0.2]), (0.6, [0.666, 0.312, 0.2]), (0.6, [0.4, 0.1333, 0.066]), (1.0, [0.4, 0.1333, 0.066])];
 
 /// POV-Ray's default colours of the block patterns.
 fn block_defaults(p: &crate::pattern::patterns::Pattern) -> &'static [DVec3] {

@@ -27,8 +27,8 @@
 //!   [`normals::DEFAULT_ACCURACY`]; a `slope_map` is passed as the shaping function. A block
 //!   pattern with a list of normals picks the entry with `block` and perturbs with that entry.
 //!
-//! Not here: the built-in default colour maps of agate, bozo, brick, checker, hexagon, mandel,
-//! marble, radial, square, triangular and wood; `tiling` and `pavement`; `average`, `object`,
+//! Not here: the default colour maps of agate, bozo, mandel, marble, radial and wood (the
+//! evaluator gives a pigment without a map its map); `tiling` and `pavement`; `average`, `object`,
 //! `pigment_pattern`, `image_pattern`, `density_file` and `slope`. A `function` pattern is
 //! [`patterns::Pattern::Function`], a closure over the compiled function.
 
