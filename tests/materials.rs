@@ -167,3 +167,20 @@ fn bozo_without_a_map_shows_only_its_four_colours() {
         assert!(colours.iter().any(|c| (got - *c).abs().max_element() < 1e-4), "bozo gave {got}");
     }
 }
+
+#[test]
+fn slope_and_aoi_see_the_surface_normal_facing_the_ray() {
+    // The wall's normal faces the camera, -z: 90 degrees from y, 45 from <0, 1, -1>.
+    assert_near(centre(&format!("pigment {{ slope {{ y }} }} {MATTE}")), DVec3::splat(0.5));
+    assert_near(centre(&format!("pigment {{ slope {{ <0, 1, -1> }} }} {MATTE}")), DVec3::splat(0.75));
+    // With a range of 0.5 to 1, 0.75 is half way.
+    assert_near(centre(&format!("pigment {{ slope {{ <0, 1, -1>, 0.5, 1 }} }} {MATTE}")), DVec3::splat(0.5));
+    // An altitude along x, weighted 3 to the slope's 1, at x = 0.2 in pattern space.
+    let mixed = format!("pigment {{ slope {{ y altitude x * 3 }} translate x * -0.2 }} {MATTE}");
+    assert_near(centre(&mixed), DVec3::splat((0.5 + 3.0 * 0.2) / 4.0));
+    // The wall turned 45 degrees: aoi gives 0.75 (1 head-on, 0.5 at grazing), lit at 45
+    // degrees.
+    let tilted = "rotate y * 45";
+    let lit = std::f64::consts::FRAC_1_SQRT_2;
+    assert_near(centre(&format!("pigment {{ aoi }} {MATTE} {tilted}")), DVec3::splat(0.75 * lit));
+}

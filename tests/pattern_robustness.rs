@@ -7,7 +7,7 @@ use rayscene::pattern::cellular::Crackle;
 use rayscene::pattern::fractals::{Fractal, FractalKind, MagnetType};
 use rayscene::pattern::noise::NoiseGenerator;
 use rayscene::pattern::normals::perturb;
-use rayscene::pattern::patterns::{Facets, Pattern, PatternContext};
+use rayscene::pattern::patterns::{Altitude, Facets, Pattern, PatternContext, Slope, SlopeTowards};
 use rayscene::pattern::spec::PatternSpec;
 use rayscene::pattern::turbulence::Turbulence;
 use rayscene::pattern::warp::{BlackHole, Mapping, MappingKind, Repeat, Warp};
@@ -32,6 +32,12 @@ fn patterns(a: f64, v: DVec3) -> Vec<Pattern> {
     vec![
         Pattern::Agate { turb: a },
         Pattern::Aoi,
+        Pattern::Slope(Slope {
+            towards: SlopeTowards::Direction(v, a),
+            range: (a, a),
+            altitude: Some(Altitude { direction: v, weight: -a, range: (0.0, a) }),
+        }),
+        Pattern::Slope(Slope { towards: SlopeTowards::Point(v), range: (a, 1.0), altitude: None }),
         Pattern::Boxed,
         Pattern::Bozo,
         Pattern::Brick { size: v, mortar: a },
@@ -106,7 +112,7 @@ fn nothing_panics_on_odd_parameters_and_points() {
                 spec.generator = Some(NoiseGenerator::from_number(a as i64));
                 spec.number_of_waves = a.abs().min(20.0) as u32;
                 for &p in &points {
-                    let context = PatternContext { normal: v, ray_dir: p };
+                    let context = PatternContext { normal: v, ray_dir: p, point: v };
                     let _ = spec.evaluate_with(p, Some(context));
                     let _ = spec.block(p);
                     let _ = perturb(&spec, p, DVec3::Y, a, a, None);

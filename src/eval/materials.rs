@@ -512,6 +512,7 @@ impl Sink for PigmentBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
+                Kw::Slope => ev.pattern_block(&mut self.draft, b).map(|_| ()),
                 Kw::Warp => {
                     let w = ev.warp_block(b)?;
                     self.warp(w);
@@ -810,6 +811,7 @@ impl Sink for NormalBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
+                Kw::Slope => ev.pattern_block(&mut self.draft, b).map(|_| ()),
                 Kw::Warp => {
                     let w = ev.warp_block(b)?;
                     push_warp(&mut self.draft, &mut self.transform, w);
@@ -1110,6 +1112,7 @@ impl Sink for TextureBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
+                Kw::Slope => ev.pattern_block(&mut self.draft, b).map(|_| ()),
                 Kw::Pigment => {
                     let base = self.texture.pigment.clone();
                     self.texture.pigment = ev.pigment(b, base)?;

@@ -15,7 +15,7 @@ use crate::diag::{Diagnostic, Severity, Span};
 use crate::pattern::cellular::Crackle;
 use crate::pattern::fractals::{Fractal, FractalKind, MagnetType};
 use crate::pattern::noise::NoiseGenerator;
-use crate::pattern::patterns::{Facets, Pattern};
+use crate::pattern::patterns::{Altitude, Facets, Pattern, Slope, SlopeTowards};
 use crate::pattern::spec::PatternSpec;
 use crate::pattern::turbulence::Turbulence;
 use crate::pattern::warp::{BlackHole, Mapping, MappingKind, Repeat, Warp};
@@ -116,7 +116,6 @@ fn unavailable(kw: Kw) -> Option<&'static str> {
         Kw::Pavement => "`pavement`",
         Kw::ImagePattern => "`image_pattern`",
         Kw::PigmentPattern => "`pigment_pattern`",
-        Kw::Slope => "`slope`",
         _ => return None,
     })
 }
@@ -206,6 +205,10 @@ impl Evaluator<'_> {
             Kw::Waves => Pattern::Waves,
             Kw::Wood => Pattern::Wood,
             Kw::Wrinkles => Pattern::Wrinkles,
+            Kw::Slope => {
+                let values: Vec<&Expr> = s.args.iter().collect();
+                self.slope(None, &values, None, s.keyword_span)?
+            }
             Kw::Mandel => {
                 let iterations = match arg(0) {
                     Some(e) => self.iterations(e)?,
@@ -235,6 +238,83 @@ impl Evaluator<'_> {
             }
             _ => return Ok(None),
         }))
+    }
+
+    /// A pattern written as a block inside a pigment, normal or texture (`slope { }`), read
+    /// into `draft`; `false` if `b` is no pattern.
+    pub(crate) fn pattern_block(&mut self, draft: &mut PatternDraft, b: &Block) -> EvalResult<bool> {
+        if b.kw != Kw::Slope {
+            return Ok(false);
+        }
+        let (mut values, mut point_at, mut altitude) = (Vec::new(), None, None);
+        for item in &b.items {
+            match &item.kind {
+                ItemKind::Value(e) => values.push(e),
+                ItemKind::Setting(s) if s.kw == Kw::PointAt && values.is_empty() && point_at.is_none() => {
+                    point_at = Some(self.setting_vec3(s)?);
+                }
+                ItemKind::Setting(s) if s.kw == Kw::Altitude && altitude.is_none() => altitude = Some(s),
+                _ => return misplaced(item, &describe(item), "`slope { }`"),
+            }
+        }
+        let altitude = match altitude {
+            Some(s) => Some(self.slope_altitude(s, point_at.is_some())?),
+            None => None,
+        };
+        draft.pattern = Some(self.slope(point_at, &values, altitude, b.keyword)?);
+        draft.at = Some(b.keyword);
+        Ok(true)
+    }
+
+    /// `slope`'s direction (unless it aims at `point_at`) and its optional range.
+    fn slope(
+        &mut self,
+        point_at: Option<DVec3>,
+        values: &[&Expr],
+        altitude: Option<Altitude>,
+        at: Span,
+    ) -> EvalResult<Pattern> {
+        let (towards, rest) = match point_at {
+            Some(q) => (SlopeTowards::Point(q), values),
+            None => {
+                let Some((first, rest)) = values.split_first() else {
+                    return error("`slope` needs a direction", at.after(), "missing `<x, y, z>`")
+                        .map_err(|e| e.with_help("write the direction the slope is measured against: `slope { y }`"));
+                };
+                let d = self.eval_vec3(first, "for the slope's direction")?;
+                (SlopeTowards::Direction(d.normalize_or_zero(), d.length()), rest)
+            }
+        };
+        if let SlopeTowards::Direction(DVec3::ZERO, _) = towards {
+            return error("the slope's direction has zero length", values[0].span, "no direction");
+        }
+        let range = self.slope_range(rest, "`Lo_slope, Hi_slope`")?;
+        Ok(Pattern::Slope(Slope { towards, range, altitude }))
+    }
+
+    /// `altitude <A> [, Lo_alt, Hi_alt]`.
+    fn slope_altitude(&mut self, s: &Setting, aims_at_point: bool) -> EvalResult<Altitude> {
+        if aims_at_point {
+            return error("`altitude` does not go with `point_at`", s.keyword_span, "not with `point_at`")
+                .map_err(|e| e.with_help("measure the slope against a direction to add an altitude"));
+        }
+        let a = self.eval_vec3(&s.args[0], "for `altitude`")?;
+        if a == DVec3::ZERO {
+            return error("the altitude's direction has zero length", s.args[0].span, "no direction");
+        }
+        let rest: Vec<&Expr> = s.args[1..].iter().collect();
+        let range = self.slope_range(&rest, "`Lo_alt, Hi_alt`")?;
+        Ok(Altitude { direction: a.normalize(), weight: a.length(), range })
+    }
+
+    /// The two numbers of a slope's or an altitude's range, or 0 and 1 without them.
+    fn slope_range(&mut self, values: &[&Expr], what: &str) -> EvalResult<(f64, f64)> {
+        match values {
+            [] => Ok((0.0, 1.0)),
+            [lo, hi] => Ok((self.eval_float(lo)?, self.eval_float(hi)?)),
+            [only] => error(format!("the range needs two numbers: {what}"), only.span.after(), "the second is missing"),
+            [_, _, extra, ..] => error(format!("the range takes two numbers: {what}"), extra.span, "one too many"),
+        }
     }
 
     fn iterations(&mut self, e: &Expr) -> EvalResult<u32> {
@@ -356,6 +436,7 @@ fn own_values(kw: Kw) -> usize {
     match kw {
         Kw::Gradient | Kw::Spiral1 | Kw::Spiral2 | Kw::Mandel => 1,
         Kw::Julia => 2,
+        Kw::Slope => 3,
         _ => 0,
     }
 }

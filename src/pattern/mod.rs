@@ -29,7 +29,7 @@
 //!
 //! Not here: the default colour maps of agate, bozo, mandel, marble, radial and wood (the
 //! evaluator gives a pigment without a map its map); `tiling` and `pavement`; `average`, `object`,
-//! `pigment_pattern`, `image_pattern`, `density_file` and `slope`. A `function` pattern is
+//! `pigment_pattern`, `image_pattern` and `density_file`. A `function` pattern is
 //! [`patterns::Pattern::Function`], a closure over the compiled function.
 
 pub mod blocks;

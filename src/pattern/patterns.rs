@@ -82,6 +82,9 @@ pub enum Pattern {
     Spiral2(f64),
     /// `spotted`: noise, like bozo.
     Spotted,
+    /// `slope { ... }`: the angle between the surface normal and a direction, optionally
+    /// mixed with a gradient; needs a [`PatternContext`].
+    Slope(Slope),
     /// `square`: block pattern, 4 entries.
     Square,
     /// `triangular`: block pattern, 6 entries.
@@ -141,14 +144,46 @@ pub enum ClassicTurbulence {
     DisplaceAndBuiltIn,
 }
 
-/// The surface information `aoi` needs.
+/// The surface information `aoi` and `slope` need.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PatternContext {
-    /// The unit surface normal turned to face the ray (measured: a plane seen from its back
-    /// gives 1 head-on, like its front).
+    /// The unit surface normal in world space, turned to face the ray and perturbed by the
+    /// texture's own `normal` (measured: a plane seen from its back gives 1 head-on, like
+    /// its front, and `bumps` change a slope).
     pub normal: DVec3,
     /// The unit ray direction.
     pub ray_dir: DVec3,
+    /// The surface point in world space (`slope { point_at P }` aims from it).
+    pub point: DVec3,
+}
+
+/// `slope { <Direction> [, Lo, Hi] [altitude <A> [, Lo_alt, Hi_alt]] }` or
+/// `slope { point_at <P> [, Lo, Hi] }`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Slope {
+    pub towards: SlopeTowards,
+    /// The slope that gives 0 and the one that gives 1 (default 0 and 1).
+    pub range: (f64, f64),
+    /// The gradient mixed in, weighted by the two vectors' lengths.
+    pub altitude: Option<Altitude>,
+}
+
+/// What a slope measures the normal against.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SlopeTowards {
+    /// A fixed world direction, unit, and the length it was written with (its weight).
+    Direction(DVec3, f64),
+    /// The direction from the surface point to a world point.
+    Point(DVec3),
+}
+
+/// A slope's gradient part: the pattern-space point along a unit direction, from `range.0`
+/// (0) to `range.1` (1), weighted by `weight`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Altitude {
+    pub direction: DVec3,
+    pub weight: f64,
+    pub range: (f64, f64),
 }
 
 /// The shared settings some patterns read while computing their value.
@@ -241,6 +276,7 @@ impl Pattern {
         match self {
             Pattern::Agate { turb } => agate(p, *turb, env),
             Pattern::Aoi => env.context.map_or(0.5, aoi),
+            Pattern::Slope(slope) => slope_value(slope, p, env.context),
             Pattern::Average => 0.0,
             Pattern::Boxed => 1.0 - p.abs().max_element().min(1.0),
             Pattern::Bozo | Pattern::Bumps | Pattern::Spotted => noise(p, g),
@@ -341,6 +377,33 @@ fn quilted(p: DVec3, c0: f64, c1: f64) -> f64 {
 /// on an orthographic view of a sphere to 1e-5).
 fn aoi(c: PatternContext) -> f64 {
     c.normal.dot(c.ray_dir).clamp(-1.0, 1.0).acos() / PI
+}
+
+/// `slope`: `1 - angle(N, D) / pi` (0 facing away from D, 0.5 across it, 1 along it),
+/// stretched so that `Lo` gives 0 and `Hi` 1; with an altitude, the mean of that and the
+/// gradient `(p . A - Lo_alt) / (Hi_alt - Lo_alt)` weighted by `|D|` and `|A|`. Matches
+/// POV-Ray on an orthographic view of a sphere to 1e-5: the angle, not its cosine, is
+/// linear, the normal is the world's whatever the pattern's transform, and values outside
+/// 0..1 wrap like any pattern's. Without a surface (a sky or a medium) the slope is 0.
+fn slope_value(slope: &Slope, p: DVec3, context: Option<PatternContext>) -> f64 {
+    let stretch = |v: f64, (lo, hi): (f64, f64)| if hi != lo { (v - lo) / (hi - lo) } else { v - lo };
+    let (value, weight) = match context {
+        None => (0.0, 1.0),
+        Some(c) => {
+            let (d, weight) = match slope.towards {
+                SlopeTowards::Direction(d, weight) => (d, weight),
+                SlopeTowards::Point(q) => ((q - c.point).normalize_or_zero(), 1.0),
+            };
+            (stretch(1.0 - c.normal.dot(d).clamp(-1.0, 1.0).acos() / PI, slope.range), weight)
+        }
+    };
+    match slope.altitude {
+        None => value,
+        Some(a) => {
+            let height = stretch(p.dot(a.direction), a.range);
+            (weight * value + a.weight * height) / (weight + a.weight)
+        }
+    }
 }
 
 /// `agate`: `0.5 (1 + sin(2 pi (1.3 t + 1.1 z)))^0.77` with `t = agate_turb * Turbulence(p)`,
@@ -451,9 +514,40 @@ mod tests {
         // Orthographic view of a unit sphere along +z: at x = -0.733, y = 0 POV-Ray gives 0.73796.
         let (x, y) = (-0.733_333_f64, 0.0_f64);
         let normal = DVec3::new(x, y, -(1.0 - x * x - y * y).sqrt());
-        let env = PatternEnv { context: Some(PatternContext { normal, ray_dir: DVec3::Z }), ..PatternEnv::default() };
+        let context = PatternContext { normal, ray_dir: DVec3::Z, point: normal };
+        let env = PatternEnv { context: Some(context), ..PatternEnv::default() };
         assert!(close(Pattern::Aoi.value_in(normal, &env), 0.73796));
         assert_eq!(Pattern::Aoi.value(DVec3::ZERO), 0.5);
+    }
+
+    /// The slope at a point of the unit sphere seen along +z, as POV-Ray reports it.
+    fn slope_at(slope: Slope, y: f64) -> f64 {
+        let normal = DVec3::new(0.0, y, -(1.0 - y * y).sqrt());
+        let context = PatternContext { normal, ray_dir: DVec3::Z, point: normal };
+        let env = PatternEnv { context: Some(context), ..PatternEnv::default() };
+        Pattern::Slope(slope).value_in(normal, &env)
+    }
+
+    #[test]
+    fn slope_matches_povray_on_a_sphere() {
+        let up = |weight: f64| SlopeTowards::Direction(DVec3::Y, weight);
+        let plain = Slope { towards: up(1.0), range: (0.0, 1.0), altitude: None };
+        // Measured with POV-Ray 3.7: n.y = 0.5973 gives 0.70376, n.y = -0.7964 gives 0.20674.
+        assert!((slope_at(plain, 0.5973) - 0.70376).abs() < 1e-4);
+        assert!((slope_at(plain, -0.7964) - 0.20674).abs() < 1e-4);
+        assert!((slope_at(plain, 0.0) - 0.5).abs() < 1e-12);
+        // Lo 0.5, Hi 1: 0.5638 is stretched to 0.1276.
+        let upper = Slope { range: (0.5, 1.0), ..plain };
+        assert!((slope_at(upper, 0.1991) - 0.1276).abs() < 1e-4);
+        // `slope { y*2 altitude y*0.5 }` at y = 0.5973: (2 * 0.70375 + 0.5 * 0.5973) / 2.5.
+        let altitude = Altitude { direction: DVec3::Y, weight: 0.5, range: (0.0, 1.0) };
+        let mixed = Slope { towards: up(2.0), altitude: Some(altitude), ..plain };
+        assert!((slope_at(mixed, 0.5973) - 0.68246).abs() < 1e-4);
+        // Towards a point along the normal from the surface point (0, 0.6, -0.8): 1.
+        let above = Slope { towards: SlopeTowards::Point(DVec3::new(0.0, 6.6, -8.8)), ..plain };
+        assert!(slope_at(above, 0.6) > 0.999);
+        // No surface: 0.
+        assert_eq!(Pattern::Slope(plain).value(DVec3::ONE), 0.0);
     }
 
     #[test]

@@ -10,6 +10,7 @@ use glam::DVec3;
 
 use super::pigment::{self, Pick, Sample};
 use crate::pattern::normals;
+use crate::pattern::patterns::PatternContext;
 use crate::scene::Scene;
 use crate::scene::flat::{Finish, FlatEntries, FlatNormal, FlatPigment, Inside, Material, NONE, PatternNode};
 use crate::scene::graph::Fade;
@@ -102,31 +103,31 @@ impl Materials {
         (m.under == NONE && m.texture_map == NONE).then_some(m)
     }
 
-    /// The layers of `material` at `p`, top first, with `n` the unit normal facing the
-    /// ray; returns the light the whole surface lets through.
-    pub fn layers<'a>(&'a self, material: u32, p: DVec3, n: DVec3, out: &mut Vec<Layer<'a>>) -> DVec3 {
-        self.collect(material, p, Some((n, out)), DVec3::ONE, 0)
+    /// The layers of `material` at the surface point `at.point`, top first, with
+    /// `at.normal` the unit normal facing the ray; returns the light the whole surface lets
+    /// through.
+    pub fn layers<'a>(&'a self, material: u32, at: PatternContext, out: &mut Vec<Layer<'a>>) -> DVec3 {
+        self.collect(material, at, Some(out), DVec3::ONE, 0)
     }
 
-    /// The light the surface of `material` lets through at `p` (for shadow rays).
-    pub fn transmittance(&self, material: u32, p: DVec3) -> DVec3 {
-        self.collect(material, p, None, DVec3::ONE, 0)
+    /// The light the surface of `material` lets through at `at.point` (for shadow rays).
+    pub fn transmittance(&self, material: u32, at: PatternContext) -> DVec3 {
+        self.collect(material, at, None, DVec3::ONE, 0)
     }
 
     /// The layers of several textures, each weighted.
     fn collect_weighted<'a>(
         &'a self,
         entries: impl IntoIterator<Item = (f64, u32)>,
-        p: DVec3,
-        mut out: Option<(DVec3, &mut Vec<Layer<'a>>)>,
+        at: PatternContext,
+        mut out: Option<&mut Vec<Layer<'a>>>,
         weight: DVec3,
         depth: u32,
     ) -> DVec3 {
         let mut sum = DVec3::ZERO;
         for (w, e) in entries {
             if w > 0.0 {
-                let o = out.as_mut().map(|(n, o)| (*n, &mut **o));
-                sum += w * self.collect(e, p, o, weight * w, depth + 1);
+                sum += w * self.collect(e, at, out.as_deref_mut(), weight * w, depth + 1);
             }
         }
         sum
@@ -135,8 +136,8 @@ impl Materials {
     fn collect<'a>(
         &'a self,
         i: u32,
-        p: DVec3,
-        mut out: Option<(DVec3, &mut Vec<Layer<'a>>)>,
+        at: PatternContext,
+        mut out: Option<&mut Vec<Layer<'a>>>,
         weight: DVec3,
         depth: u32,
     ) -> DVec3 {
@@ -144,22 +145,24 @@ impl Materials {
             return DVec3::ZERO;
         }
         let m = &self.list[i as usize];
+        let p = at.point;
         let through = if m.texture_map != NONE {
-            match pigment::pick(&self.texture_maps[m.texture_map as usize], p) {
-                Pick::One(&e) => self.collect(e, p, out.as_mut().map(|(n, o)| (*n, &mut **o)), weight, depth + 1),
+            match pigment::pick(&self.texture_maps[m.texture_map as usize], p, Some(at)) {
+                Pick::One(&e) => self.collect(e, at, out.as_deref_mut(), weight, depth + 1),
                 Pick::Blend(&a, &b, t) => {
-                    let o = out.as_mut().map(|(n, o)| (*n, &mut **o));
-                    self.collect_weighted([(1.0 - t, a), (t, b)], p, o, weight, depth)
+                    self.collect_weighted([(1.0 - t, a), (t, b)], at, out.as_deref_mut(), weight, depth)
                 }
                 Pick::Average(entries) => {
-                    let o = out.as_mut().map(|(n, o)| (*n, &mut **o));
-                    self.collect_weighted(entries.iter().copied(), p, o, weight, depth)
+                    self.collect_weighted(entries.iter().copied(), at, out.as_deref_mut(), weight, depth)
                 }
             }
         } else {
-            let sample = pigment::sample(m.pigment, p, &self.patterns);
-            if let Some((n, layers)) = out.as_mut() {
-                let normal = if m.normal == NONE { *n } else { perturb(&self.normals, m.normal, p, *n) };
+            // The pigment sees the normal its own texture's `normal { }` tilts, as in POV-Ray;
+            // a shadow ray's filter keeps the untilted one rather than pay for the tilt.
+            let tilted = m.normal != NONE && out.is_some();
+            let normal = if tilted { perturb(&self.normals, m.normal, p, at.normal) } else { at.normal };
+            let sample = pigment::sample_on(m.pigment, p, Some(PatternContext { normal, ..at }), &self.patterns);
+            if let Some(layers) = out.as_deref_mut() {
                 layers.push(Layer { weight, pigment: sample, finish: &self.finishes[m.finish as usize], normal });
             }
             sample.transmitted()
@@ -167,7 +170,7 @@ impl Materials {
         if m.under == NONE || through == DVec3::ZERO {
             return through;
         }
-        through * self.collect(m.under, p, out, weight * through, depth + 1)
+        through * self.collect(m.under, at, out, weight * through, depth + 1)
     }
 }
 

@@ -16,6 +16,7 @@ use super::shading::{self, Surface};
 use super::surface::{self, Layer, Materials};
 use crate::geometry::bvh::Bvh;
 use crate::geometry::{Hit, Instance, Interval, Ray, ShapeStore};
+use crate::pattern::patterns::PatternContext;
 use crate::scene::Scene;
 use crate::scene::flat::NONE;
 use crate::scene::flat::{Camera, FlatPigment, GlobalSettings, Light};
@@ -268,7 +269,10 @@ impl Tracer {
                     if self.materials.is_opaque(h.material) {
                         return true;
                     }
-                    filter *= self.materials.transmittance(h.material, ray.at(h.t));
+                    let point = ray.at(h.t);
+                    let n = h.normal.normalize();
+                    let normal = if n.dot(dir) < 0.0 { n } else { -n };
+                    filter *= self.materials.transmittance(h.material, PatternContext { normal, ray_dir: dir, point });
                     let caustics = self.materials.caustics(h.material);
                     if caustics != 0.0 {
                         filter *= caustic_gain(caustics, h.normal.dot(dir));
@@ -408,17 +412,19 @@ impl Tracer {
         let n = if entering { n } else { -n };
         let at = At { ray, hit, p, entering };
         let tables = &self.materials;
+        let surface = PatternContext { normal: n, ray_dir: ray.dir, point: p };
         match tables.single(hit.material) {
             Some(m) => {
-                let pigment = pigment::sample(m.pigment, p, &tables.patterns);
                 let normal = if m.normal == NONE { n } else { surface::perturb(&tables.normals, m.normal, p, n) };
+                let context = Some(PatternContext { normal, ..surface });
+                let pigment = pigment::sample_on(m.pigment, p, context, &tables.patterns);
                 let finish = &tables.finishes[m.finish as usize];
                 let layer = Layer { weight: DVec3::ONE, pigment, finish, normal };
                 self.shade_layers(&at, std::slice::from_ref(&layer), pigment.transmitted(), state, counts)
             }
             None => {
                 let mut layers = Vec::new();
-                let through = tables.layers(hit.material, p, n, &mut layers);
+                let through = tables.layers(hit.material, surface, &mut layers);
                 if layers.is_empty() {
                     return (DVec3::ZERO, None);
                 }

@@ -3,6 +3,7 @@
 
 use glam::DVec3;
 
+use crate::pattern::patterns::PatternContext;
 use crate::scene::flat::{FlatEntries, FlatPigment, PatternNode};
 
 /// A pigment sample: colour, filter, transmit.
@@ -33,18 +34,31 @@ impl Sample {
     }
 }
 
+/// The pigment at a point with no surface (a sky, a pigment function): `aoi` and `slope`
+/// take their values for no surface.
 pub fn sample(p: FlatPigment, at: DVec3, patterns: &[PatternNode<FlatPigment>]) -> Sample {
+    sample_on(p, at, None, patterns)
+}
+
+/// The pigment at a point, on a surface if `context` describes one.
+pub fn sample_on(
+    p: FlatPigment,
+    at: DVec3,
+    context: Option<PatternContext>,
+    patterns: &[PatternNode<FlatPigment>],
+) -> Sample {
     match p {
         FlatPigment::Solid(c) => Sample::solid(c),
         FlatPigment::Pattern(i) => {
             let node = &patterns[i as usize];
-            match pick(node, at) {
-                Pick::One(e) => sample(*e, at, patterns),
-                Pick::Blend(a, b, t) => sample(*a, at, patterns).lerp(sample(*b, at, patterns), t),
+            let sample = |e: FlatPigment| sample_on(e, at, context, patterns);
+            match pick(node, at, context) {
+                Pick::One(e) => sample(*e),
+                Pick::Blend(a, b, t) => sample(*a).lerp(sample(*b), t),
                 Pick::Average(entries) => {
                     let mut sum = Sample { rgb: DVec3::ZERO, filter: 0.0, transmit: 0.0 };
                     for (w, e) in entries {
-                        let s = sample(*e, at, patterns);
+                        let s = sample(*e);
                         sum = Sample {
                             rgb: sum.rgb + *w * s.rgb,
                             filter: sum.filter + w * s.filter,
@@ -67,10 +81,10 @@ pub enum Pick<'a, T> {
 }
 
 /// The entry or entries of `node` at the world point `at`.
-pub fn pick<T>(node: &PatternNode<T>, at: DVec3) -> Pick<'_, T> {
+pub fn pick<T>(node: &PatternNode<T>, at: DVec3, context: Option<PatternContext>) -> Pick<'_, T> {
     match &node.entries {
         FlatEntries::List(list) => Pick::One(&list[node.spec.block(at).min(list.len() - 1)]),
-        FlatEntries::Map(map) => map_lookup(map, node.spec.evaluate(at)),
+        FlatEntries::Map(map) => map_lookup(map, node.spec.evaluate_with(at, context)),
         FlatEntries::Average(entries) => Pick::Average(entries),
     }
 }

@@ -307,7 +307,7 @@ kw_table! {
     All "all" Info::set(1, 1, "`filter` or `transmit` in an image map");
     AllIntersections "all_intersections" Info::set(0, 0, ISO);
     Alpha "alpha" Info::unsupported();
-    Altitude "altitude" Info::unsupported();
+    Altitude "altitude" Info::set(1, 3, "`slope { }`");
     AlwaysSample "always_sample" Info::unsupported();
     Ambient "ambient" Info::set(1, 1, FINISH);
     AmbientLight "ambient_light" Info::set(1, 1, GLOBAL);
