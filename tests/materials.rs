@@ -184,3 +184,29 @@ fn slope_and_aoi_see_the_surface_normal_facing_the_ray() {
     let lit = std::f64::consts::FRAC_1_SQRT_2;
     assert_near(centre(&format!("pigment {{ aoi }} {MATTE} {tilted}")), DVec3::splat(0.75 * lit));
 }
+
+#[test]
+fn the_object_pattern_picks_its_second_entry_inside_the_object() {
+    // The wall's centre, moved to x = 0.5 in pattern space, is inside a unit sphere; at
+    // x = 1.5 it is outside.
+    let at = |x: f64| {
+        centre(&format!(
+            "pigment {{ object {{ sphere {{ 0, 1 }} color rgb <1, 0, 0>, color rgb <0, 0, 1> }} translate x * {} }} {MATTE}",
+            -x
+        ))
+    };
+    assert_near(at(0.5), DVec3::new(0.0, 0.0, 1.0));
+    assert_near(at(1.5), DVec3::new(1.0, 0.0, 0.0));
+}
+
+#[test]
+fn pigment_pattern_is_the_grey_of_its_pigment() {
+    let map = "color_map { [0 color rgb 0] [1 color rgb 1] }";
+    // Grey weights 0.297, 0.589, 0.114: pure green is 0.589.
+    assert_near(
+        centre(&format!("pigment {{ pigment_pattern {{ rgb <0, 1, 0> }} {map} }} {MATTE}")),
+        DVec3::splat(0.589),
+    );
+    // A grey above 1 wraps, as POV-Ray's does: 1.25 looks like 0.25.
+    assert_near(centre(&format!("pigment {{ pigment_pattern {{ rgb 1.25 }} {map} }} {MATTE}")), DVec3::splat(0.25));
+}

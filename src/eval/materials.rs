@@ -512,7 +512,19 @@ impl Sink for PigmentBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
-                Kw::Slope => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Object => {
+                    let items = ev.object_pattern(&mut self.draft, b)?;
+                    if !items.is_empty() {
+                        let list = items.iter().map(|i| {
+                            ev.item_entry(i, Kw::Pigment, Evaluator::pigment_entry, |ev, b| {
+                                ev.pigment(b, Pigment::default())
+                            })
+                        });
+                        self.list = Some(list.collect::<EvalResult<_>>()?);
+                    }
+                    Ok(())
+                }
                 Kw::Warp => {
                     let w = ev.warp_block(b)?;
                     self.warp(w);
@@ -651,6 +663,22 @@ impl Evaluator<'_> {
         match self.eval(e)? {
             Value::Normal(n) => Ok((*n).clone()),
             v => error(format!("expected a normal, found {}", v.type_name()), e.span, "not a normal"),
+        }
+    }
+
+    /// A block pattern's entry written as an item of its block (`object { Shape A, B }`): a
+    /// value, or a block of the entries' own kind.
+    fn item_entry<T>(
+        &mut self,
+        item: &Item,
+        kind: Kw,
+        of_value: fn(&mut Self, &Expr) -> EvalResult<T>,
+        of_block: fn(&mut Self, &Block) -> EvalResult<T>,
+    ) -> EvalResult<T> {
+        match &item.kind {
+            ItemKind::Value(e) => of_value(self, e),
+            ItemKind::Block(b) if b.kw == kind => of_block(self, b),
+            _ => misplaced(item, &describe(item), "the `object` pattern's entries"),
         }
     }
 
@@ -811,7 +839,19 @@ impl Sink for NormalBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
-                Kw::Slope => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Object => {
+                    let items = ev.object_pattern(&mut self.draft, b)?;
+                    if !items.is_empty() {
+                        let list = items.iter().map(|i| {
+                            ev.item_entry(i, Kw::Normal, Evaluator::normal_entry, |ev, b| {
+                                ev.normal(b, None).map(|n| (*n).clone())
+                            })
+                        });
+                        self.list = Some(list.collect::<EvalResult<_>>()?);
+                    }
+                    Ok(())
+                }
                 Kw::Warp => {
                     let w = ev.warp_block(b)?;
                     push_warp(&mut self.draft, &mut self.transform, w);
@@ -1112,7 +1152,17 @@ impl Sink for TextureBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
-                Kw::Slope => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Object => {
+                    let items = ev.object_pattern(&mut self.draft, b)?;
+                    if !items.is_empty() {
+                        let list = items.iter().map(|i| {
+                            ev.item_entry(i, Kw::Texture, Evaluator::texture_entry, |ev, b| ev.texture(b).map(Rc::new))
+                        });
+                        self.list = Some(list.collect::<EvalResult<_>>()?);
+                    }
+                    Ok(())
+                }
                 Kw::Pigment => {
                     let base = self.texture.pigment.clone();
                     self.texture.pigment = ev.pigment(b, base)?;

@@ -15,12 +15,17 @@ use crate::diag::{Diagnostic, Severity, Span};
 use crate::pattern::cellular::Crackle;
 use crate::pattern::fractals::{Fractal, FractalKind, MagnetType};
 use crate::pattern::noise::NoiseGenerator;
-use crate::pattern::patterns::{Altitude, Facets, Pattern, Slope, SlopeTowards};
+use std::rc::Rc;
+use std::sync::Arc;
+
+use crate::pattern::patterns::{Altitude, Facets, InsideTest, Pattern, ScalarFunction, Slope, SlopeTowards};
 use crate::pattern::spec::PatternSpec;
 use crate::pattern::turbulence::Turbulence;
 use crate::pattern::warp::{BlackHole, Mapping, MappingKind, Repeat, Warp};
 use crate::pattern::wave::Wave;
+use crate::scene::build::{StandalonePigment, over_budget};
 use crate::scene::graph::{MAX_MAP_ENTRIES, MapOf, Pigment, SlopeMap};
+use crate::scene::probe::Probe;
 use crate::syntax::ast::{Block, Expr, Item, ItemKind, MapEntry, Setting};
 use crate::syntax::keywords::Kw;
 
@@ -115,7 +120,6 @@ fn unavailable(kw: Kw) -> Option<&'static str> {
         Kw::Tiling => "`tiling`",
         Kw::Pavement => "`pavement`",
         Kw::ImagePattern => "`image_pattern`",
-        Kw::PigmentPattern => "`pigment_pattern`",
         _ => return None,
     })
 }
@@ -240,11 +244,17 @@ impl Evaluator<'_> {
         }))
     }
 
-    /// A pattern written as a block inside a pigment, normal or texture (`slope { }`), read
-    /// into `draft`; `false` if `b` is no pattern.
+    /// A pattern written as a block inside a pigment, normal or texture (`slope { }`,
+    /// `pigment_pattern { }`), read into `draft`; `false` if `b` is no such pattern.
     pub(crate) fn pattern_block(&mut self, draft: &mut PatternDraft, b: &Block) -> EvalResult<bool> {
-        if b.kw != Kw::Slope {
-            return Ok(false);
+        match b.kw {
+            Kw::Slope => {}
+            Kw::PigmentPattern => {
+                draft.pattern = Some(self.pigment_pattern(b)?);
+                draft.at = Some(b.keyword);
+                return Ok(true);
+            }
+            _ => return Ok(false),
         }
         let (mut values, mut point_at, mut altitude) = (Vec::new(), None, None);
         for item in &b.items {
@@ -264,6 +274,52 @@ impl Evaluator<'_> {
         draft.pattern = Some(self.slope(point_at, &values, altitude, b.keyword)?);
         draft.at = Some(b.keyword);
         Ok(true)
+    }
+
+    /// `pigment_pattern { PIGMENT }`: the grey of the pigment (0.297 r + 0.589 g + 0.114 b,
+    /// as POV-Ray weighs them); like any value, one outside 0..1 wraps (1.5 looks like 0.5).
+    fn pigment_pattern(&mut self, b: &Block) -> EvalResult<Pattern> {
+        let pigment = self.pigment(b, Pigment::default())?;
+        let flat = StandalonePigment::new(&pigment, &self.memory).map_err(|e| over_budget(e, b.span))?;
+        let grey = move |p: DVec3| {
+            let [r, g, b, ..] = flat.at(p);
+            crate::colour::grey(DVec3::new(r, g, b))
+        };
+        Ok(Pattern::Function(ScalarFunction(Arc::new(grey))))
+    }
+
+    /// `object { OBJECT A, B }`: the inside test into `draft`; returns the entries' items
+    /// (at most two), for the block reading it to turn into its own kind of entry.
+    pub(crate) fn object_pattern<'b>(&mut self, draft: &mut PatternDraft, b: &'b Block) -> EvalResult<&'b [Item]> {
+        let Some((first, entries)) = b.items.split_first() else {
+            return error("the `object` pattern needs an object", b.span, "no object")
+                .map_err(|e| e.with_help("write `object { Shape color Outside, color Inside }`"));
+        };
+        let node = match &first.kind {
+            ItemKind::Value(e) => match self.eval(e)? {
+                Value::Object(o) => o,
+                other => {
+                    return error(
+                        format!("the `object` pattern takes an object first, found {}", other.type_name()),
+                        e.span,
+                        "not an object",
+                    )
+                    .map_err(|e| e.with_help("declare the object first: `#declare Shape = sphere { 0, 1 }`"));
+                }
+            },
+            ItemKind::Block(o) if o.kw.is_object() => Rc::new(self.object(o)?),
+            _ => return misplaced(first, &describe(first), "the `object` pattern, which takes an object first"),
+        };
+        if let Some(extra) = entries.get(2) {
+            let found = format!("the `object` pattern takes at most 2 entries, found {}", entries.len());
+            return error(found, extra.span, "one entry too many")
+                .map_err(|e| e.with_help("the first entry is used outside the object, the second inside"));
+        }
+        let probe = Arc::new(Probe::new(&node, &self.memory)?);
+        let inside = move |p: DVec3| probe.inside(p);
+        draft.pattern = Some(Pattern::Object(InsideTest(Arc::new(inside))));
+        draft.at = Some(b.keyword);
+        Ok(entries)
     }
 
     /// `slope`'s direction (unless it aims at `point_at`) and its optional range.

@@ -28,9 +28,11 @@
 //!   pattern with a list of normals picks the entry with `block` and perturbs with that entry.
 //!
 //! Not here: the default colour maps of agate, bozo, mandel, marble, radial and wood (the
-//! evaluator gives a pigment without a map its map); `tiling` and `pavement`; `average`, `object`,
-//! `pigment_pattern`, `image_pattern` and `density_file`. A `function` pattern is
-//! [`patterns::Pattern::Function`], a closure over the compiled function.
+//! evaluator gives a pigment without a map its map); `tiling` and `pavement`; `average`,
+//! `image_pattern` and `density_file`. A `function` pattern and `pigment_pattern` are
+//! [`patterns::Pattern::Function`], a closure over the compiled function or the flattened
+//! pigment; the `object` pattern is [`patterns::Pattern::Object`], a closure over the
+//! object's inside test.
 
 pub mod blocks;
 pub mod cellular;

@@ -95,8 +95,11 @@ pub enum Pattern {
     Wood,
     /// `wrinkles` as a pigment: ten octaves of noise.
     Wrinkles,
-    /// `function { ... }` of x, y and z.
+    /// `function { ... }` of x, y and z; also `pigment_pattern { }`, the grey of a pigment.
     Function(ScalarFunction),
+    /// `object { OBJECT A, B }`: block pattern, 2 entries, A outside the object and B
+    /// inside.
+    Object(InsideTest),
 }
 
 /// A user function as a pattern, type-erased so that patterns do not depend on the
@@ -112,6 +115,22 @@ impl std::fmt::Debug for ScalarFunction {
 
 impl PartialEq for ScalarFunction {
     fn eq(&self, other: &ScalarFunction) -> bool {
+        std::sync::Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+/// Whether a point is inside an object, for the `object` pattern.
+#[derive(Clone)]
+pub struct InsideTest(pub std::sync::Arc<dyn Fn(DVec3) -> bool + Send + Sync>);
+
+impl std::fmt::Debug for InsideTest {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("object")
+    }
+}
+
+impl PartialEq for InsideTest {
+    fn eq(&self, other: &InsideTest) -> bool {
         std::sync::Arc::ptr_eq(&self.0, &other.0)
     }
 }
@@ -220,7 +239,7 @@ impl Pattern {
     /// The number of list entries of a block pattern, or `None` for a continuous pattern.
     pub fn block_count(&self) -> Option<usize> {
         match self {
-            Pattern::Checker | Pattern::Brick { .. } => Some(2),
+            Pattern::Checker | Pattern::Brick { .. } | Pattern::Object(_) => Some(2),
             Pattern::Hexagon => Some(3),
             Pattern::Square => Some(4),
             Pattern::Triangular | Pattern::Cubic => Some(6),
@@ -232,6 +251,7 @@ impl Pattern {
     pub fn block_index(&self, p: DVec3) -> usize {
         match self {
             Pattern::Checker => blocks::checker(p),
+            Pattern::Object(inside) => usize::from((inside.0)(p)),
             Pattern::Brick { size, mortar } => blocks::brick(p, *size, *mortar),
             Pattern::Hexagon => blocks::hexagon(p),
             Pattern::Square => blocks::square(p),
