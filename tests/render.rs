@@ -118,3 +118,59 @@ fn a_rainbow_mixes_its_middle_colour_in_as_a_fog_and_its_arc_cuts_it() {
     let turned = render_text("rainbow_turned", &rainbow_scene("arc_angle 120 up x"));
     assert!(close(at(&turned, 48, 23), [0.1, 0.6, 0.1]));
 }
+
+/// A flat bicubic patch over [-1, 1]^2 in the plane z = 0, lit head-on: diffuse
+/// shading of its normal, and the background where it ends.
+#[test]
+fn a_flat_bicubic_patch_is_shaded_by_its_normal() {
+    let points: Vec<String> = (0..16)
+        .map(|k| format!("<{}, {}, 0>", -1.0 + 2.0 * (k % 4) as f64 / 3.0, -1.0 + 2.0 * (k / 4) as f64 / 3.0))
+        .collect();
+    let scene = format!(
+        "camera {{ location <0, 0, -4> look_at 0 }}
+         light_source {{ <0, 0, -1000>, rgb 1 }}
+         background {{ rgb <0, 0, 1> }}
+         bicubic_patch {{ type 1 u_steps 2 v_steps 2 {}
+           pigment {{ rgb 0.5 }} finish {{ ambient 0 diffuse 1 }} }}",
+        points.join(", ")
+    );
+    let pixels = render_text("bicubic_flat", &scene);
+    let at = |x: usize, y: usize| pixels[y * WIDTH as usize + x];
+    // Near the middle the light is head-on: 0.5 * N.L with N.L within 1e-5 of 1.
+    let c = at(32, 24);
+    assert!(c.iter().all(|v| (v - 0.5).abs() < 1e-4), "{c:?}");
+    // The patch spans half the view's height (|y| < 1 at distance 4, where the view
+    // reaches +-2): the top rows are background.
+    assert_eq!(at(32, 1), [0.0, 0.0, 1.0]);
+    assert!(at(32, 14).iter().all(|v| (v - 0.5).abs() < 1e-3), "{:?}", at(32, 14));
+}
+
+/// With `c = 0` and 4 iterations a julia fractal is the ball of radius 2^(1/16): rays
+/// passing nearer the origin than that hit it, the others miss.
+#[test]
+fn a_julia_fractal_with_c_zero_is_a_ball() {
+    let scene = "camera { location <0, 0, -5> }
+         background { rgb <0, 0, 1> }
+         julia_fractal { <0, 0, 0, 0> max_iteration 4 precision 40
+           pigment { rgb <1, 0.5, 0> } finish { ambient 1 diffuse 0 } }";
+    let pixels = render_text("julia_ball", scene);
+    let r = 2f64.powf(1.0 / 16.0);
+    let mut judged = 0;
+    for y in [10, 24, 30] {
+        for x in 0..WIDTH as usize {
+            // The camera ray's direction, and its distance from the origin.
+            let dx = ((x as f64 + 0.5) / WIDTH as f64 - 0.5) * 1.33;
+            let dy = 0.5 - (y as f64 + 0.5) / HEIGHT as f64;
+            let dist = 5.0 * dx.hypot(dy) / (dx * dx + dy * dy + 1.0).sqrt();
+            let p = pixels[y * WIDTH as usize + x];
+            if dist < r - 0.01 {
+                assert_eq!(p, [1.0, 0.5, 0.0], "pixel ({x}, {y}) at {dist}");
+                judged += 1;
+            } else if dist > r + 0.01 {
+                assert_eq!(p, [0.0, 0.0, 1.0], "pixel ({x}, {y}) at {dist}");
+                judged += 1;
+            }
+        }
+    }
+    assert!(judged > 150, "{judged}");
+}

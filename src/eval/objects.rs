@@ -75,6 +75,12 @@ impl Evaluator<'_> {
         if matches!(b.kw, Kw::Blob | Kw::Isosurface | Kw::Parametric) {
             return self.implicit_object(b);
         }
+        if b.kw == Kw::BicubicPatch {
+            return self.bicubic_object(b);
+        }
+        if b.kw == Kw::JuliaFractal {
+            return self.julia_object(b);
+        }
         let mut body = ObjectBody::new(b);
         if let Some(kind) = group_kind(b.kw) {
             body.node = Some(ObjectNode::new(kind, b.span));

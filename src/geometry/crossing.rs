@@ -82,6 +82,10 @@ pub enum ShapeParamError {
     NotIncreasing { param: Param },
     #[error("{param} is level with the point two before it, so the slope there is undefined")]
     LevelSlope { param: Param },
+    #[error("the slice normal's fourth component is 0, so the slice is not a 3D space of x, y and z")]
+    SliceWithoutW,
+    #[error("quaternions only take `sqr` and `cube`")]
+    QuaternionFunction,
     #[error("a sphere_sweep with {kind} needs at least {min} spheres, but {found} were given")]
     TooFewSpheres { kind: &'static str, min: usize, found: usize },
 }

@@ -13,6 +13,7 @@
 //! path for the nearest crossing alone.
 
 mod aabb;
+pub mod bicubic;
 pub mod blob;
 pub mod bvh;
 mod cone;
@@ -25,6 +26,7 @@ pub mod height_field;
 pub mod instance;
 mod interval;
 pub mod isosurface;
+pub mod julia;
 pub mod lathe;
 pub mod mesh;
 pub mod ovus;

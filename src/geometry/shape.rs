@@ -7,10 +7,12 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
+use super::bicubic::BicubicPatch;
 use super::blob::Blob;
 use super::disc::Disc;
 use super::height_field::HeightField;
 use super::isosurface::Isosurface;
+use super::julia::Julia;
 use super::lathe::Lathe;
 use super::mesh::Mesh;
 use super::ovus::Ovus;
@@ -74,6 +76,10 @@ pub enum Shape {
     Prism(Arc<Prism>),
     /// The volume a sphere sweeps along a spline.
     SphereSweep(Arc<SphereSweep>),
+    /// A 3D slice of a 4D Julia set.
+    Julia(Arc<Julia>),
+    /// A Bezier patch, traced as smooth triangles; no inside.
+    BicubicPatch(Arc<BicubicPatch>),
 }
 
 impl Shape {
@@ -102,6 +108,8 @@ impl Shape {
             Shape::Sor(_) => "sor",
             Shape::Prism(_) => "prism",
             Shape::SphereSweep(_) => "sphere_sweep",
+            Shape::BicubicPatch(_) => "bicubic_patch",
+            Shape::Julia(_) => "julia_fractal",
         }
     }
 
@@ -130,6 +138,8 @@ impl Shape {
             Shape::Sor(s) => s.bounds(),
             Shape::Prism(s) => s.bounds(),
             Shape::SphereSweep(s) => s.bounds(),
+            Shape::BicubicPatch(s) => s.bounds(),
+            Shape::Julia(s) => s.bounds(),
         }
     }
 
@@ -145,6 +155,7 @@ impl Shape {
             Shape::HeightField(ref s) => s.intersect(ray, range),
             Shape::Isosurface(ref s) => s.first_hit(ray, range),
             Shape::Parametric(ref s) => s.first_hit(ray, range),
+            Shape::BicubicPatch(ref s) => s.intersect(ray, range),
             _ => super::instance::with_scratch(|xs| {
                 self.crossings(ray, range, xs);
                 xs.first().map(|c| LocalHit { t: c.t, normal: c.normal })
@@ -179,6 +190,8 @@ impl Shape {
             Shape::Sor(s) => s.crossings(ray, range, out),
             Shape::Prism(s) => s.crossings(ray, range, out),
             Shape::SphereSweep(s) => s.crossings(ray, range, out),
+            Shape::BicubicPatch(s) => s.crossings(ray, range, out),
+            Shape::Julia(s) => s.crossings(ray, range, out),
         }
     }
 
@@ -208,6 +221,8 @@ impl Shape {
             Shape::Sor(s) => s.inside(p),
             Shape::Prism(s) => s.inside(p),
             Shape::SphereSweep(s) => s.inside(p),
+            Shape::BicubicPatch(s) => s.inside(p),
+            Shape::Julia(s) => s.inside(p),
         }
     }
 
@@ -217,6 +232,13 @@ impl Shape {
         if let Shape::Mesh(m) = self {
             return m.is_solid();
         }
-        !matches!(self, Shape::Triangle(_) | Shape::SmoothTriangle(_) | Shape::Polygon(_) | Shape::Parametric(_))
+        !matches!(
+            self,
+            Shape::Triangle(_)
+                | Shape::SmoothTriangle(_)
+                | Shape::Polygon(_)
+                | Shape::Parametric(_)
+                | Shape::BicubicPatch(_)
+        )
     }
 }

@@ -283,6 +283,22 @@ fn no_kernel_panics_on_degenerate_rays() {
         .unwrap(),
     );
     let iso2 = iso.clone();
+    let corners: [DVec3; 16] = std::array::from_fn(|k| DVec3::new((k % 4) as f64, (k / 4) as f64, (k % 3) as f64));
+    let patch = super::bicubic::BicubicPatch::new(corners, 2, 3).unwrap();
+    let julia = super::julia::Julia::new(super::julia::JuliaParams {
+        c: glam::DVec4::new(-0.083, 0.0, -0.83, -0.025),
+        max_iteration: 6,
+        ..Default::default()
+    })
+    .unwrap();
+    let hyper = super::julia::Julia::new(super::julia::JuliaParams {
+        c: glam::DVec4::new(0.3, 0.1, 0.0, 0.0),
+        algebra: super::julia::Algebra::Hypercomplex,
+        function: super::julia::JuliaFn::Atanh,
+        max_iteration: 6,
+        ..Default::default()
+    })
+    .unwrap();
     type Kernel = Box<dyn Fn(&Ray, Interval, &mut Vec<Crossing>)>;
     let shapes: Vec<Kernel> = vec![
         Box::new(move |r, i, o| Torus::new(1.0, 0.3, true).unwrap().crossings(r, i, o)),
@@ -298,6 +314,9 @@ fn no_kernel_panics_on_degenerate_rays() {
         Box::new(move |r, i, o| Ovus::new(1.0, 0.5).unwrap().crossings(r, i, o)),
         Box::new(move |r, i, o| blob.crossings(r, i, o)),
         Box::new(move |r, i, o| iso.crossings(r, i, o)),
+        Box::new(move |r, i, o| patch.crossings(r, i, o)),
+        Box::new(move |r, i, o| julia.crossings(r, i, o)),
+        Box::new(move |r, i, o| hyper.crossings(r, i, o)),
         Box::new(move |r, i, o| {
             if let Some(h) = iso2.first_hit(r, i) {
                 o.push(Crossing { t: h.t, normal: h.normal });

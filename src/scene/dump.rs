@@ -279,9 +279,35 @@ fn shape_text(shape: &Shape) -> String {
     let detail = match shape {
         Shape::Cylinder { open: true } => " open".to_string(),
         Shape::Cone { open, cut } => format!(" cut {}{}", num(*cut), if *open { " open" } else { "" }),
+        Shape::BicubicPatch(p) => {
+            format!(" u_steps {} v_steps {} triangles {}", p.u_steps, p.v_steps, p.triangle_count())
+        }
+        Shape::Julia(j) => julia_text(&j.params),
         _ => String::new(),
     };
     format!("{}{detail}", shape.name())
+}
+
+/// A julia fractal's parameters, after its name.
+fn julia_text(p: &crate::geometry::julia::JuliaParams) -> String {
+    use crate::geometry::julia::{Algebra, JuliaFn};
+    let v4 = |v: glam::DVec4| format!("<{}, {}, {}, {}>", num(v.x), num(v.y), num(v.z), num(v.w));
+    let algebra = match p.algebra {
+        Algebra::Quaternion => "quaternion",
+        Algebra::Hypercomplex => "hypercomplex",
+    };
+    let function = match p.function {
+        JuliaFn::Pwr(x, y) => format!("pwr({}, {})", num(x), num(y)),
+        f => format!("{f:?}").to_lowercase(),
+    };
+    format!(
+        " {} {algebra} {function} max_iteration {} precision {} slice {}, {}",
+        v4(p.c),
+        p.max_iteration,
+        num(p.precision),
+        v4(p.slice),
+        num(p.distance)
+    )
 }
 
 /// A primitive's matrix and material, each line starting with `indent`.

@@ -176,6 +176,7 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         | Rule::list_num
         | Rule::list_ws => "a list of numbers",
         Rule::setting | Rule::setting_arg => "a keyword",
+        Rule::pwr_setting => "`pwr(X, Y)`",
         Rule::map_entry => "a map entry `[value ...]`",
         Rule::albedo => "`albedo`",
         Rule::unknown_block | Rule::block_soup => "a block",

@@ -630,7 +630,7 @@ kw_table! {
     Prism "prism" Info::shape(&PRISM);
     Prod "prod" Info::expr();
     ProjectedThrough "projected_through" Info::part(LIGHT);
-    Pwr "pwr" Info::set(0, 1, JULIA);
+    Pwr "pwr" Info::set(2, 2, JULIA);
     QuadraticSpline "quadratic_spline" Info::set(0, 0, SPLINE);
     Quadric "quadric" Info::shape(&QUADRIC);
     Quartic "quartic" Info::shape(&QUARTIC);

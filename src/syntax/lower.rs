@@ -128,6 +128,7 @@ impl Lowerer<'_> {
             Rule::block => ItemKind::Block(self.block(pair)?),
             Rule::number_list => ItemKind::NumberList(Box::new(self.number_list(pair))),
             Rule::setting => ItemKind::Setting(self.setting(pair)?),
+            Rule::pwr_setting => ItemKind::Setting(self.pwr_setting(pair)),
             Rule::value_item => ItemKind::Value(self.expr(first(pair.into_inner()))),
             Rule::unknown_block => return self.unknown_block(pair),
             Rule::unknown_directive => return self.unknown_directive(pair),
@@ -185,6 +186,14 @@ impl Lowerer<'_> {
             }
         }
         Some(Setting { kw, keyword_span, albedo, args })
+    }
+
+    /// `pwr(X, Y)`: the setting `pwr` with its two values.
+    fn pwr_setting(&mut self, pair: Pair<'_, Rule>) -> Setting {
+        let span = self.span(&pair);
+        let keyword_span = Span { end: span.start + 3, ..span };
+        let args = pair.into_inner().map(|p| self.expr(p)).collect();
+        Setting { kw: Kw::Pwr, keyword_span, albedo: false, args }
     }
 
     fn map_entry(&mut self, pair: Pair<'_, Rule>) -> MapEntry {
