@@ -4,7 +4,9 @@
 //! A point `p` of 3D space is lifted onto the slice, the hyperplane `n . h = d` (with
 //! `n` made unit length), as `h0 = <p.x, p.y, p.z, w>` with the `w` that puts it there.
 //! It is inside when the orbit `h(k+1) = f(h(k)) + c` stays within the sphere of radius
-//! 2 (`|h|^2 <= 4`) for `max_iteration` steps.
+//! 4 (`|h|^2 <= 16`), as the POV-Ray manual says, for `max_iteration` steps with
+//! quaternions and one step fewer with hypercomplex numbers: that is where POV-Ray's
+//! surfaces lie, measured on cross-sections of its renders.
 //!
 //! Quaternions (`ij = k`, `jk = i`, `ki = j`, `ii = jj = kk = -1`) take `sqr` and `cube`.
 //! Hypercomplex numbers (`ij = ji = k`, `ii = jj = -1`, `kk = 1`) are commutative, and
@@ -17,8 +19,9 @@
 //! object units), testing each sample; where the state changes, bisection finds the
 //! boundary, and the crossing is put on its outside. The normal is the gradient of
 //! `|h(N)|^2`, where `N` is the step at which the orbit of the crossing's (outside)
-//! point escapes, or `max_iteration`; it is carried along the iteration by its
-//! derivatives (forward differentiation), and seen through the slice.
+//! point escapes, or the last tested step; it is carried along the iteration by its
+//! derivatives (forward differentiation), and seen through the slice. That is
+//! POV-Ray's normal too, measured at its hit points with its `slope` pattern.
 
 use glam::{DVec3, DVec4};
 
@@ -68,7 +71,7 @@ impl JuliaFn {
 const MAX_STEPS: f64 = 1e6;
 
 /// The escape test: `|h|^2` above this.
-const BAILOUT: f64 = 4.0;
+const BAILOUT: f64 = 16.0;
 
 /// What the scene says about a julia fractal.
 #[derive(Clone, Debug, PartialEq)]
@@ -151,7 +154,15 @@ impl Julia {
         p.extend(w)
     }
 
-    /// Whether the orbit of `p` stays bounded for `max_iteration` steps.
+    /// How many steps of the orbit are tested (see the module docs).
+    fn steps(&self) -> u32 {
+        match self.params.algebra {
+            Algebra::Quaternion => self.params.max_iteration,
+            Algebra::Hypercomplex => self.params.max_iteration - 1,
+        }
+    }
+
+    /// Whether the orbit of `p` stays bounded for its steps.
     pub fn inside(&self, p: DVec3) -> bool {
         if p.length_squared() > self.radius * self.radius {
             return false;
@@ -166,7 +177,7 @@ impl Julia {
     fn quaternion_orbit(&self, mut h: DVec4) -> bool {
         let c = self.params.c;
         let cube = self.params.function == JuliaFn::Cube;
-        for _ in 0..self.params.max_iteration {
+        for _ in 0..self.steps() {
             let sq = qsqr(h);
             h = if cube { qmul(h, sq) } else { sq } + c;
             if h.length_squared() > BAILOUT {
@@ -180,7 +191,7 @@ impl Julia {
         let (mut a, mut b) = split(h);
         let (ca, cb) = split(self.params.c);
         let f = self.params.function;
-        for _ in 0..self.params.max_iteration {
+        for _ in 0..self.steps() {
             a = apply(f, a) + ca;
             b = apply(f, b) + cb;
             let norm = 0.5 * (a.norm2() + b.norm2());
@@ -212,7 +223,7 @@ impl Julia {
     fn quaternion_gradient(&self, mut h: DVec4, mut d: [DVec4; 3]) -> DVec3 {
         let c = self.params.c;
         let cube = self.params.function == JuliaFn::Cube;
-        for _ in 0..self.params.max_iteration {
+        for _ in 0..self.steps() {
             let sq = qsqr(h);
             for dk in &mut d {
                 *dk = if cube {
@@ -236,7 +247,7 @@ impl Julia {
         let mut da = dirs.map(|v| split(v).0);
         let mut db = dirs.map(|v| split(v).1);
         let f = self.params.function;
-        for _ in 0..self.params.max_iteration {
+        for _ in 0..self.steps() {
             let (sa, sb) = (slope(f, a), slope(f, b));
             for k in 0..3 {
                 da[k] = sa * da[k];
@@ -316,14 +327,15 @@ impl Julia {
 }
 
 /// A sphere about the origin that holds the whole fractal. For `sqr` a point farther
-/// than `sqrt(2 + |c|)` escapes at the first step (`|h^2 + c| >= |h|^2 - |c| > 2`);
-/// for `cube` the same holds beyond 2; other functions are kept to the bailout sphere.
+/// than `sqrt(4 + |c|)` escapes at the first step (`|h^2 + c| >= |h|^2 - |c| > 4`; a
+/// hypercomplex square is never smaller than the square of the norm either), and for
+/// `cube` beyond `cbrt(4 + |c|)`; other functions are kept to the bailout sphere.
 fn bounding_radius(p: &JuliaParams) -> f64 {
     let c = p.c.length();
     match p.function {
-        JuliaFn::Sqr => (2.0 + c).sqrt().max(2.0),
-        JuliaFn::Cube => (2.0 + c).cbrt().max(2.0),
-        _ => 2.0,
+        JuliaFn::Sqr => (4.0 + c).sqrt(),
+        JuliaFn::Cube => (4.0 + c).cbrt().max(2.0),
+        _ => BAILOUT.sqrt(),
     }
 }
 
