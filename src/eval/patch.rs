@@ -147,9 +147,40 @@ impl Sink for PatchBody {
                 }
                 Ok(())
             }
+            ItemKind::Setting(s) if s.kw == Kw::UvVectors => uv_corners(ev, s),
             _ => ev.object_modifier(&mut self.node, item),
         }
     }
+}
+
+/// `uv_vectors <u1, v1>, <u2, v2>, <u3, v3>, <u4, v4>`: the (u, v) of the four corners,
+/// checked and kept for nothing, since no pattern uses uv coordinates.
+fn uv_corners(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
+    let help = "write `uv_vectors <0, 0>, <1, 0>, <1, 1>, <0, 1>`, one `<u, v>` for each corner";
+    if s.args.len() != 4 {
+        let at = s.args.last().map_or(s.keyword_span.after(), |a| a.span.after());
+        return error(
+            format!("`uv_vectors` in a bicubic_patch takes the four corners' `<u, v>`, found {}", s.args.len()),
+            at,
+            "four corners expected",
+        )
+        .map_err(|d| d.with_help(help));
+    }
+    for a in &s.args {
+        match ev.eval(a)? {
+            Value::Vector(v) if v.len == 2 => super::expr::finite(&v.v[..2], a.span)?,
+            Value::Poison => return Err(Stop::Poisoned),
+            other => {
+                return error(
+                    format!("a uv corner must be `<u, v>`, found {}", other.type_name()),
+                    a.span,
+                    "not `<u, v>`",
+                )
+                .map_err(|d| d.with_help(help));
+            }
+        }
+    }
+    Ok(())
 }
 
 fn arg_span(s: &Setting) -> Span {

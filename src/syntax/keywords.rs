@@ -771,7 +771,7 @@ kw_table! {
     Utf8 "utf8" Info::unsupported();
     UvIndices "uv_indices" Info::part(MESH);
     UvMapping "uv_mapping" Info::set(0, 0, TEXTURE);
-    UvVectors "uv_vectors" Info::part(MESH);
+    UvVectors "uv_vectors" Info::part("`mesh2 { }` or `bicubic_patch { }`").and_set(4, 4);
     V "v" Info::expr();
     VSteps "v_steps" Info::set(1, 1, PATCH);
     Val "val" Info::expr();
