@@ -630,7 +630,7 @@ kw_table! {
     Prism "prism" Info::shape(&PRISM);
     Prod "prod" Info::expr();
     ProjectedThrough "projected_through" Info::part(LIGHT);
-    Pwr "pwr" Info::set(0, 1, JULIA);
+    Pwr "pwr" Info::set(2, 2, JULIA);
     QuadraticSpline "quadratic_spline" Info::set(0, 0, SPLINE);
     Quadric "quadric" Info::shape(&QUADRIC);
     Quartic "quartic" Info::shape(&QUARTIC);
@@ -771,7 +771,7 @@ kw_table! {
     Utf8 "utf8" Info::unsupported();
     UvIndices "uv_indices" Info::part(MESH);
     UvMapping "uv_mapping" Info::set(0, 0, TEXTURE);
-    UvVectors "uv_vectors" Info::part(MESH);
+    UvVectors "uv_vectors" Info::part("`mesh2 { }` or `bicubic_patch { }`").and_set(4, 4);
     V "v" Info::expr();
     VSteps "v_steps" Info::set(1, 1, PATCH);
     Val "val" Info::expr();
