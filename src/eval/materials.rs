@@ -591,7 +591,8 @@ impl Evaluator<'_> {
     pub(crate) fn normal(&mut self, b: &Block, base: Option<Rc<Normal>>) -> EvalResult<Rc<Normal>> {
         let mut sink = NormalBody::new(base.as_deref().cloned());
         self.run(&b.items, &mut sink)?;
-        sink.finish(b.span).map(Rc::new)
+        let pov = self.out.dialect == Some(super::Dialect::Pov);
+        sink.finish(b.span, pov).map(Rc::new)
     }
 
     /// `normal_map { [v normal items] ... }`.
@@ -600,7 +601,8 @@ impl Evaluator<'_> {
         self.read_map(b, "normal map", declared, |ev, items, span| {
             let mut sink = NormalBody::new(None);
             ev.run(items, &mut sink)?;
-            sink.finish(span)
+            let pov = ev.out.dialect == Some(super::Dialect::Pov);
+            sink.finish(span, pov)
         })
     }
 
@@ -736,7 +738,9 @@ impl NormalBody {
         self.normal = Some(n);
     }
 
-    fn finish(self, span: Span) -> EvalResult<Normal> {
+    /// `pov`: a normal without a pattern is POV-Ray's, tilting nothing; in a `.scn` scene it
+    /// is an error, since it is almost always a pattern left out.
+    fn finish(self, span: Span, pov: bool) -> EvalResult<Normal> {
         let base = self.normal;
         let Some(spec) = self.draft.spec() else {
             return match base {
@@ -744,8 +748,18 @@ impl NormalBody {
                     n.transform = self.transform;
                     Ok(n)
                 }
-                None => error("this `normal { }` names no pattern", span, "no pattern")
+                None if !pov => error("this `normal { }` names no pattern", span, "no pattern")
                     .map_err(|e| e.with_help("write a pattern and its depth, such as `normal { bumps 0.5 }`")),
+                // As in POV-Ray: no tilt, but the settings stay for a normal built on this
+                // one (`#default { normal { bump_size 1.5 } }`).
+                None => Ok(Normal {
+                    spec: crate::pattern::spec::PatternSpec::new(crate::pattern::patterns::Pattern::Plain),
+                    amount: self.amount.unwrap_or(crate::pattern::normals::DEFAULT_AMOUNT),
+                    accuracy: self.accuracy.unwrap_or(crate::pattern::normals::DEFAULT_ACCURACY),
+                    slope_map: self.slope_map,
+                    entries: None,
+                    transform: self.transform,
+                }),
             };
         };
         let entries = match (self.list, self.map) {

@@ -7,7 +7,7 @@
 
 use std::rc::Rc;
 
-use glam::DAffine3;
+use glam::{DAffine3, DVec3};
 
 use super::context::misplaced;
 use super::params::Args;
@@ -142,6 +142,24 @@ impl Evaluator<'_> {
         }
         match primitive(b.kw, &args) {
             Some(Ok(prim)) => Ok(ObjectNode::new(ObjectKind::Primitive(prim), b.span)),
+            Some(Err((ShapeError::FlatBox(axis), span))) if self.out.dialect == Some(super::Dialect::Pov) => {
+                let face = flat_box_face(args.vec3(0), args.vec3(1), axis);
+                let help = match face {
+                    Some(_) => "it is drawn as a flat rectangle, as POV-Ray draws it",
+                    None => "it is flat along two axes too, and nothing is drawn, as in POV-Ray",
+                };
+                self.warn(
+                    Diagnostic::warning(
+                        "rayscene::degenerate",
+                        format!("this box has no thickness along {}", AXES[axis]),
+                        span,
+                    )
+                    .with_label("both corners have the same coordinate")
+                    .with_help(help),
+                );
+                let kind = face.map_or(ObjectKind::Union(Rc::from([])), ObjectKind::Primitive);
+                Ok(ObjectNode::new(kind, b.span))
+            }
             Some(Err((e, span))) => Err(shape_error(b.kw, e, span)),
             None => Err(crate::syntax::unsupported(b.kw.text(), b.keyword).into()),
         }
@@ -210,8 +228,12 @@ impl Evaluator<'_> {
 }
 
 /// The shapes that take `sturm`.
+/// Also `object { Declared_Quartic sturm }`, as POV-Ray's scenes write it.
 fn takes_sturm(kw: Kw) -> bool {
-    matches!(kw, Kw::Torus | Kw::Cubic | Kw::Quartic | Kw::Poly | Kw::Blob | Kw::Lathe | Kw::Prism | Kw::Sor)
+    matches!(
+        kw,
+        Kw::Torus | Kw::Cubic | Kw::Quartic | Kw::Poly | Kw::Blob | Kw::Lathe | Kw::Prism | Kw::Sor | Kw::Object
+    )
 }
 
 /// The empty group an object block of `kw` starts as, if it is a group.
@@ -498,6 +520,29 @@ fn check_group(ev: &mut Evaluator<'_>, kw: Kw, keyword: Span, children: usize) -
     Ok(())
 }
 
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// A box flat along `axis` as POV-Ray draws it: the rectangle between its corners, seen
+/// from both sides; `None` if it is flat along a second axis too (a line or a point).
+fn flat_box_face(a: DVec3, b: DVec3, axis: usize) -> Option<crate::scene::graph::Primitive> {
+    let (lo, hi) = (a.min(b), a.max(b));
+    let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+    if lo[u] == hi[u] || lo[v] == hi[v] {
+        return None;
+    }
+    let corner = |cu: f64, cv: f64| {
+        let mut p = lo;
+        p[u] = cu;
+        p[v] = cv;
+        p
+    };
+    let outline =
+        [corner(lo[u], lo[v]), corner(hi[u], lo[v]), corner(hi[u], hi[v]), corner(lo[u], hi[v]), corner(lo[u], lo[v])];
+    let polygon = crate::geometry::polygon::Polygon::new(&outline).ok()?;
+    let shape = crate::geometry::Shape::Polygon(std::sync::Arc::new(polygon));
+    Some(crate::scene::graph::Primitive { shape, base: DAffine3::IDENTITY })
+}
+
 fn shape_error(kw: Kw, e: ShapeError, span: Span) -> Stop {
     let name = kw.text();
     let d = match e {
@@ -507,7 +552,7 @@ fn shape_error(kw: Kw, e: ShapeError, span: Span) -> Stop {
                 .with_help(format!("a {name} of radius 0 has no surface; give it a positive radius"))
         }
         ShapeError::FlatBox(axis) => {
-            let a = ["x", "y", "z"][axis];
+            let a = AXES[axis];
             Diagnostic::error("rayscene::degenerate", format!("this box has no thickness along {a}"), span)
                 .with_label(format!("both corners have the same {a}"))
                 .with_help("a box needs two corners that differ in x, y and z")

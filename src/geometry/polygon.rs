@@ -118,7 +118,11 @@ fn plane_of(points: &[DVec3]) -> Result<(DVec3, DVec3, DVec3), ShapeParamError> 
     let extent = points.iter().map(|&p| (p - origin).length()).fold(0.0, f64::max);
     let second = points.iter().find(|&&p| (p - origin).length() > 1e-3 * extent);
     let axis = second.and_then(|&p| (p - origin).try_normalize()).ok_or(ShapeParamError::CollinearPolygon)?;
-    let third = points.iter().map(|&p| axis.cross(p - origin)).find(|c| c.length() > 1e-3 * extent);
+    // Off the line by more than a millionth of the way to it (a sine of the angle), so that
+    // long thin outlines (a 2 by 20000 rectangle) have a plane too.
+    let third =
+        points.iter().map(|&p| (axis.cross(p - origin), (p - origin).length())).find(|(c, d)| c.length() > 1e-6 * d);
+    let third = third.map(|(c, _)| c);
     let normal = third.and_then(|c| c.try_normalize()).ok_or(ShapeParamError::CollinearPolygon)?;
     Ok((origin, normal, axis))
 }

@@ -97,6 +97,9 @@ pub enum Pattern {
     Wrinkles,
     /// `function { ... }` of x, y and z; also `pigment_pattern { }`, the grey of a pigment.
     Function(ScalarFunction),
+    /// No pattern: 0 everywhere. A `normal { bump_size 1.5 }` without a pattern holds it,
+    /// and tilts nothing.
+    Plain,
     /// `object { OBJECT A, B }`: block pattern, 2 entries, A outside the object and B
     /// inside.
     Object(InsideTest),
@@ -297,6 +300,7 @@ impl Pattern {
             Pattern::Agate { turb } => agate(p, *turb, env),
             Pattern::Aoi => env.context.map_or(0.5, aoi),
             Pattern::Slope(slope) => slope_value(slope, p, env.context),
+            Pattern::Plain => 0.0,
             Pattern::Average => 0.0,
             Pattern::Boxed => 1.0 - p.abs().max_element().min(1.0),
             Pattern::Bozo | Pattern::Bumps | Pattern::Spotted => noise(p, g),

@@ -459,8 +459,8 @@ impl Materials {
                 let pigment = self.pigment(&t.pigment, world_from_frame, memory)?;
                 let finish = self.finish(&t.finish, memory)?;
                 let normal = match &t.normal {
-                    Some(n) => self.normal(n, world_from_frame, memory)?,
-                    None => NONE,
+                    Some(n) if !n.tilts_nothing() => self.normal(n, world_from_frame, memory)?,
+                    _ => NONE,
                 };
                 Material { normal, under, ..Material::plain(pigment, finish, ior) }
             }

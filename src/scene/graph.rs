@@ -194,6 +194,13 @@ pub struct Normal {
     pub transform: Transform,
 }
 
+impl Normal {
+    /// A normal without a pattern (`normal { bump_size 1.5 }`): the surface keeps its own.
+    pub fn tilts_nothing(&self) -> bool {
+        self.spec.pattern == crate::pattern::patterns::Pattern::Plain && self.entries.is_none()
+    }
+}
+
 impl Nested for Normal {
     fn nodes(&self) -> u64 {
         self.entries.as_ref().map_or(1, |m| m.nodes)

@@ -144,7 +144,9 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::word | Rule::keyword | Rule::keyword_text | Rule::block_kw => "a keyword",
         Rule::number | Rule::number_core | Rule::exponent | Rule::bad_number => "a number",
         Rule::string | Rule::string_inner | Rule::unterminated_string => "a string",
-        Rule::full_expr | Rule::sum_expr | Rule::operand | Rule::primary | Rule::paren_expr => "a value",
+        Rule::full_expr | Rule::sum_expr | Rule::operand | Rule::primary | Rule::paren_expr | Rule::map_key => {
+            "a value"
+        }
         Rule::ternary_tail => "`?`",
         Rule::infix_op | Rule::arith_op => "an operator",
         Rule::prefix_op => "`-`",

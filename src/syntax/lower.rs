@@ -197,20 +197,32 @@ impl Lowerer<'_> {
     }
 
     fn map_entry(&mut self, pair: Pair<'_, Rule>) -> MapEntry {
-        let mut inner = pair.into_inner();
-        let key = self.expr(inner.next().expect("map_entry: key"));
+        let start =
+            Span::new(self.file, pair.as_span().start() + 1 + self.offset, pair.as_span().start() + 1 + self.offset);
+        let mut inner = pair.into_inner().peekable();
+        let key = match inner.peek() {
+            Some(p) if p.as_rule() == Rule::map_key => {
+                let key = inner.next().expect("peeked").into_inner().next().expect("map_key: expression");
+                Some(self.expr(key))
+            }
+            _ => None,
+        };
         let mut items = self.items(inner);
-        // `[function { ... } color_map { ... }]`: an entry without its value, as POV-Ray
-        // takes in an `average` map, weighs 1 and starts with the function.
-        if let ExprKind::Function(_) = &key.kind {
-            let span = key.span;
-            items.insert(0, Item { kind: ItemKind::Value(key), span });
-            return MapEntry {
-                key: Expr { kind: ExprKind::Number(1.0), span: Span { end: span.start, ..span } },
-                items,
-            };
+        // An entry without its value, as POV-Ray takes in an `average` map, weighs 1:
+        // `[gradient x, 0.5]`, or one starting with what cannot be a weight,
+        // `[function { ... } color_map { ... }]` or `[rgb 1]`.
+        let weightless =
+            |k: &Expr| matches!(k.kind, ExprKind::Function(_) | ExprKind::Colour(..) | ExprKind::ColourModel(..));
+        let one = |at: Span| Expr { kind: ExprKind::Number(1.0), span: Span { end: at.start, ..at } };
+        match key {
+            Some(key) if weightless(&key) => {
+                let span = key.span;
+                items.insert(0, Item { kind: ItemKind::Value(key), span });
+                MapEntry { key: one(span), items }
+            }
+            Some(key) => MapEntry { key, items },
+            None => MapEntry { key: one(start), items },
         }
-        MapEntry { key, items }
     }
 
     // ---------------------------------------------------------------------------------
