@@ -253,6 +253,8 @@ struct PigmentBody {
     /// The block pattern whose entries were just written, with how many it takes: a
     /// colour right after them is one entry too many.
     entries_just_read: Option<(Kw, usize)>,
+    /// The pattern is an `image_map`: the image's colours, with no entries.
+    image_map: bool,
 }
 
 impl PigmentBody {
@@ -264,6 +266,7 @@ impl PigmentBody {
             list: None,
             map: None,
             entries_just_read: None,
+            image_map: false,
         };
         body.replace(base);
         body
@@ -277,6 +280,7 @@ impl PigmentBody {
         };
         self.list = None;
         self.map = None;
+        self.image_map = matches!(&p.pattern, Pattern::Mapped(m) if m.is_image_map());
         self.pigment = p;
     }
 
@@ -294,6 +298,13 @@ impl PigmentBody {
     fn finish(mut self, span: Span) -> EvalResult<Pigment> {
         let Some(spec) = self.draft.spec() else { return Ok(self.pigment) };
         let entries = match spec.pattern.block_count() {
+            _ if self.image_map => {
+                if self.map.is_some() {
+                    return error("an `image_map` takes no colour or pigment map", span, "image map with a map")
+                        .map_err(|e| e.with_help("use `image_pattern { }` to pick from a map by the image's grey"));
+                }
+                Entries::List(Vec::new())
+            }
             Some(n) => {
                 let mut list = self.list.take().unwrap_or_else(|| match self.entries.take() {
                     Some(Entries::List(l)) => l,
@@ -447,6 +458,7 @@ impl Sink for PigmentBody {
                     return misplaced(item, &describe(item), "a pigment");
                 };
                 if ev_is_pattern_keyword(&self.draft, s) {
+                    self.image_map = false;
                     check_entry_count(self.draft.pattern.as_ref(), s, rest.len())?;
                     if !rest.is_empty() {
                         let mut list = Vec::with_capacity(rest.len());
@@ -474,6 +486,12 @@ impl Sink for PigmentBody {
                 }
                 Kw::PigmentMap => {
                     self.map = Some(ev.weighted_if(self.draft.is_average(), |ev| ev.pigment_map(b))?);
+                    Ok(())
+                }
+                Kw::ImageMap | Kw::ImagePattern => {
+                    ev.image_pattern(&mut self.draft, b)?;
+                    self.image_map = b.kw == Kw::ImageMap;
+                    self.list = None;
                     Ok(())
                 }
                 _ => misplaced(item, &describe(item), "a pigment"),
@@ -772,6 +790,14 @@ impl Sink for NormalBody {
                 }
                 Kw::NormalMap => {
                     self.map = Some(ev.weighted_if(self.draft.is_average(), |ev| ev.normal_map(b))?);
+                    Ok(())
+                }
+                Kw::BumpMap | Kw::ImagePattern => {
+                    let bump_size = ev.image_pattern(&mut self.draft, b)?;
+                    if b.kw == Kw::BumpMap {
+                        self.amount = Some(bump_size.unwrap_or(crate::pattern::image::DEFAULT_BUMP_SIZE));
+                    }
+                    self.list = None;
                     Ok(())
                 }
                 _ => misplaced(item, &describe(item), "a normal"),
@@ -1076,6 +1102,11 @@ impl Sink for TextureBody {
                 }
                 Kw::TextureMap => {
                     self.map = Some(ev.weighted_if(self.draft.is_average(), |ev| ev.texture_map(b))?);
+                    Ok(())
+                }
+                Kw::ImagePattern => {
+                    ev.image_pattern(&mut self.draft, b)?;
+                    self.list = None;
                     Ok(())
                 }
                 Kw::Warp => {

@@ -10,7 +10,6 @@
 //! A mesh whose triangles carry textures of their own becomes a union of one mesh part
 //! per texture, all sharing the same triangle data (see `geometry::mesh`).
 
-use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::sync::Arc;
 
@@ -445,7 +444,7 @@ impl<'b> MeshBody<'b> {
             )
             .map_err(|e| e.with_help("write either `import \"file.obj\"` or the lists, not both"));
         }
-        let Some(path) = find_file(ev, &name, e.span) else {
+        let Some(path) = super::images::find_file(ev, &name, e.span) else {
             return error(format!("cannot find model file `{name}`"), e.span, "not found").map_err(|e| {
                 e.with_help("the file is looked for next to the scene, in the current folder and in `-I` folders")
             });
@@ -756,7 +755,7 @@ struct HfBody<'b> {
 }
 
 /// Height fields of more samples than this are refused (a 16k x 16k image).
-const MAX_SAMPLES: usize = 1 << 28;
+const MAX_SAMPLES: usize = super::images::MAX_TEXELS;
 
 impl HfBody<'_> {
     fn node(&mut self, _ev: &mut Evaluator<'_>) -> EvalResult<&mut ObjectNode> {
@@ -845,34 +844,9 @@ impl HfBody<'_> {
     /// `png "file"` and the other image types: grey value / maximum.
     fn image_grid(&mut self, ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
         let e = ev.one_arg(s)?;
-        let name = ev.eval_string(e, "an image file name")?;
-        let Some(path) = find_file(ev, &name, e.span) else {
-            return error(format!("cannot find image file `{name}`"), e.span, "not found").map_err(|e| {
-                e.with_help("the file is looked for next to the scene, in the current folder and in `-I` folders")
-            });
-        };
-        let format = match s.kw {
-            Kw::Png => image::ImageFormat::Png,
-            Kw::Pgm | Kw::Ppm => image::ImageFormat::Pnm,
-            Kw::Tga => image::ImageFormat::Tga,
-            Kw::Jpeg => image::ImageFormat::Jpeg,
-            Kw::Gif => image::ImageFormat::Gif,
-            _ => image::ImageFormat::Bmp,
-        };
-        let bytes = std::fs::read(&path).map_err(|err| {
-            Diagnostic::error("rayscene::image", format!("cannot read image file `{name}`: {err}"), e.span)
-                .with_label("here")
-        })?;
-        let img = image::load_from_memory_with_format(&bytes, format).map_err(|err| {
-            Diagnostic::error("rayscene::image", format!("cannot decode `{name}` as {}: {err}", s.kw.text()), e.span)
-                .with_label("here")
-                .with_help("check that the file type keyword matches the file")
-        })?;
-        let (width, depth) = (img.width() as usize, img.height() as usize);
-        if width * depth > MAX_SAMPLES {
-            return error(format!("the image `{name}` is too large for a height field"), e.span, "too many samples");
-        }
-        let grey = img.into_luma16();
+        let file = ev.image_file(Some(s.kw), e)?;
+        let (width, depth) = (file.image.width() as usize, file.image.height() as usize);
+        let grey = file.image.into_luma16();
         // Image row 0 is the top, at z = 1.
         let mut heights = Vec::with_capacity(width * depth);
         for j in 0..depth {
@@ -886,20 +860,6 @@ impl HfBody<'_> {
     }
 }
 
-/// A file next to the scene, in the current folder or in an `-I` folder.
-fn find_file(ev: &Evaluator<'_>, name: &str, span: Span) -> Option<PathBuf> {
-    let mut dirs: Vec<PathBuf> = Vec::new();
-    if let Some(dir) = ev.sources.dir_of(span.file) {
-        dirs.push(dir.to_path_buf());
-    }
-    dirs.push(PathBuf::from("."));
-    dirs.extend(ev.options.include_dirs.iter().cloned());
-    if Path::new(name).is_absolute() {
-        return Path::new(name).is_file().then(|| PathBuf::from(name));
-    }
-    dirs.into_iter().map(|d| d.join(name)).find(|p| p.is_file())
-}
-
 impl Sink for HfBody<'_> {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
         match &item.kind {
@@ -911,9 +871,7 @@ impl Sink for HfBody<'_> {
                 self.function_grid(ev, e)
             }
             ItemKind::Setting(s)
-                if self.source.is_none()
-                    && self.node.is_none()
-                    && matches!(s.kw, Kw::Png | Kw::Pgm | Kw::Ppm | Kw::Tga | Kw::Jpeg | Kw::Gif) =>
+                if self.source.is_none() && self.node.is_none() && super::images::is_image_type(s.kw) =>
             {
                 self.image_grid(ev, s)
             }

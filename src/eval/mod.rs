@@ -17,6 +17,7 @@ mod expr;
 mod files;
 mod flow;
 mod functions;
+mod images;
 mod implicit;
 mod include;
 mod kernels;

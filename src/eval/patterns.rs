@@ -114,7 +114,6 @@ fn unavailable(kw: Kw) -> Option<&'static str> {
     Some(match kw {
         Kw::Tiling => "`tiling`",
         Kw::Pavement => "`pavement`",
-        Kw::ImagePattern => "`image_pattern`",
         Kw::PigmentPattern => "`pigment_pattern`",
         Kw::Slope => "`slope`",
         _ => return None,

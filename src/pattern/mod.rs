@@ -29,12 +29,14 @@
 //!
 //! Not here: the built-in default colour maps of agate, bozo, brick, checker, hexagon, mandel,
 //! marble, radial, square, triangular and wood; `tiling` and `pavement`; `average`, `object`,
-//! `pigment_pattern`, `image_pattern`, `density_file` and `slope`. A `function` pattern is
+//! `pigment_pattern`, `density_file` and `slope`. Images (`image_map`, `image_pattern`,
+//! `bump_map`) are [`image`]. A `function` pattern is
 //! [`patterns::Pattern::Function`], a closure over the compiled function.
 
 pub mod blocks;
 pub mod cellular;
 pub mod fractals;
+pub mod image;
 pub mod noise;
 pub mod normals;
 pub mod patterns;

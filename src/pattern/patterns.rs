@@ -94,6 +94,8 @@ pub enum Pattern {
     Wrinkles,
     /// `function { ... }` of x, y and z.
     Function(ScalarFunction),
+    /// `image_pattern { ... }`, and the image of an `image_map` or a `bump_map`.
+    Image(super::image::ImageMap),
 }
 
 /// A user function as a pattern, type-erased so that patterns do not depend on the
@@ -267,6 +269,7 @@ impl Pattern {
             Pattern::Wrinkles => wrinkles(p, g),
             // As POV-Ray gives it: values above 1 wrap here (2 gives 0, 1 stays 1), negative
             // ones in the pipeline, like `gradient`'s.
+            Pattern::Image(m) => m.value(p),
             Pattern::Function(f) => {
                 let v = (f.0)(p);
                 if v > 1.0 { fract(v) } else { v }

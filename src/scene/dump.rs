@@ -387,6 +387,15 @@ fn spec_text(spec: &crate::pattern::spec::PatternSpec) -> String {
     if let crate::pattern::patterns::Pattern::Gradient(v) = spec.pattern {
         let _ = write!(s, " {}", vec3(v));
     }
+    if let crate::pattern::patterns::Pattern::Image(m) = &spec.pattern {
+        let _ = write!(s, " {:?} {:?} {:?}", m.texels, m.map_type, m.interpolate);
+        if m.once {
+            s.push_str(" once");
+        }
+        if m.value != crate::pattern::image::ImageValue::Grey {
+            let _ = write!(s, " {:?}", m.value);
+        }
+    }
     let default = crate::pattern::spec::PatternSpec::new(spec.pattern.clone());
     if spec.frequency != default.frequency {
         let _ = write!(s, " frequency {}", num(spec.frequency));

@@ -129,6 +129,18 @@ pub trait Nested {
     fn depth(&self) -> u32;
 }
 
+impl<T> Mapped<T> {
+    /// An `image_map`: the image as the pattern and no entries; the colour is the image's.
+    pub fn is_image_map(&self) -> bool {
+        is_image_map(&self.spec, matches!(&self.entries, Entries::List(l) if l.is_empty()))
+    }
+}
+
+/// Whether a pattern with (or without) entries is an `image_map`.
+pub fn is_image_map(spec: &PatternSpec, no_entries: bool) -> bool {
+    no_entries && matches!(spec.pattern, crate::pattern::patterns::Pattern::Image(_))
+}
+
 impl<T: Nested> Mapped<T> {
     /// The pattern with its entries, unless that nests deeper than [`MAX_PATTERN_DEPTH`].
     pub fn new(spec: PatternSpec, entries: Entries<T>) -> Result<Mapped<T>, TooDeep> {

@@ -3,6 +3,8 @@
 
 use glam::DVec3;
 
+use crate::pattern::image::ImageMap;
+use crate::pattern::patterns::Pattern;
 use crate::scene::flat::{FlatEntries, FlatPigment, PatternNode};
 
 /// A pigment sample: colour, filter, transmit.
@@ -38,6 +40,10 @@ pub fn sample(p: FlatPigment, at: DVec3, patterns: &[PatternNode<FlatPigment>]) 
         FlatPigment::Solid(c) => Sample::solid(c),
         FlatPigment::Pattern(i) => {
             let node = &patterns[i as usize];
+            if let Some(image) = image_map(node) {
+                let c = image.colour(node.spec.pattern_point(at));
+                return Sample { rgb: DVec3::new(c[0], c[1], c[2]), filter: c[3], transmit: c[4] };
+            }
             match pick(node, at) {
                 Pick::One(e) => sample(*e, at, patterns),
                 Pick::Blend(a, b, t) => sample(*a, at, patterns).lerp(sample(*b, at, patterns), t),
@@ -55,6 +61,14 @@ pub fn sample(p: FlatPigment, at: DVec3, patterns: &[PatternNode<FlatPigment>]) 
                 }
             }
         }
+    }
+}
+
+/// The image of an `image_map` node, whose colour is the image's own.
+fn image_map<T>(node: &PatternNode<T>) -> Option<&ImageMap> {
+    match (&node.spec.pattern, &node.entries) {
+        (Pattern::Image(m), FlatEntries::List(l)) if l.is_empty() => Some(m),
+        _ => None,
     }
 }
 
@@ -98,6 +112,7 @@ pub fn map_lookup<T>(map: &[(f64, T)], v: f64) -> Pick<'_, T> {
 pub fn always_opaque(p: FlatPigment, patterns: &[PatternNode<FlatPigment>]) -> bool {
     match p {
         FlatPigment::Solid(c) => c[3] == 0.0 && c[4] == 0.0,
+        FlatPigment::Pattern(i) if let Some(m) = image_map(&patterns[i as usize]) => m.opaque(),
         FlatPigment::Pattern(i) => match &patterns[i as usize].entries {
             FlatEntries::List(e) => e.iter().all(|&x| always_opaque(x, patterns)),
             FlatEntries::Map(e) | FlatEntries::Average(e) => e.iter().all(|&(_, x)| always_opaque(x, patterns)),

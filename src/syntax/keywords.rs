@@ -249,7 +249,7 @@ const OBJECT: &str = "an object";
 const TEXTURE: &str = "an object or a texture";
 const NORMAL: &str = "`normal { }`";
 const WARP: &str = "`warp { }`";
-const IMAGE: &str = "`image_map { }`, `bump_map { }` or `height_field { }`";
+const IMAGE: &str = "`image_map { }`, `image_pattern { }`, `bump_map { }` or `height_field { }`";
 const MESH: &str = "`mesh2 { }`";
 const IRID: &str = "`irid { }`";
 const FOG: &str = "`fog { }`";
@@ -304,7 +304,7 @@ kw_table! {
     Agate "agate" Info::set(0, 0, PATTERN);
     AgateTurb "agate_turb" Info::set(1, 1, PATTERN);
     Albedo "albedo" Info::NONE;
-    All "all" Info::set(1, 1, "`filter` or `transmit` in an image map");
+    All "all" Info::set(1, 1, "`filter` or `transmit` in an `image_map { }`");
     AllIntersections "all_intersections" Info::set(0, 0, ISO);
     Alpha "alpha" Info::unsupported();
     Altitude "altitude" Info::unsupported();
@@ -431,6 +431,7 @@ kw_table! {
     Exp "exp" Info::expr().and_set(0, 0);
     ExpandThresholds "expand_thresholds" Info::unsupported();
     Exponent "exponent" Info::set(1, 1, "`reflection { }` or a fractal pattern");
+    Exr "exr" Info::set(1, 1, IMAGE);
     Exterior "exterior" Info::set(2, 2, FRACTAL);
     Extinction "extinction" Info::unsupported();
     FaceIndices "face_indices" Info::part(MESH);
@@ -475,6 +476,7 @@ kw_table! {
     Gray "gray" Info::set(0, 0, IMAGE);
     GrayThreshold "gray_threshold" Info::unsupported();
     Green "green" Info::set(1, 1, COLOUR);
+    Hdr "hdr" Info::set(1, 1, IMAGE);
     HeightField "height_field" Info::object();
     Heightfield "heightfield" Info::unsupported();
     Hexagon "hexagon" Info::set(0, 3, PATTERN).with_entries();
@@ -764,10 +766,10 @@ kw_table! {
     Undef "undef" Info::directive();
     Union "union" Info::object();
     Up "up" Info::set(1, 1, "`camera { }`, `fog { }` or `rainbow { }`");
-    UseAlpha "use_alpha" Info::set(0, 0, IMAGE);
-    UseColor "use_color" Info::set(0, 0, IMAGE);
-    UseColour "use_colour" Info::set(0, 0, IMAGE);
-    UseIndex "use_index" Info::set(0, 0, IMAGE);
+    UseAlpha "use_alpha" Info::set(0, 0, "`image_pattern { }`");
+    UseColor "use_color" Info::set(0, 0, "`bump_map { }`");
+    UseColour "use_colour" Info::set(0, 0, "`bump_map { }`");
+    UseIndex "use_index" Info::set(0, 0, "`bump_map { }`");
     Utf8 "utf8" Info::unsupported();
     UvIndices "uv_indices" Info::part(MESH);
     UvMapping "uv_mapping" Info::set(0, 0, TEXTURE);

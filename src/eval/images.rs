@@ -1,0 +1,401 @@
+//! Image files: finding and decoding them (for height fields and image maps), and the
+//! bodies of `image_map { }`, `image_pattern { }` and `bump_map { }`.
+//!
+//! ```pov
+//! image_map { png "file.png" [gamma G] [premultiplied B] map_type 1 interpolate 2 once
+//!             filter all 0.5  transmit 3, 1 }
+//! ```
+//!
+//! Colour handling, measured with POV-Ray 3.7 (`assumed_gamma 1`): an image map decodes
+//! PNG, TGA, JPEG, GIF and BMP files as sRGB (a PNG with a `gAMA` chunk and no `sRGB`
+//! chunk by its gamma) and PPM and PGM files as linear; `image_pattern` and `bump_map`
+//! read every file as linear. `gamma G` decodes with the power G instead. Alpha becomes
+//! transmit (1 - alpha), straight unless `premultiplied` says otherwise.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use super::context::{describe, misplaced};
+use super::patterns::PatternDraft;
+use super::{EvalResult, Evaluator, Sink, error};
+use crate::diag::{Diagnostic, Span};
+use crate::pattern::image::{ImageMap, ImageValue, Interpolate, MapType, Texels};
+use crate::pattern::patterns::Pattern;
+use crate::syntax::ast::{Block, Expr, ExprKind, Item, ItemKind, Setting};
+use crate::syntax::keywords::Kw;
+
+/// At most this many texels (or height field samples) per image.
+pub(crate) const MAX_TEXELS: usize = 1 << 28;
+
+/// The file type keywords of an image.
+pub(crate) fn is_image_type(kw: Kw) -> bool {
+    matches!(
+        kw,
+        Kw::Png | Kw::Pgm | Kw::Ppm | Kw::Tga | Kw::Jpeg | Kw::Gif | Kw::Iff | Kw::Tiff | Kw::Sys | Kw::Exr | Kw::Hdr
+    )
+}
+
+/// How a file's values are encoded.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum FileGamma {
+    Srgb,
+    /// Decoded as `v^g` (1: linear).
+    Power(f64),
+}
+
+impl FileGamma {
+    fn decode(self, v: f32) -> f32 {
+        match self {
+            FileGamma::Srgb if v <= 0.04045 => v / 12.92,
+            FileGamma::Srgb => ((v + 0.055) / 1.055).powf(2.4),
+            FileGamma::Power(g) => v.powf(g as f32),
+        }
+    }
+}
+
+/// A decoded image file.
+pub(crate) struct ImageFile {
+    pub image: image::DynamicImage,
+    /// The palette index of each pixel, row 0 first, for paletted PNG files.
+    pub indices: Option<Vec<u8>>,
+    /// How the file says its colours are encoded (for image maps).
+    pub gamma: FileGamma,
+}
+
+/// The formats the decoder reads, by type name (a type keyword's text, or `bmp`).
+fn format_of(kind: &str) -> Option<image::ImageFormat> {
+    Some(match kind {
+        "png" => image::ImageFormat::Png,
+        "pgm" | "ppm" => image::ImageFormat::Pnm,
+        "tga" => image::ImageFormat::Tga,
+        "jpeg" => image::ImageFormat::Jpeg,
+        "gif" => image::ImageFormat::Gif,
+        "bmp" => image::ImageFormat::Bmp,
+        _ => return None,
+    })
+}
+
+/// The type a file name's extension stands for.
+fn type_of_extension(name: &str) -> Option<&'static str> {
+    let ext = Path::new(name).extension()?.to_str()?.to_ascii_lowercase();
+    Some(match ext.as_str() {
+        "png" => "png",
+        "pgm" => "pgm",
+        "ppm" | "pnm" => "ppm",
+        "tga" => "tga",
+        "jpg" | "jpeg" => "jpeg",
+        "gif" => "gif",
+        "bmp" => "bmp",
+        "iff" => "iff",
+        "tif" | "tiff" => "tiff",
+        "exr" => "exr",
+        "hdr" => "hdr",
+        "sys" => "sys",
+        _ => return None,
+    })
+}
+
+/// A file next to the scene, in the current folder or in an `-I` folder.
+pub(crate) fn find_file(ev: &Evaluator<'_>, name: &str, span: Span) -> Option<PathBuf> {
+    if Path::new(name).is_absolute() {
+        return Path::new(name).is_file().then(|| PathBuf::from(name));
+    }
+    let mut dirs: Vec<PathBuf> = Vec::new();
+    if let Some(dir) = ev.sources.dir_of(span.file) {
+        dirs.push(dir.to_path_buf());
+    }
+    dirs.push(PathBuf::from("."));
+    dirs.extend(ev.options.include_dirs.iter().cloned());
+    dirs.into_iter().map(|d| d.join(name)).find(|p| p.is_file())
+}
+
+impl Evaluator<'_> {
+    /// The image file `e` names, of type `kw` (`png "file"`), or of the type its
+    /// extension says when no keyword is written (`"file.png"`).
+    pub(crate) fn image_file(&mut self, kw: Option<Kw>, e: &Expr) -> EvalResult<ImageFile> {
+        let name = self.eval_string(e, "an image file name")?;
+        let Some(kind) = kw.map(Kw::text).or_else(|| type_of_extension(&name)) else {
+            return error(format!("cannot tell the type of the image file `{name}`"), e.span, "no known extension")
+                .map_err(|e| e.with_help("write the type before the name, as in `png \"file.png\"`"));
+        };
+        let Some(format) = format_of(kind) else {
+            return error(format!("{kind} images cannot be read by rayscene"), e.span, "unsupported format")
+                .map_err(|e| e.with_help("convert the image to PNG, TGA, JPEG, GIF, BMP or PPM"));
+        };
+        let Some(path) = find_file(self, &name, e.span) else {
+            return error(format!("cannot find image file `{name}`"), e.span, "not found").map_err(|e| {
+                e.with_help("the file is looked for next to the scene, in the current folder and in `-I` folders")
+            });
+        };
+        let bytes = std::fs::read(&path).map_err(|err| {
+            Diagnostic::error("rayscene::image", format!("cannot read image file `{name}`: {err}"), e.span)
+                .with_label("here")
+        })?;
+        let image = image::load_from_memory_with_format(&bytes, format).map_err(|err| {
+            Diagnostic::error("rayscene::image", format!("cannot decode `{name}` as {kind}: {err}"), e.span)
+                .with_label("here")
+                .with_help("check that the file type keyword matches the file")
+        })?;
+        if image.width() as usize * image.height() as usize > MAX_TEXELS {
+            return error(format!("the image `{name}` is too large"), e.span, "too many pixels");
+        }
+        let (indices, gamma) = match kind {
+            "png" => png_details(&bytes),
+            "pgm" | "ppm" => (None, FileGamma::Power(1.0)),
+            _ => (None, FileGamma::Srgb),
+        };
+        Ok(ImageFile { image, indices, gamma })
+    }
+
+    /// `image_map { }`, `image_pattern { }` or `bump_map { }` as the pattern of `draft`;
+    /// returns a bump map's `bump_size`.
+    pub(crate) fn image_pattern(&mut self, draft: &mut PatternDraft, b: &Block) -> EvalResult<Option<f64>> {
+        let mut body = ImageBody::new(b.kw);
+        self.run(&b.items, &mut body)?;
+        let (map, bump_size) = body.finish(b)?;
+        draft.pattern = Some(Pattern::Image(map));
+        draft.at = Some(b.keyword);
+        Ok(bump_size)
+    }
+}
+
+/// The palette indices and the encoding of a PNG file. A file the PNG decoder cannot
+/// read again gives neither (the image itself was decoded already).
+fn png_details(bytes: &[u8]) -> (Option<Vec<u8>>, FileGamma) {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::IDENTITY);
+    let Ok(mut reader) = decoder.read_info() else { return (None, FileGamma::Srgb) };
+    let info = reader.info();
+    let gamma = match (info.srgb, info.source_gamma) {
+        (None, Some(g)) if g.into_value() > 0.0 => FileGamma::Power(1.0 / f64::from(g.into_value())),
+        _ => FileGamma::Srgb,
+    };
+    if info.color_type != png::ColorType::Indexed {
+        return (None, gamma);
+    }
+    let (width, height, bits) = (info.width as usize, info.height as usize, info.bit_depth as usize);
+    let Some(size) = reader.output_buffer_size() else { return (None, gamma) };
+    let mut buf = vec![0; size];
+    let Ok(frame) = reader.next_frame(&mut buf) else { return (None, gamma) };
+    let mut indices = Vec::with_capacity(width * height);
+    for row in buf.chunks(frame.line_size).take(height) {
+        for x in 0..width {
+            let bit = x * bits;
+            let byte = row[bit / 8];
+            let shift = 8 - bits - bit % 8;
+            indices.push((byte >> shift) & ((1u16 << bits) - 1) as u8);
+        }
+    }
+    (Some(indices), gamma)
+}
+
+/// `filter` or `transmit` for one palette index, or for every texel.
+struct Transparency {
+    /// 3 for filter, 4 for transmit.
+    channel: usize,
+    index: Option<u8>,
+    amount: f32,
+}
+
+struct ImageBody {
+    kw: Kw,
+    file: Option<(ImageFile, Span)>,
+    gamma: Option<FileGamma>,
+    premultiplied: Option<bool>,
+    map_type: MapType,
+    interpolate: Interpolate,
+    once: bool,
+    value: ImageValue,
+    bump_size: Option<f64>,
+    transparency: Vec<Transparency>,
+    /// `filter` or `transmit` written without values, waiting for its `all A`.
+    pending_all: Option<(usize, Span)>,
+}
+
+impl ImageBody {
+    fn new(kw: Kw) -> ImageBody {
+        ImageBody {
+            kw,
+            file: None,
+            gamma: None,
+            premultiplied: None,
+            map_type: MapType::Planar,
+            interpolate: Interpolate::None,
+            once: false,
+            value: ImageValue::Grey,
+            bump_size: None,
+            transparency: Vec::new(),
+            pending_all: None,
+        }
+    }
+
+    fn context(&self) -> String {
+        format!("`{} {{ }}`", self.kw.text())
+    }
+
+    /// The image with its mapping, and a bump map's `bump_size`.
+    fn finish(mut self, b: &Block) -> EvalResult<(ImageMap, Option<f64>)> {
+        if let Some((_, span)) = self.pending_all {
+            return error("`all` must follow here", span.after(), "missing `all A`")
+                .map_err(|e| e.with_help("write `filter all 0.5`, or `filter 3, 0.5` for palette entry 3"));
+        }
+        let Some((file, _)) = self.file.take() else {
+            let help = format!("write the file first: `{} {{ png \"file.png\" }}`", self.kw.text());
+            return error(format!("`{}` names no image file", self.kw.text()), b.span, "no file")
+                .map_err(|e| e.with_help(&help));
+        };
+        let texels = self.texels(file);
+        let map = ImageMap {
+            texels: Arc::new(texels),
+            map_type: self.map_type,
+            interpolate: self.interpolate,
+            once: self.once,
+            value: self.value,
+        };
+        Ok((map, self.bump_size))
+    }
+
+    /// The file's texels decoded to linear colours, with their transparency.
+    fn texels(&self, file: ImageFile) -> Texels {
+        let default = if self.kw == Kw::ImageMap { file.gamma } else { FileGamma::Power(1.0) };
+        let gamma = self.gamma.unwrap_or(default);
+        let has_alpha = file.image.color().has_alpha();
+        let (width, height) = (file.image.width() as usize, file.image.height() as usize);
+        let rgba = file.image.into_rgba32f();
+        let colours = rgba
+            .pixels()
+            .map(|p| {
+                let [r, g, b, a] = p.0;
+                let un = if self.premultiplied == Some(true) && a > 0.0 { 1.0 / a } else { 1.0 };
+                let c = [r * un, g * un, b * un].map(|v| gamma.decode(v.clamp(0.0, 1.0)));
+                [c[0], c[1], c[2], 0.0, if has_alpha { 1.0 - a } else { 0.0 }]
+            })
+            .collect::<Vec<_>>();
+        let mut colours = colours;
+        for t in &self.transparency {
+            for (i, c) in colours.iter_mut().enumerate() {
+                let hit = match (t.index, &file.indices) {
+                    (None, _) => true,
+                    (Some(k), Some(ix)) => ix[i] == k,
+                    (Some(_), None) => false,
+                };
+                if hit {
+                    c[t.channel] = t.amount;
+                }
+            }
+        }
+        Texels::new(width, height, colours, file.indices)
+    }
+
+    fn setting(&mut self, ev: &mut Evaluator<'_>, s: &Setting, item: &Item) -> EvalResult<()> {
+        let map = self.kw == Kw::ImageMap;
+        match s.kw {
+            Kw::Gamma => {
+                let g = ev.setting_float(s)?;
+                if g <= 0.0 {
+                    return error("an image's `gamma` must be above 0", s.args[0].span, "not above 0");
+                }
+                self.gamma = Some(FileGamma::Power(g));
+            }
+            Kw::Premultiplied => self.premultiplied = Some(ev.flag(s)?),
+            Kw::MapType => self.map_type = map_type(ev, s)?,
+            Kw::Interpolate => self.interpolate = interpolate(ev, s)?,
+            Kw::Once => self.once = ev.flag(s)?,
+            Kw::Filter | Kw::Transmit if map => self.transparency(ev, s)?,
+            Kw::All if map => {
+                let Some((channel, _)) = self.pending_all.take() else {
+                    return error("`all` follows `filter` or `transmit`", s.keyword_span, "nothing before it");
+                };
+                let amount = ev.setting_float(s)? as f32;
+                self.transparency.push(Transparency { channel, index: None, amount });
+            }
+            Kw::UseAlpha if self.kw == Kw::ImagePattern => self.value = ImageValue::Alpha,
+            Kw::UseIndex if self.kw == Kw::BumpMap => self.value = ImageValue::Index,
+            Kw::UseColor | Kw::UseColour if self.kw == Kw::BumpMap => self.value = ImageValue::Grey,
+            Kw::BumpSize if self.kw == Kw::BumpMap => self.bump_size = Some(ev.setting_float(s)?),
+            _ => return misplaced(item, &describe(item), &self.context()),
+        }
+        Ok(())
+    }
+
+    /// `filter I, A` or `transmit I, A` (palette entry I), or the start of `filter all A`.
+    fn transparency(&mut self, ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
+        let channel = if s.kw == Kw::Filter { 3 } else { 4 };
+        match s.args.as_slice() {
+            [] => self.pending_all = Some((channel, s.keyword_span)),
+            [index, amount] => {
+                let i = ev.eval_float(index)?;
+                if i.fract() != 0.0 || !(0.0..=255.0).contains(&i) {
+                    return error(format!("palette index {i}"), index.span, "must be a whole number, 0 to 255");
+                }
+                let amount = ev.eval_float(amount)? as f32;
+                self.transparency.push(Transparency { channel, index: Some(i as u8), amount });
+            }
+            _ => {
+                return error(
+                    format!(
+                        "`{}` in an image map takes a palette index and an amount, or `all` and an amount",
+                        s.kw.text()
+                    ),
+                    s.keyword_span,
+                    "expected `I, A` or `all A`",
+                );
+            }
+        }
+        Ok(())
+    }
+}
+
+fn map_type(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<MapType> {
+    let n = ev.setting_float(s)?;
+    Ok(match n {
+        0.0 => MapType::Planar,
+        1.0 => MapType::Spherical,
+        2.0 => MapType::Cylindrical,
+        5.0 => MapType::Torus,
+        _ => {
+            return error(format!("`map_type {n}` is not a mapping rayscene has"), s.args[0].span, "unknown map type")
+                .map_err(|e| e.with_help("use 0 (planar), 1 (spherical), 2 (cylindrical) or 5 (torus)"));
+        }
+    })
+}
+
+fn interpolate(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<Interpolate> {
+    let n = ev.setting_float(s)?;
+    Ok(match n {
+        0.0 | 1.0 => Interpolate::None,
+        2.0 => Interpolate::Bilinear,
+        4.0 => Interpolate::NormalizedDistance,
+        _ => {
+            return error(format!("`interpolate {n}` is not an interpolation rayscene has"), s.args[0].span, "unknown")
+                .map_err(|e| e.with_help("use 2 (bilinear) or 4 (normalized distance)"));
+        }
+    })
+}
+
+impl Sink for ImageBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if self.pending_all.is_some() && !matches!(&item.kind, ItemKind::Setting(s) if s.kw == Kw::All) {
+            let (_, span) = self.pending_all.expect("checked");
+            return error("`all` must follow here", span.after(), "missing `all A`")
+                .map_err(|e| e.with_help("write `filter all 0.5`, or `filter 3, 0.5` for palette entry 3"));
+        }
+        let file = match &item.kind {
+            ItemKind::Setting(s) if is_image_type(s.kw) => Some((Some(s.kw), ev.one_arg(s)?)),
+            ItemKind::Value(e) if matches!(e.kind, ExprKind::Str(_)) || self.file.is_none() => Some((None, e)),
+            _ => None,
+        };
+        if let Some((kw, e)) = file {
+            if self.file.is_some() {
+                return error(format!("`{}` takes one image file", self.kw.text()), item.span, "a second file");
+            }
+            let f = ev.image_file(kw, e)?;
+            self.file = Some((f, e.span));
+            return Ok(());
+        }
+        match &item.kind {
+            ItemKind::Setting(s) => self.setting(ev, s, item),
+            _ => misplaced(item, &describe(item), &self.context()),
+        }
+    }
+}
