@@ -236,8 +236,7 @@ impl ImageBody {
     /// The image with its mapping, and a bump map's `bump_size`.
     fn finish(mut self, b: &Block) -> EvalResult<(ImageMap, Option<f64>)> {
         if let Some((_, span)) = self.pending_all {
-            return error("`all` must follow here", span.after(), "missing `all A`")
-                .map_err(|e| e.with_help("write `filter all 0.5`, or `filter 3, 0.5` for palette entry 3"));
+            return missing_all(span);
         }
         let Some((file, _)) = self.file.take() else {
             let help = format!("write the file first: `{} {{ png \"file.png\" }}`", self.kw.text());
@@ -251,6 +250,7 @@ impl ImageBody {
             interpolate: self.interpolate,
             once: self.once,
             value: self.value,
+            bump: self.kw == Kw::BumpMap,
         };
         Ok((map, self.bump_size))
     }
@@ -346,6 +346,12 @@ impl ImageBody {
     }
 }
 
+/// `filter` or `transmit` (at `span`) with no values and no `all A` after it.
+fn missing_all<T>(span: Span) -> EvalResult<T> {
+    error("`all` must follow here", span.after(), "missing `all A`")
+        .map_err(|e| e.with_help("write `filter all 0.5`, or `filter 3, 0.5` for palette entry 3"))
+}
+
 fn map_type(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<MapType> {
     let n = ev.setting_float(s)?;
     Ok(match n {
@@ -375,10 +381,10 @@ fn interpolate(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<Interpolate> {
 
 impl Sink for ImageBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
-        if self.pending_all.is_some() && !matches!(&item.kind, ItemKind::Setting(s) if s.kw == Kw::All) {
-            let (_, span) = self.pending_all.expect("checked");
-            return error("`all` must follow here", span.after(), "missing `all A`")
-                .map_err(|e| e.with_help("write `filter all 0.5`, or `filter 3, 0.5` for palette entry 3"));
+        if let Some((_, span)) = self.pending_all
+            && !matches!(&item.kind, ItemKind::Setting(s) if s.kw == Kw::All)
+        {
+            return missing_all(span);
         }
         let file = match &item.kind {
             ItemKind::Setting(s) if is_image_type(s.kw) => Some((Some(s.kw), ev.one_arg(s)?)),
@@ -397,5 +403,30 @@ impl Sink for ImageBody {
             ItemKind::Setting(s) => self.setting(ev, s, item),
             _ => misplaced(item, &describe(item), &self.context()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 3 x 1 paletted PNG of 2-bit indices 0, 3, 1.
+    fn paletted() -> Vec<u8> {
+        let mut out = Vec::new();
+        let mut encoder = png::Encoder::new(&mut out, 3, 1);
+        encoder.set_color(png::ColorType::Indexed);
+        encoder.set_depth(png::BitDepth::Two);
+        encoder.set_palette(vec![0, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255]);
+        let mut writer = encoder.write_header().unwrap();
+        writer.write_image_data(&[0b0011_0100]).unwrap();
+        writer.finish().unwrap();
+        out
+    }
+
+    #[test]
+    fn palette_indices_are_read_from_packed_rows() {
+        let (indices, gamma) = png_details(&paletted());
+        assert_eq!(indices, Some(vec![0, 3, 1]));
+        assert_eq!(gamma, FileGamma::Srgb);
     }
 }

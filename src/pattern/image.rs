@@ -55,7 +55,8 @@ pub enum ImageValue {
     Grey,
     /// `use_alpha`: the texel's transparency, 1 - alpha.
     Alpha,
-    /// `use_index`: the palette index / 255 (the grey value for images without a palette).
+    /// `use_index`: the palette index itself, 0 to 255 (measured: index 3 is a height of 3);
+    /// the grey value for images without a palette.
     Index,
 }
 
@@ -94,6 +95,9 @@ pub struct ImageMap {
     pub interpolate: Interpolate,
     pub once: bool,
     pub value: ImageValue,
+    /// A `bump_map`: the image's values are heights that tilt the normal
+    /// ([`ImageMap::bump`]), rather than a pattern's value.
+    pub bump: bool,
 }
 
 impl PartialEq for ImageMap {
@@ -104,11 +108,12 @@ impl PartialEq for ImageMap {
             && self.interpolate == other.interpolate
             && self.once == other.once
             && self.value == other.value
+            && self.bump == other.bump
     }
 }
 
 /// A bump map's `bump_size` when none is written.
-pub const DEFAULT_BUMP_SIZE: f64 = 1.0;
+pub const DEFAULT_BUMP_SIZE: f64 = 0.5;
 
 /// The colour outside a `once` image: fully transparent.
 pub const CLEAR: [f64; 5] = [0.0, 0.0, 0.0, 0.0, 1.0];
@@ -162,29 +167,60 @@ impl ImageMap {
         }
     }
 
+    /// A `bump_map`'s normal at pattern-space point `p`, from the unit normal `n` facing
+    /// the ray (in pattern space). Measured with POV-Ray 3.7 with single-texel images: the
+    /// heights form the plane through the texel's own height h0 and those of the texels
+    /// diagonally below it to the left (hl) and right (hr); per texel, it rises by
+    /// `(hr - hl) / 2` along u and by `h0 - (hl + hr) / 2` along v, and the normal is
+    /// `n - amount` times that slope along a frame laid into the surface.
+    ///
+    /// With `interpolate`, the three heights are interpolated at the point and at those
+    /// offsets (measured likewise).
+    /// Outside a `once` image the normal is left alone.
+    pub fn bump(&self, p: DVec3, n: DVec3, amount: f64) -> DVec3 {
+        let Some((u, v)) = self.uv(p) else { return n };
+        let (x, y) = (u * self.texels.width as f64, (1.0 - v) * self.texels.height as f64);
+        let height = |x: f64, y: f64| self.at_texel(x, y, |i| [self.texel_value(i), 0.0, 0.0, 0.0, 0.0])[0];
+        let (h0, hl, hr) = (height(x, y), height(x - 1.0, y + 1.0), height(x + 1.0, y + 1.0));
+        // The surface frame, whatever the map type: the pattern's y made perpendicular
+        // to n, and n x that (measured on planes tilted about x, about y and about both,
+        // and on spheres).
+        let tv = (DVec3::Y - n * n.y).normalize_or_zero();
+        let tu = n.cross(tv);
+        let slope = tu * ((hr - hl) / 2.0) + tv * (h0 - (hl + hr) / 2.0);
+        (n - slope * amount).normalize_or(n)
+    }
+
+    /// The index of the texel at column `col` and row `row`, wrapped into the image.
+    fn texel_index(&self, col: f64, row: f64) -> usize {
+        let (w, h) = (self.texels.width, self.texels.height);
+        let c = (col.rem_euclid(w as f64) as usize).min(w - 1);
+        let r = (row.rem_euclid(h as f64) as usize).min(h - 1);
+        r * w + c
+    }
+
     fn texel_value(&self, i: usize) -> f64 {
         let c = self.texels.colours[i].map(f64::from);
         match (self.value, &self.texels.indices) {
             (ImageValue::Alpha, _) => c[4],
-            (ImageValue::Index, Some(indices)) => f64::from(indices[i]) / 255.0,
+            (ImageValue::Index, Some(indices)) => f64::from(indices[i]),
             _ => 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2],
         }
     }
 
     /// `texel` (of a texel's index) at image coordinates (u, v), blended as asked.
     fn filtered(&self, u: f64, v: f64, texel: impl Fn(usize) -> [f64; 5]) -> [f64; 5] {
-        let (w, h) = (self.texels.width, self.texels.height);
-        let x = u * w as f64;
-        let y = (1.0 - v) * h as f64;
-        let index = |col: f64, row: f64| {
-            let c = (col.rem_euclid(w as f64) as usize).min(w - 1);
-            let r = (row.rem_euclid(h as f64) as usize).min(h - 1);
-            r * w + c
-        };
+        self.at_texel(u * self.texels.width as f64, (1.0 - v) * self.texels.height as f64, texel)
+    }
+
+    /// `texel` at texel coordinates (x, y): x from the left edge, y from the top.
+    fn at_texel(&self, x: f64, y: f64, texel: impl Fn(usize) -> [f64; 5]) -> [f64; 5] {
+        let index = |col: f64, row: f64| self.texel_index(col, row);
         if self.interpolate == Interpolate::None {
             // Row h - 1 - floor(v h): rows counted from the bottom start at their lower
             // edge, so v = 0 is the bottom row (measured on a box face at v = 0).
-            return texel(index(x.floor(), h as f64 - 1.0 - (v * h as f64).floor()));
+            let h = self.texels.height as f64;
+            return texel(index(x.floor(), h - 1.0 - (h - y).floor()));
         }
         // The four texels whose centres surround the point, with the point's offset
         // from the first one's centre.
@@ -232,6 +268,7 @@ mod tests {
             interpolate: Interpolate::None,
             once: false,
             value: ImageValue::Grey,
+            bump: false,
         }
     }
 
@@ -321,6 +358,44 @@ mod tests {
         m.texels = Arc::new(Texels::new(2, 2, colours, Some(vec![0, 51, 102, 255])));
         assert_eq!(m.value(DVec3::new(0.75, 0.75, 0.0)), 0.5);
         m.value = ImageValue::Index;
-        assert!((m.value(DVec3::new(0.75, 0.75, 0.0)) - 0.2).abs() < 1e-9);
+        assert_eq!(m.value(DVec3::new(0.75, 0.75, 0.0)), 51.0);
+    }
+
+    /// A 3 x 3 grey image, black but for a white centre texel.
+    fn impulse() -> ImageMap {
+        let mut colours = vec![[0.0; 5]; 9];
+        colours[4] = [1.0, 1.0, 1.0, 0.0, 0.0];
+        ImageMap { texels: Arc::new(Texels::new(3, 3, colours, None)), bump: true, ..corners() }
+    }
+
+    #[test]
+    fn a_bump_map_tilts_by_the_texel_and_the_two_diagonally_below_it() {
+        // The measured stencil on a plane facing -z, amount 1: the texel above-left of the
+        // white one tilts by (-1/2, +1/2), above-right by (+1/2, +1/2), the white texel by
+        // (0, -1); the texels beside and below it do not tilt.
+        let m = impulse();
+        let n = DVec3::NEG_Z;
+        let tilt = |col: f64, row: f64| {
+            let b = m.bump(DVec3::new((col + 0.5) / 3.0, 1.0 - (row + 0.5) / 3.0, 0.0), n, 1.0);
+            [b.x / -b.z, b.y / -b.z]
+        };
+        let close = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12;
+        assert!(close(tilt(0.0, 0.0), [-0.5, 0.5]), "{:?}", tilt(0.0, 0.0));
+        assert!(close(tilt(2.0, 0.0), [0.5, 0.5]), "{:?}", tilt(2.0, 0.0));
+        assert!(close(tilt(1.0, 1.0), [0.0, -1.0]), "{:?}", tilt(1.0, 1.0));
+        assert!(close(tilt(0.0, 1.0), [0.0, 0.0]) && close(tilt(1.0, 2.0), [0.0, 0.0]));
+        // Outside a `once` image the normal is left alone.
+        let once = ImageMap { once: true, ..impulse() };
+        assert_eq!(once.bump(DVec3::new(1.5, 0.5, 0.0), n, 1.0), n);
+    }
+
+    #[test]
+    fn a_bump_map_frame_follows_a_tilted_surface() {
+        // Measured on the plane with normal <0, -0.5, -1>, amount 1, above-left of the
+        // white texel: POV-Ray's normal (-0.408, 0, -0.913).
+        let m = impulse();
+        let n = DVec3::new(0.0, -0.5, -1.0).normalize();
+        let b = m.bump(DVec3::new(0.5 / 3.0, 1.0 - 0.5 / 3.0, 0.0), n, 1.0);
+        assert!((b - DVec3::new(-0.408_248, 0.0, -0.912_871)).abs().max_element() < 1e-5, "{b}");
     }
 }

@@ -168,6 +168,11 @@ fn special(spec: &PatternSpec, p: DVec3, normal: DVec3, amount: f64, linear: DMa
         number_of_waves: spec.number_of_waves,
         ..PatternEnv::default()
     };
+    if let Pattern::Image(m) = &spec.pattern
+        && m.bump
+    {
+        return Some(in_pattern_space(normal, linear, |n| m.bump(q, n, amount)));
+    }
     let has_formula = matches!(
         spec.pattern,
         Pattern::Bumps

@@ -392,6 +392,9 @@ fn spec_text(spec: &crate::pattern::spec::PatternSpec) -> String {
         if m.once {
             s.push_str(" once");
         }
+        if m.bump {
+            s.push_str(" bump_map");
+        }
         if m.value != crate::pattern::image::ImageValue::Grey {
             let _ = write!(s, " {:?}", m.value);
         }
