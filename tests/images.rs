@@ -22,6 +22,12 @@ fn corners_png(dir: &Path, name: &str) -> PathBuf {
 /// Renders `pigment` on the plane z = 0, framed from x, y = 0 to 1 at `size` x `size`
 /// pixels, with full ambient light; returns the linear colours, row 0 at the top.
 fn render(name: &str, pigment: &str, size: u32) -> Vec<[f32; 3]> {
+    let plane = format!("plane {{ z, 0 pigment {{ {pigment} }} finish {{ ambient 1 diffuse 0 }} }}");
+    render_scene(name, &plane, size)
+}
+
+/// Renders `objects` (with FILE standing for the test image) framed as for [`render`].
+fn render_scene(name: &str, objects: &str, size: u32) -> Vec<[f32; 3]> {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let png = corners_png(dir, name);
     let scene = format!(
@@ -29,8 +35,8 @@ fn render(name: &str, pigment: &str, size: u32) -> Vec<[f32; 3]> {
          global_settings {{ assumed_gamma 1.0 }}
          camera {{ orthographic location <0.5, 0.5, -2> direction z right x up y }}
          background {{ rgb <0, 1, 1> }}
-         plane {{ z, 0 pigment {{ {} }} finish {{ ambient 1 diffuse 0 }} }}",
-        pigment.replace("FILE", &format!("{:?}", png.display().to_string()))
+         {}",
+        objects.replace("FILE", &format!("{:?}", png.display().to_string()))
     );
     let path = dir.join(format!("{name}.pov"));
     std::fs::write(&path, scene).unwrap();
@@ -98,4 +104,17 @@ fn an_image_pattern_picks_from_its_map_by_grey() {
     let px = render("image_pattern", "image_pattern { png FILE } color_map { [0 rgb 0] [1 rgb <1, 0, 0>] }", 2);
     assert_close(px[0], [0.297, 0.0, 0.0]);
     assert_close(px[1], [128.0 / 255.0, 0.0, 0.0]);
+}
+
+#[test]
+fn a_bump_map_tilts_the_lit_surface_by_its_heights() {
+    // The red texel's height is its grey 0.297; the two texels diagonally below it (the
+    // image wraps) are white, height 1. So the surface rises 0.297 - 1 along v per
+    // texel, and with bump_size 0.5 the normal is (0, 0.3515, -1) made unit: lit head-on,
+    // the diffuse light is 1 / |(0, 0.3515, 1)|.
+    let scene = "light_source { <0.25, 0.75, -1000>, rgb 1 }
+                 plane { z, 0 pigment { rgb 1 } normal { bump_map { png FILE } } finish { ambient 0 diffuse 1 } }";
+    let px = render_scene("image_bump", scene, 2);
+    let want = 1.0 / (1.0f32 + 0.3515 * 0.3515).sqrt();
+    assert_close(px[0], [want; 3]);
 }

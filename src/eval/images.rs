@@ -13,6 +13,7 @@
 //! transmit (1 - alpha), straight unless `premultiplied` says otherwise.
 
 use std::path::{Path, PathBuf};
+use std::rc::Rc;
 use std::sync::Arc;
 
 use super::context::{describe, misplaced};
@@ -55,6 +56,8 @@ impl FileGamma {
 
 /// A decoded image file.
 pub(crate) struct ImageFile {
+    /// The file and its type, naming the decoded image in the evaluator's caches.
+    pub key: String,
     pub image: image::DynamicImage,
     /// The palette index of each pixel, row 0 first, for paletted PNG files.
     pub indices: Option<Vec<u8>>,
@@ -112,7 +115,8 @@ pub(crate) fn find_file(ev: &Evaluator<'_>, name: &str, span: Span) -> Option<Pa
 impl Evaluator<'_> {
     /// The image file `e` names, of type `kw` (`png "file"`), or of the type its
     /// extension says when no keyword is written (`"file.png"`).
-    pub(crate) fn image_file(&mut self, kw: Option<Kw>, e: &Expr) -> EvalResult<ImageFile> {
+    /// Each file is decoded once per scene (per type it is read as).
+    pub(crate) fn image_file(&mut self, kw: Option<Kw>, e: &Expr) -> EvalResult<Rc<ImageFile>> {
         let name = self.eval_string(e, "an image file name")?;
         let Some(kind) = kw.map(Kw::text).or_else(|| type_of_extension(&name)) else {
             return error(format!("cannot tell the type of the image file `{name}`"), e.span, "no known extension")
@@ -127,6 +131,10 @@ impl Evaluator<'_> {
                 e.with_help("the file is looked for next to the scene, in the current folder and in `-I` folders")
             });
         };
+        let key = format!("{}|{kind}", path.display());
+        if let Some(file) = self.image_files.get(&key) {
+            return Ok(file.clone());
+        }
         let bytes = std::fs::read(&path).map_err(|err| {
             Diagnostic::error("rayscene::image", format!("cannot read image file `{name}`: {err}"), e.span)
                 .with_label("here")
@@ -144,7 +152,9 @@ impl Evaluator<'_> {
             "pgm" | "ppm" => (None, FileGamma::Power(1.0)),
             _ => (None, FileGamma::Srgb),
         };
-        Ok(ImageFile { image, indices, gamma })
+        let file = Rc::new(ImageFile { key: key.clone(), image, indices, gamma });
+        self.image_files.insert(key, file.clone());
+        Ok(file)
     }
 
     /// `image_map { }`, `image_pattern { }` or `bump_map { }` as the pattern of `draft`;
@@ -152,7 +162,7 @@ impl Evaluator<'_> {
     pub(crate) fn image_pattern(&mut self, draft: &mut PatternDraft, b: &Block) -> EvalResult<Option<f64>> {
         let mut body = ImageBody::new(b.kw);
         self.run(&b.items, &mut body)?;
-        let (map, bump_size) = body.finish(b)?;
+        let (map, bump_size) = body.finish(self, b)?;
         draft.pattern = Some(Pattern::Image(map));
         draft.at = Some(b.keyword);
         Ok(bump_size)
@@ -190,6 +200,7 @@ fn png_details(bytes: &[u8]) -> (Option<Vec<u8>>, FileGamma) {
 }
 
 /// `filter` or `transmit` for one palette index, or for every texel.
+#[derive(Debug)]
 struct Transparency {
     /// 3 for filter, 4 for transmit.
     channel: usize,
@@ -199,7 +210,7 @@ struct Transparency {
 
 struct ImageBody {
     kw: Kw,
-    file: Option<(ImageFile, Span)>,
+    file: Option<(Rc<ImageFile>, Span)>,
     gamma: Option<FileGamma>,
     premultiplied: Option<bool>,
     map_type: MapType,
@@ -233,8 +244,9 @@ impl ImageBody {
         format!("`{} {{ }}`", self.kw.text())
     }
 
-    /// The image with its mapping, and a bump map's `bump_size`.
-    fn finish(mut self, b: &Block) -> EvalResult<(ImageMap, Option<f64>)> {
+    /// The image with its mapping, and a bump map's `bump_size`. Images read the same
+    /// way share their texels.
+    fn finish(mut self, ev: &mut Evaluator<'_>, b: &Block) -> EvalResult<(ImageMap, Option<f64>)> {
         if let Some((_, span)) = self.pending_all {
             return missing_all(span);
         }
@@ -243,9 +255,18 @@ impl ImageBody {
             return error(format!("`{}` names no image file", self.kw.text()), b.span, "no file")
                 .map_err(|e| e.with_help(&help));
         };
-        let texels = self.texels(file);
+        let gamma = self.gamma.unwrap_or(if self.kw == Kw::ImageMap { file.gamma } else { FileGamma::Power(1.0) });
+        let key = format!("{}|{gamma:?}|{:?}|{:?}", file.key, self.premultiplied, self.transparency);
+        let texels = match ev.image_texels.get(&key) {
+            Some(t) => t.clone(),
+            None => {
+                let t = Arc::new(self.texels(&file, gamma));
+                ev.image_texels.insert(key, t.clone());
+                t
+            }
+        };
         let map = ImageMap {
-            texels: Arc::new(texels),
+            texels,
             map_type: self.map_type,
             interpolate: self.interpolate,
             once: self.once,
@@ -256,13 +277,11 @@ impl ImageBody {
     }
 
     /// The file's texels decoded to linear colours, with their transparency.
-    fn texels(&self, file: ImageFile) -> Texels {
-        let default = if self.kw == Kw::ImageMap { file.gamma } else { FileGamma::Power(1.0) };
-        let gamma = self.gamma.unwrap_or(default);
+    fn texels(&self, file: &ImageFile, gamma: FileGamma) -> Texels {
         let has_alpha = file.image.color().has_alpha();
         let (width, height) = (file.image.width() as usize, file.image.height() as usize);
-        let rgba = file.image.into_rgba32f();
-        let colours = rgba
+        let rgba = file.image.to_rgba32f();
+        let mut colours = rgba
             .pixels()
             .map(|p| {
                 let [r, g, b, a] = p.0;
@@ -271,7 +290,6 @@ impl ImageBody {
                 [c[0], c[1], c[2], 0.0, if has_alpha { 1.0 - a } else { 0.0 }]
             })
             .collect::<Vec<_>>();
-        let mut colours = colours;
         for t in &self.transparency {
             for (i, c) in colours.iter_mut().enumerate() {
                 let hit = match (t.index, &file.indices) {
@@ -284,7 +302,7 @@ impl ImageBody {
                 }
             }
         }
-        Texels::new(width, height, colours, file.indices)
+        Texels::new(width, height, colours, file.indices.clone())
     }
 
     fn setting(&mut self, ev: &mut Evaluator<'_>, s: &Setting, item: &Item) -> EvalResult<()> {

@@ -846,7 +846,7 @@ impl HfBody<'_> {
         let e = ev.one_arg(s)?;
         let file = ev.image_file(Some(s.kw), e)?;
         let (width, depth) = (file.image.width() as usize, file.image.height() as usize);
-        let grey = file.image.into_luma16();
+        let grey = file.image.to_luma16();
         // Image row 0 is the top, at z = 1.
         let mut heights = Vec::with_capacity(width * depth);
         for j in 0..depth {

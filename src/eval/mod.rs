@@ -296,6 +296,10 @@ pub struct Evaluator<'a> {
     pub(crate) deprecated: HashMap<Symbol, DeprecatedName>,
     /// The map being read is an `average`'s: its values are weights, not in 0..1.
     pub(crate) map_weights: bool,
+    /// Image files decoded so far, by file and type.
+    pub(crate) image_files: HashMap<String, Rc<images::ImageFile>>,
+    /// Images' texels, by file and the settings that decode them.
+    pub(crate) image_texels: HashMap<String, std::sync::Arc<crate::pattern::image::Texels>>,
     /// The texture just declared, which a following `texture { }` layers onto.
     pub(crate) texture_declared: Option<(Symbol, bool)>,
     /// Regions kept as text that are being read, innermost last, with their text as read
@@ -349,6 +353,8 @@ impl<'a> Evaluator<'a> {
             unavailable: HashMap::new(),
             deprecated: HashMap::new(),
             map_weights: false,
+            image_files: HashMap::new(),
+            image_texels: HashMap::new(),
             fragments: Vec::new(),
             memory,
             new_string_bytes: 0,
