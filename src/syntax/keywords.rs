@@ -542,7 +542,7 @@ kw_table! {
     Maps "maps" Info::unsupported();
     Marble "marble" Info::set(0, 0, PATTERN);
     Material "material" Info::part(OBJECT);
-    MaterialMap "material_map" Info::part(TEXTURE);
+    MaterialMap "material_map" Info::unsupported();
     Matrix "matrix" Info::set(1, 1, TRANSFORM);
     Max "max" Info::expr();
     MaxExtent "max_extent" Info::expr();
@@ -772,7 +772,7 @@ kw_table! {
     UseIndex "use_index" Info::set(0, 0, "`bump_map { }`");
     Utf8 "utf8" Info::unsupported();
     UvIndices "uv_indices" Info::part(MESH);
-    UvMapping "uv_mapping" Info::set(0, 0, TEXTURE);
+    UvMapping "uv_mapping" Info::unsupported();
     UvVectors "uv_vectors" Info::part(MESH);
     V "v" Info::expr();
     VSteps "v_steps" Info::set(1, 1, PATCH);
