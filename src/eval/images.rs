@@ -10,7 +10,8 @@
 //! PNG, TGA, JPEG, GIF and BMP files as sRGB (a PNG with a `gAMA` chunk and no `sRGB`
 //! chunk by its gamma) and PPM and PGM files as linear; `image_pattern` and `bump_map`
 //! read every file as linear. `gamma G` decodes with the power G instead. Alpha becomes
-//! transmit (1 - alpha), straight unless `premultiplied` says otherwise.
+//! transmit (1 - alpha), straight unless `premultiplied` says otherwise; `transmit all`
+//! adds to it, `filter all` sets the filter.
 
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
@@ -146,6 +147,9 @@ impl Evaluator<'_> {
         })?;
         if image.width() as usize * image.height() as usize > MAX_TEXELS {
             return error(format!("the image `{name}` is too large"), e.span, "too many pixels");
+        }
+        if image.width() == 0 || image.height() == 0 {
+            return error(format!("the image `{name}` has no pixels"), e.span, "empty image");
         }
         let (indices, gamma) = match kind {
             "png" => png_details(&bytes),
@@ -285,8 +289,9 @@ impl ImageBody {
             .pixels()
             .map(|p| {
                 let [r, g, b, a] = p.0;
+                // Premultiplied colours are divided by alpha once decoded (measured).
                 let un = if self.premultiplied == Some(true) && a > 0.0 { 1.0 / a } else { 1.0 };
-                let c = [r * un, g * un, b * un].map(|v| gamma.decode(v.clamp(0.0, 1.0)));
+                let c = [r, g, b].map(|v| gamma.decode(v.clamp(0.0, 1.0)) * un);
                 [c[0], c[1], c[2], 0.0, if has_alpha { 1.0 - a } else { 0.0 }]
             })
             .collect::<Vec<_>>();
@@ -297,8 +302,12 @@ impl ImageBody {
                     (Some(k), Some(ix)) => ix[i] == k,
                     (Some(_), None) => false,
                 };
-                if hit {
-                    c[t.channel] = t.amount;
+                // Filter is set; transmit adds to the alpha's (measured: alpha 64 with
+                // `transmit all 0.3` lets 0.749 + 0.3 through).
+                if hit && t.channel == 3 {
+                    c[3] = t.amount;
+                } else if hit {
+                    c[4] += t.amount;
                 }
             }
         }
@@ -439,6 +448,36 @@ mod tests {
         writer.write_image_data(&[0b0011_0100]).unwrap();
         writer.finish().unwrap();
         out
+    }
+
+    /// One texel of grey 128 at alpha 64, decoded by an image map with `settings`.
+    fn one_texel(settings: impl FnOnce(&mut ImageBody)) -> [f32; 5] {
+        let pixel = image::RgbaImage::from_raw(1, 1, vec![128, 128, 128, 64]).unwrap();
+        let file = ImageFile {
+            key: String::new(),
+            image: image::DynamicImage::ImageRgba8(pixel),
+            indices: None,
+            gamma: FileGamma::Srgb,
+        };
+        let mut body = ImageBody::new(Kw::ImageMap);
+        settings(&mut body);
+        body.texels(&file, FileGamma::Srgb).colours[0]
+    }
+
+    #[test]
+    fn alpha_gives_transmit_which_transmit_all_adds_to() {
+        let grey = FileGamma::Srgb.decode(128.0 / 255.0);
+        let alpha = 64.0 / 255.0;
+        let c = one_texel(|_| {});
+        assert!((c[0] - grey).abs() < 1e-6 && c[3] == 0.0 && (c[4] - (1.0 - alpha)).abs() < 1e-6, "{c:?}");
+        let c = one_texel(|b| {
+            b.transparency.push(Transparency { channel: 4, index: None, amount: 0.3 });
+            b.transparency.push(Transparency { channel: 3, index: None, amount: 0.2 });
+        });
+        assert!((c[4] - (1.3 - alpha)).abs() < 1e-6 && c[3] == 0.2, "{c:?}");
+        // Premultiplied: the decoded colour divided by alpha (POV-Ray gives 0.860).
+        let c = one_texel(|b| b.premultiplied = Some(true));
+        assert!((c[0] - grey / alpha).abs() < 1e-5 && (c[0] - 0.860).abs() < 1e-3, "{c:?}");
     }
 
     #[test]
