@@ -119,7 +119,6 @@ fn unavailable(kw: Kw) -> Option<&'static str> {
     Some(match kw {
         Kw::Tiling => "`tiling`",
         Kw::Pavement => "`pavement`",
-        Kw::ImagePattern => "`image_pattern`",
         _ => return None,
     })
 }

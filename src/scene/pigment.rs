@@ -3,7 +3,8 @@
 
 use glam::DVec3;
 
-use crate::pattern::patterns::PatternContext;
+use crate::pattern::image::ImageMap;
+use crate::pattern::patterns::{Pattern, PatternContext};
 use crate::scene::flat::{FlatEntries, FlatPigment, PatternNode};
 
 /// A pigment sample: colour, filter, transmit.
@@ -51,6 +52,10 @@ pub fn sample_on(
         FlatPigment::Solid(c) => Sample::solid(c),
         FlatPigment::Pattern(i) => {
             let node = &patterns[i as usize];
+            if let Some(image) = image_map(node) {
+                let c = image.colour(node.spec.pattern_point(at));
+                return Sample { rgb: DVec3::new(c[0], c[1], c[2]), filter: c[3], transmit: c[4] };
+            }
             let sample = |e: FlatPigment| sample_on(e, at, context, patterns);
             match pick(node, at, context) {
                 Pick::One(e) => sample(*e),
@@ -69,6 +74,14 @@ pub fn sample_on(
                 }
             }
         }
+    }
+}
+
+/// The image of an `image_map` node, whose colour is the image's own.
+fn image_map<T>(node: &PatternNode<T>) -> Option<&ImageMap> {
+    match (&node.spec.pattern, &node.entries) {
+        (Pattern::Image(m), FlatEntries::List(l)) if l.is_empty() => Some(m),
+        _ => None,
     }
 }
 
@@ -112,6 +125,7 @@ pub fn map_lookup<T>(map: &[(f64, T)], v: f64) -> Pick<'_, T> {
 pub fn always_opaque(p: FlatPigment, patterns: &[PatternNode<FlatPigment>]) -> bool {
     match p {
         FlatPigment::Solid(c) => c[3] == 0.0 && c[4] == 0.0,
+        FlatPigment::Pattern(i) if let Some(m) = image_map(&patterns[i as usize]) => m.opaque(),
         FlatPigment::Pattern(i) => match &patterns[i as usize].entries {
             FlatEntries::List(e) => e.iter().all(|&x| always_opaque(x, patterns)),
             FlatEntries::Map(e) | FlatEntries::Average(e) => e.iter().all(|&(_, x)| always_opaque(x, patterns)),
