@@ -210,3 +210,16 @@ fn pigment_pattern_is_the_grey_of_its_pigment() {
     // A grey above 1 wraps, as POV-Ray's does: 1.25 looks like 0.25.
     assert_near(centre(&format!("pigment {{ pigment_pattern {{ rgb 1.25 }} {map} }} {MATTE}")), DVec3::splat(0.25));
 }
+
+#[test]
+fn interior_texture_shows_on_the_back_of_the_surface() {
+    let sphere = format!(
+        "{LIGHT} sphere {{ 0, 1 texture {{ pigment {{ rgb <0, 1, 0> }} {MATTE} }} interior_texture {{ pigment {{ rgb <1, 0, 0> }} finish {{ ambient 1 diffuse 0 }} }} }}"
+    );
+    // From outside, the front: green, lit head-on.
+    let outside = common::centre_pixel(CAMERA, &sphere);
+    assert_near(DVec3::from_array(outside), DVec3::new(0.0, 1.0, 0.0));
+    // From the centre, the back of the far side: red, by its ambient alone.
+    let inside = common::centre_pixel("camera { location <0, 0, 0> look_at <0, 0, 1> }", &sphere);
+    assert_near(DVec3::from_array(inside), DVec3::new(1.0, 0.0, 0.0));
+}

@@ -73,6 +73,11 @@ impl Evaluator<'_> {
                 self.layer_texture(node, t);
                 Ok(())
             }
+            Kw::InteriorTexture => {
+                let t = self.texture(b)?;
+                self.attach_interior_texture(node, t);
+                Ok(())
+            }
             Kw::Normal => {
                 let base = node.texture.as_ref().and_then(|t| t.texture.normal.clone());
                 let base = base.map(|n| {

@@ -190,6 +190,14 @@ impl Evaluator<'_> {
 
     /// Puts `texture` on top of the object's texture, if it has one: the layers below
     /// show where it lets light through.
+    /// Attaches `texture` as the back of the object's surface, as [`Self::attach_texture`]
+    /// does for its front.
+    pub(crate) fn attach_interior_texture(&self, node: &mut ObjectNode, texture: Texture) {
+        let local_from_texture = attachment(node.transform, &texture);
+        let attached = AttachedTexture { texture: Rc::new(texture), local_from_texture };
+        node.extra.get_or_insert_with(Default::default).interior_texture = Some(attached);
+    }
+
     pub(crate) fn layer_texture(&self, node: &mut ObjectNode, mut texture: Texture) {
         if let Some(att) = node.texture.take() {
             let mut below = (*att.texture).clone();

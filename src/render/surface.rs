@@ -98,6 +98,12 @@ impl Materials {
     }
 
     /// A material of one plain layer: the common case, shaded without a layer list.
+    /// The material seen at a surface: its back's (`interior_texture`) from inside.
+    pub fn facing(&self, material: u32, entering: bool) -> u32 {
+        let back = self.list[material as usize].back;
+        if entering || back == NONE { material } else { back }
+    }
+
     pub fn single(&self, material: u32) -> Option<&Material> {
         let m = &self.list[material as usize];
         (m.under == NONE && m.texture_map == NONE).then_some(m)

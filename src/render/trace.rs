@@ -413,7 +413,8 @@ impl Tracer {
         let at = At { ray, hit, p, entering };
         let tables = &self.materials;
         let surface = PatternContext { normal: n, ray_dir: ray.dir, point: p };
-        match tables.single(hit.material) {
+        let material = tables.facing(hit.material, entering);
+        match tables.single(material) {
             Some(m) => {
                 let normal = if m.normal == NONE { n } else { surface::perturb(&tables.normals, m.normal, p, n) };
                 let context = Some(PatternContext { normal, ..surface });
@@ -424,7 +425,7 @@ impl Tracer {
             }
             None => {
                 let mut layers = Vec::new();
-                let through = tables.layers(hit.material, surface, &mut layers);
+                let through = tables.layers(material, surface, &mut layers);
                 if layers.is_empty() {
                     return (DVec3::ZERO, None);
                 }

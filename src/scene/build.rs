@@ -383,6 +383,7 @@ impl Materials {
         // A texture used by one object only needs no lookup; this keeps a scene of a
         // million individually coloured spheres free of a million-entry map.
         let shareable = uniform
+            && o.interior_texture.is_none()
             && (o.texture_inherited
                 || o.texture.is_none_or(|t| Rc::strong_count(t) > 1)
                 || o.interior.is_some_and(|i| Rc::strong_count(i) > 1));
@@ -411,6 +412,10 @@ impl Materials {
                 self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)?
             }
         };
+        if let Some((back, frame)) = o.interior_texture {
+            let back = self.texture(back, frame, ior, memory)?;
+            self.list[id as usize].back = back;
+        }
         if let Some(interior) = o.interior {
             let fade = interior.fade.filter(|f| f.distance > 0.0 && f.power > 0.0);
             if fade.is_some() || interior.caustics != 0.0 || interior.dispersion != 1.0 {

@@ -330,6 +330,10 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
         };
         let _ = writeln!(out, "{indent}interior ior {}{caustics}{dispersion}", num(i.ior));
     }
+    if let Some((t, frame)) = o.interior_texture {
+        let _ = writeln!(out, "{indent}interior_texture");
+        write_texture(out, t, &frame, &format!("{indent}  "));
+    }
     for (set, word) in [(o.no_shadow, "no_shadow"), (o.no_image, "no_image"), (o.no_reflection, "no_reflection")] {
         if set {
             let _ = writeln!(out, "{indent}{word}");

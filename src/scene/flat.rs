@@ -69,12 +69,14 @@ pub struct Material {
     /// Index into `Scene::insides`, or [`NONE`]: how light fades inside the object and
     /// its faked caustics.
     pub inside: u32,
+    /// The material of the surface's back (`interior_texture`), or [`NONE`] for the same.
+    pub back: u32,
 }
 
 impl Material {
     /// A plain material of one texture layer.
     pub fn plain(pigment: FlatPigment, finish: u32, ior: f32) -> Material {
-        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, inside: NONE }
+        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, inside: NONE, back: NONE }
     }
 }
 

@@ -35,6 +35,8 @@ pub struct FlatLeaf<'a> {
     pub texture_frame: DAffine3,
     /// The texture came from a parent, so other objects are likely to use it too.
     pub texture_inherited: bool,
+    /// `interior_texture`, with its `world_from_texture`: the back of the surface.
+    pub interior_texture: Option<(&'a Rc<Texture>, DAffine3)>,
     pub interior: Option<&'a Rc<Interior>>,
     pub no_shadow: bool,
     pub no_image: bool,
@@ -118,6 +120,8 @@ struct Inherited<'a> {
     texture: Option<(&'a Rc<Texture>, DAffine3)>,
     /// Whether `texture` belongs to an ancestor rather than the node itself.
     texture_inherited: bool,
+    /// The nearest `interior_texture` up the tree, and `world_from_texture` for it.
+    interior_texture: Option<(&'a Rc<Texture>, DAffine3)>,
     interior: Option<&'a Rc<Interior>>,
     no_shadow: bool,
     no_image: bool,
@@ -140,6 +144,10 @@ impl<'a> Inherited<'a> {
                 None => self.texture,
             },
             texture_inherited: node.texture.is_none() && self.texture.is_some(),
+            interior_texture: match node.interior_texture() {
+                Some(t) => Some((&t.texture, texture_frame(world_from_local, t))),
+                None => self.interior_texture,
+            },
             interior: node.interior.as_ref().or(self.interior),
             no_shadow: self.no_shadow || node.no_shadow,
             no_image: self.no_image || node.no_image,
@@ -207,6 +215,7 @@ fn leaf<'a>(
         texture: here.texture.map(|(t, _)| t),
         texture_frame: here.texture.map_or(DAffine3::IDENTITY, |(_, f)| f),
         texture_inherited: here.texture_inherited,
+        interior_texture: here.interior_texture,
         interior: here.interior,
         no_shadow: here.no_shadow,
         no_image: here.no_image,
@@ -326,6 +335,7 @@ fn root_with(world_from_parent: DAffine3) -> Inherited<'static> {
         world_from_parent,
         texture: None,
         texture_inherited: false,
+        interior_texture: None,
         interior: None,
         no_shadow: false,
         no_image: false,

@@ -491,6 +491,8 @@ pub struct ObjectExtra {
     pub clipped_by: Vec<ObjectNode>,
     /// `bounded_by { ... }`: a bound for speed only; it never changes the image.
     pub bounded_by: Vec<ObjectNode>,
+    /// `interior_texture { ... }`: the texture of the surface's back, seen from inside.
+    pub interior_texture: Option<AttachedTexture>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -566,6 +568,10 @@ impl ObjectNode {
 
     pub fn clipped_by(&self) -> &[ObjectNode] {
         self.extra.as_ref().map_or(&[], |e| &e.clipped_by)
+    }
+
+    pub fn interior_texture(&self) -> Option<&AttachedTexture> {
+        self.extra.as_ref().and_then(|e| e.interior_texture.as_ref())
     }
 }
 
