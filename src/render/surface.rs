@@ -27,6 +27,8 @@ pub struct Materials {
     pub normals: Vec<FlatNormal>,
     pub texture_maps: Vec<PatternNode<u32>>,
     pub insides: Vec<Inside>,
+    /// See [`crate::scene::flat::Scene::backs`].
+    backs: Vec<(u32, u32)>,
     /// `opaque[m]`: material m never lets light through, so a shadow ray can stop at it.
     opaque: Vec<bool>,
 }
@@ -52,6 +54,7 @@ impl Materials {
             normals: std::mem::take(&mut scene.normals),
             texture_maps: std::mem::take(&mut scene.texture_maps),
             insides: std::mem::take(&mut scene.insides),
+            backs: std::mem::take(&mut scene.backs),
             opaque: Vec::new(),
         };
         m.opaque = (0..m.list.len() as u32).map(|i| m.opaque_material(i, 0)).collect();
@@ -100,8 +103,13 @@ impl Materials {
     /// A material of one plain layer: the common case, shaded without a layer list.
     /// The material seen at a surface: its back's (`interior_texture`) from inside.
     pub fn facing(&self, material: u32, entering: bool) -> u32 {
-        let back = self.list[material as usize].back;
-        if entering || back == NONE { material } else { back }
+        if entering || self.backs.is_empty() {
+            return material;
+        }
+        match self.backs.binary_search_by_key(&material, |&(m, _)| m) {
+            Ok(i) => self.backs[i].1,
+            Err(_) => material,
+        }
     }
 
     pub fn single(&self, material: u32) -> Option<&Material> {

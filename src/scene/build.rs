@@ -143,7 +143,8 @@ impl SceneBuilder {
                     .map_err(|e| over_budget(e, Span::default()))?,
             );
         }
-        let Materials { list, finishes, mut patterns, mut normals, mut texture_maps, insides, .. } = self.materials;
+        let Materials { list, finishes, mut patterns, mut normals, mut texture_maps, insides, backs, .. } =
+            self.materials;
         let specs = patterns
             .iter_mut()
             .map(|n| &mut n.spec)
@@ -169,6 +170,7 @@ impl SceneBuilder {
             normals,
             texture_maps,
             insides,
+            backs,
             fogs: atmosphere.fogs.clone(),
             rainbows: atmosphere.rainbows.clone(),
             sky,
@@ -369,6 +371,7 @@ struct Materials {
     normals: Vec<FlatNormal>,
     texture_maps: Vec<PatternNode<u32>>,
     insides: Vec<Inside>,
+    backs: Vec<(u32, u32)>,
     /// Equal finishes are stored once.
     finish_ids: HashMap<[u64; 29], u32>,
     /// The finish of the previous object, which the next one very often shares; the
@@ -414,7 +417,7 @@ impl Materials {
         };
         if let Some((back, frame)) = o.interior_texture {
             let back = self.texture(back, frame, ior, memory)?;
-            self.list[id as usize].back = back;
+            budget::push(&mut self.backs, (id, back), memory)?;
         }
         if let Some(interior) = o.interior {
             let fade = interior.fade.filter(|f| f.distance > 0.0 && f.power > 0.0);

@@ -69,14 +69,12 @@ pub struct Material {
     /// Index into `Scene::insides`, or [`NONE`]: how light fades inside the object and
     /// its faked caustics.
     pub inside: u32,
-    /// The material of the surface's back (`interior_texture`), or [`NONE`] for the same.
-    pub back: u32,
 }
 
 impl Material {
     /// A plain material of one texture layer.
     pub fn plain(pigment: FlatPigment, finish: u32, ior: f32) -> Material {
-        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, inside: NONE, back: NONE }
+        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, inside: NONE }
     }
 }
 
@@ -191,6 +189,9 @@ pub struct Scene {
     pub texture_maps: Vec<PatternNode<u32>>,
     /// What interiors do to light beyond bending it.
     pub insides: Vec<Inside>,
+    /// `(material, back)`: the material of a surface's back (`interior_texture`), for the
+    /// few materials that have one, in increasing order of material.
+    pub backs: Vec<(u32, u32)>,
     /// Fogs in the order written.
     pub fogs: Vec<super::graph::Fog>,
     /// Rainbows in the order written.
