@@ -334,6 +334,17 @@ impl Sink for GlobalBody {
         };
         match s.kw {
             Kw::AmbientLight => ev.out.settings.ambient_light = ev.setting_rgb(s)?,
+            // Deprecated in POV-Ray 3.7, where it changes nothing and warns.
+            Kw::HfGray16 => {
+                if let Some(e) = s.args.first() {
+                    ev.eval_float(e)?;
+                }
+                ev.warn(
+                    Diagnostic::warning("rayscene::deprecated", "`hf_gray_16` changes nothing", s.keyword_span)
+                        .with_label("deprecated")
+                        .with_help("POV-Ray 3.7 deprecated it and ignores it too; the image is written in colour"),
+                );
+            }
             Kw::MaxTraceLevel => {
                 let v = ev.setting_float(s)?;
                 let clamped = v.clamp(1.0, 256.0);
