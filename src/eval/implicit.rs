@@ -5,11 +5,13 @@
 //! may be written anywhere in the body; every other item is an object modifier, applied
 //! in order. The shape is built when the body ends.
 
+use std::rc::Rc;
 use std::sync::Arc;
 
 use glam::{DAffine3, DVec3};
 
 use super::context::{describe, misplaced};
+use super::texture_frame::rebase_texture;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Span};
@@ -17,7 +19,7 @@ use crate::geometry::crossing::{Param, ShapeParamError};
 use crate::geometry::isosurface::{self, Container, GradientMonitor, IsoParams, Isosurface};
 use crate::geometry::parametric::{self, Parametric, ParametricParams};
 use crate::geometry::{Aabb, Shape, blob};
-use crate::scene::graph::{ObjectKind, ObjectNode, Primitive};
+use crate::scene::graph::{ObjectKind, ObjectNode, Primitive, Texture};
 use crate::syntax::ast::{Block, Item, ItemKind, Setting};
 use crate::syntax::keywords::Kw;
 
@@ -76,6 +78,7 @@ impl Evaluator<'_> {
             ),
             threshold: None,
             components: Vec::new(),
+            part_textures: Vec::new(),
             sturm: false,
             iso: IsoBody::default(),
             functions: Vec::new(),
@@ -98,6 +101,9 @@ impl Evaluator<'_> {
         }
         let mut node = body.node;
         node.kind = ObjectKind::Primitive(Primitive { shape, base: DAffine3::IDENTITY });
+        if body.part_textures.iter().any(Option::is_some) {
+            node.extra.get_or_insert_with(Default::default).part_textures = body.part_textures;
+        }
         Ok(node)
     }
 
@@ -219,9 +225,14 @@ impl Evaluator<'_> {
 
     /// `sphere { <c>, r, [strength] s }` or `cylinder { <a>, <b>, r, [strength] s }` in a
     /// blob, with its own transforms.
-    fn blob_component(&mut self, b: &Block) -> EvalResult<blob::Component> {
-        let mut c = ComponentBody { values: Vec::new(), strength: None, transform: DAffine3::IDENTITY, kw: b.kw };
+    fn blob_component(&mut self, b: &Block) -> EvalResult<(blob::Component, Option<Rc<Texture>>)> {
+        let looks = ObjectNode::new(
+            ObjectKind::Primitive(Primitive { shape: Shape::Sphere, base: DAffine3::IDENTITY }),
+            b.span,
+        );
+        let mut c = ComponentBody { values: Vec::new(), strength: None, transform: DAffine3::IDENTITY, looks };
         self.run(&b.items, &mut c)?;
+        let texture = c.texture();
         let n = if b.kw == Kw::Sphere { 2 } else { 3 };
         let usage = if b.kw == Kw::Sphere {
             "`sphere { <centre>, radius, strength }`"
@@ -267,14 +278,15 @@ impl Evaluator<'_> {
         } else {
             (blob::Field::Cylinder { a: args.vec3(0), b: args.vec3(1) }, args.float(2), args.span(2))
         };
-        blob::Component::new(field, radius, strength, c.transform).map_err(|e| {
+        let component = blob::Component::new(field, radius, strength, c.transform).map_err(|e| {
             let span = match e {
                 ShapeParamError::ZeroVector { .. } => args.span(0).to(args.span(1)),
                 ShapeParamError::NotPositive { .. } => radius_span,
                 _ => args.span(0).to(strength_span),
             };
             param_error(Kw::Blob, &e, span)
-        })
+        })?;
+        Ok((component, texture))
     }
 
     /// `contained_by { box { a, b } }` or `contained_by { sphere { c, r } }`.
@@ -336,6 +348,8 @@ struct ImplicitBody {
     node: ObjectNode,
     threshold: Option<(f64, Span)>,
     components: Vec<(blob::Component, Span)>,
+    /// Each component's own texture, in order.
+    part_textures: Vec<Option<Rc<Texture>>>,
     sturm: bool,
     iso: IsoBody,
     /// A parametric's functions, its (u, v) corners and `precompute` depth.
@@ -348,8 +362,9 @@ impl Sink for ImplicitBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
         match (&item.kind, self.kw) {
             (ItemKind::Block(b), Kw::Blob) if matches!(b.kw, Kw::Sphere | Kw::Cylinder) => {
-                let c = ev.blob_component(b)?;
+                let (c, texture) = ev.blob_component(b)?;
                 self.components.push((c, b.span));
+                self.part_textures.push(texture);
                 Ok(())
             }
             (ItemKind::Setting(s), Kw::Blob) if s.kw == Kw::Threshold => {
@@ -528,13 +543,26 @@ struct ComponentBody {
     values: Vec<(Value, Span)>,
     strength: Option<(Value, Span)>,
     transform: DAffine3,
-    kw: Kw,
+    /// Holds the component's own texture, attached as an object's is, so that only the
+    /// transforms written after it move it.
+    looks: ObjectNode,
+}
+
+impl ComponentBody {
+    /// The component's own texture, if it has one, in the blob's frame.
+    fn texture(&self) -> Option<Rc<Texture>> {
+        let att = self.looks.texture.as_ref()?;
+        let mut t = (*att.texture).clone();
+        rebase_texture(&mut t, self.looks.transform, &att.local_from_texture);
+        Some(Rc::new(t))
+    }
 }
 
 impl Sink for ComponentBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
         if let Some(m) = ev.transform_item(item)? {
             self.transform = m * self.transform;
+            ev.transform_object(&mut self.looks, m);
             return Ok(());
         }
         match &item.kind {
@@ -550,16 +578,7 @@ impl Sink for ComponentBody {
                 Ok(())
             }
             ItemKind::Block(b) if matches!(b.kw, Kw::Texture | Kw::Pigment | Kw::Finish | Kw::Normal) => {
-                ev.warn(
-                    Diagnostic::warning(
-                        "rayscene::blob_texture",
-                        format!("a blob {}'s own `{}` is not used", self.kw.text(), b.kw.text()),
-                        b.span,
-                    )
-                    .with_label("ignored")
-                    .with_help("rayscene gives a blob one texture: put it on the blob itself"),
-                );
-                Ok(())
+                ev.object_modifier(&mut self.looks, item)
             }
             _ => misplaced(item, &describe(item), "a blob component"),
         }

@@ -218,6 +218,12 @@ impl Blob {
         })
     }
 
+    /// How much each component adds to the field at `p`, in absolute value: the
+    /// weights of the components' textures there (before normalising).
+    pub fn contributions(&self, p: DVec3) -> impl Iterator<Item = f64> + '_ {
+        self.components.iter().map(move |c| c.density(p).0.abs())
+    }
+
     /// Every crossing within `range`, ascending, appended to `out`.
     pub fn crossings(&self, ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
         let start = out.len();

@@ -12,7 +12,9 @@ use super::pigment::{self, Pick, Sample};
 use crate::pattern::normals;
 use crate::pattern::patterns::PatternContext;
 use crate::scene::Scene;
-use crate::scene::flat::{Finish, FlatEntries, FlatNormal, FlatPigment, Inside, Material, NONE, PatternNode};
+use crate::scene::flat::{
+    Blend, Finish, FlatEntries, FlatNormal, FlatPigment, Inside, Material, Mix, NONE, PatternNode,
+};
 use crate::scene::graph::Fade;
 
 /// Texture layers nest (maps of layered textures of maps ...) at most this deep;
@@ -27,6 +29,7 @@ pub struct Materials {
     pub normals: Vec<FlatNormal>,
     pub texture_maps: Vec<PatternNode<u32>>,
     pub insides: Vec<Inside>,
+    pub blends: Vec<Blend>,
     /// `opaque[m]`: material m never lets light through, so a shadow ray can stop at it.
     opaque: Vec<bool>,
 }
@@ -52,6 +55,7 @@ impl Materials {
             normals: std::mem::take(&mut scene.normals),
             texture_maps: std::mem::take(&mut scene.texture_maps),
             insides: std::mem::take(&mut scene.insides),
+            blends: std::mem::take(&mut scene.blends),
             opaque: Vec::new(),
         };
         m.opaque = (0..m.list.len() as u32).map(|i| m.opaque_material(i, 0)).collect();
@@ -88,11 +92,10 @@ impl Materials {
             return false;
         }
         let m = &self.list[i as usize];
-        let own = if m.texture_map != NONE {
-            let node = &self.texture_maps[m.texture_map as usize];
-            entries(&node.entries).all(|&e| self.opaque_material(e, depth + 1))
-        } else {
-            pigment::always_opaque(m.pigment, &self.patterns)
+        let own = match m.mix() {
+            Mix::Blend(b) => self.blends[b as usize].entries.iter().all(|&e| self.opaque_material(e, depth + 1)),
+            Mix::Map(t) => entries(&self.texture_maps[t as usize].entries).all(|&e| self.opaque_material(e, depth + 1)),
+            Mix::Plain => pigment::always_opaque(m.pigment, &self.patterns),
         };
         own || (m.under != NONE && self.opaque_material(m.under, depth + 1))
     }
@@ -133,6 +136,26 @@ impl Materials {
         sum
     }
 
+    /// The layers of a blob's component textures at `at.point`, each weighted by its
+    /// component's share of the absolute field there.
+    fn collect_blend<'a>(
+        &'a self,
+        blend: &'a Blend,
+        at: PatternContext,
+        out: Option<&mut Vec<Layer<'a>>>,
+        weight: DVec3,
+        depth: u32,
+    ) -> DVec3 {
+        let p = blend.blob_from_world.transform_point3(at.point);
+        let total: f64 = blend.blob.contributions(p).sum();
+        if total <= 0.0 {
+            // Off every component's reach (only by rounding): the first texture.
+            return self.collect_weighted([(1.0, blend.entries[0])], at, out, weight, depth);
+        }
+        let shares = blend.blob.contributions(p).map(|c| c / total);
+        self.collect_weighted(shares.zip(blend.entries.iter().copied()), at, out, weight, depth)
+    }
+
     fn collect<'a>(
         &'a self,
         i: u32,
@@ -146,8 +169,10 @@ impl Materials {
         }
         let m = &self.list[i as usize];
         let p = at.point;
-        let through = if m.texture_map != NONE {
-            match pigment::pick(&self.texture_maps[m.texture_map as usize], p, Some(at)) {
+        let through = if let Mix::Blend(b) = m.mix() {
+            self.collect_blend(&self.blends[b as usize], at, out.as_deref_mut(), weight, depth)
+        } else if let Mix::Map(t) = m.mix() {
+            match pigment::pick(&self.texture_maps[t as usize], p, Some(at)) {
                 Pick::One(&e) => self.collect(e, at, out.as_deref_mut(), weight, depth + 1),
                 Pick::Blend(&a, &b, t) => {
                     self.collect_weighted([(1.0 - t, a), (t, b)], at, out.as_deref_mut(), weight, depth)

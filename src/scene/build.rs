@@ -6,12 +6,15 @@
 
 use std::collections::HashMap;
 use std::rc::Rc;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use glam::{DAffine3, DVec3};
 
 use super::camera;
-use super::flat::{Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE, PatternNode, Scene};
+use super::flat::{
+    BLEND, Blend, Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE, PatternNode, Scene,
+};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
 use super::graph::{
     Atmosphere, CameraSpec, Colour, Entries, Finish, GlobalSettings, Interior, Nested, Normal, ObjectNode, Pattern,
@@ -19,6 +22,7 @@ use super::graph::{
 };
 use crate::budget::{self, Account, Memory, OverBudget};
 use crate::diag::{Diagnostic, Span};
+use crate::geometry::blob::Blob;
 use crate::geometry::bvh::Box32;
 use crate::geometry::csg::{CsgNode, CsgTree, Leaf, NodeKind};
 use crate::geometry::{Aabb, Geom, Instance, Shape, ShapeStore, Xform};
@@ -143,7 +147,8 @@ impl SceneBuilder {
                     .map_err(|e| over_budget(e, Span::default()))?,
             );
         }
-        let Materials { list, finishes, mut patterns, mut normals, mut texture_maps, insides, .. } = self.materials;
+        let Materials { list, finishes, mut patterns, mut normals, mut texture_maps, insides, blends, .. } =
+            self.materials;
         let specs = patterns
             .iter_mut()
             .map(|n| &mut n.spec)
@@ -169,6 +174,7 @@ impl SceneBuilder {
             normals,
             texture_maps,
             insides,
+            blends,
             fogs: atmosphere.fogs.clone(),
             rainbows: atmosphere.rainbows.clone(),
             sky,
@@ -369,6 +375,7 @@ struct Materials {
     normals: Vec<FlatNormal>,
     texture_maps: Vec<PatternNode<u32>>,
     insides: Vec<Inside>,
+    blends: Vec<Blend>,
     /// Equal finishes are stored once.
     finish_ids: HashMap<[u64; 29], u32>,
     /// The finish of the previous object, which the next one very often shares; the
@@ -379,6 +386,9 @@ struct Materials {
 
 impl Materials {
     fn intern(&mut self, o: &FlatLeaf<'_>, memory: &Memory) -> Result<u32, OverBudget> {
+        if !o.part_textures.is_empty() {
+            return self.push(o, memory);
+        }
         let uniform = o.texture.is_none_or(|t| t.is_uniform());
         // A texture used by one object only needs no lookup; this keeps a scene of a
         // million individually coloured spheres free of a million-entry map.
@@ -404,12 +414,16 @@ impl Materials {
         let nodes = o.texture.map_or(0, |t| t.nodes());
         memory.check(nodes.saturating_mul(std::mem::size_of::<PatternNode<FlatPigment>>() as u64))?;
         let ior = o.interior.map_or(1.0, |i| i.ior) as f32;
-        let id = match o.texture {
+        let own = match o.texture {
             Some(t) => self.texture(t, o.texture_frame, ior, memory)?,
             None => {
                 let finish = self.default_finish(memory)?;
                 self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)?
             }
+        };
+        let id = match o.shape {
+            Shape::Blob(blob) if !o.part_textures.is_empty() => self.blend(o, blob, own, ior, memory)?,
+            _ => own,
         };
         if let Some(interior) = o.interior {
             let fade = interior.fade.filter(|f| f.distance > 0.0 && f.power > 0.0);
@@ -425,6 +439,30 @@ impl Materials {
             }
         }
         Ok(id)
+    }
+
+    /// The material of a blob whose components carry textures: theirs, and `own` (the
+    /// blob's) for those without, blended at each point by the components' fields.
+    fn blend(
+        &mut self,
+        o: &FlatLeaf<'_>,
+        blob: &Arc<Blob>,
+        own: u32,
+        ior: f32,
+        memory: &Memory,
+    ) -> Result<u32, OverBudget> {
+        let mut entries = Vec::with_capacity(o.part_textures.len());
+        for part in o.part_textures {
+            entries.push(match part {
+                Some(t) => self.texture(t, o.world_from_local, ior, memory)?,
+                None => own,
+            });
+        }
+        let blend = Blend { blob: blob.clone(), blob_from_world: o.object_from_world, entries };
+        budget::push(&mut self.blends, blend, memory)?;
+        let finish = self.default_finish(memory)?;
+        let texture_map = BLEND | (self.blends.len() - 1) as u32;
+        self.add(Material { texture_map, ..Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior) }, memory)
     }
 
     fn add(&mut self, m: Material, memory: &Memory) -> Result<u32, OverBudget> {

@@ -310,6 +310,22 @@ fn julia_text(p: &crate::geometry::julia::JuliaParams) -> String {
     )
 }
 
+/// A blob's component textures, each under the number of its component.
+fn write_part_textures(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
+    let deeper = format!("{indent}    ");
+    for (i, part) in o.part_textures.iter().enumerate() {
+        match part {
+            Some(t) => {
+                let _ = writeln!(out, "{indent}component {i} texture");
+                write_texture(out, t, &o.world_from_local, &deeper);
+            }
+            None => {
+                let _ = writeln!(out, "{indent}component {i} texture (the blob's)");
+            }
+        }
+    }
+}
+
 /// A primitive's matrix and material, each line starting with `indent`.
 fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
     write_matrix(out, indent, "world_from_object", &o.world_from_object);
@@ -321,6 +337,7 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
             let _ = writeln!(out, "{indent}finish (default)");
         }
     }
+    write_part_textures(out, o, indent);
     if let Some(i) = o.interior {
         let caustics = if i.caustics == 0.0 { String::new() } else { format!(" caustics {}", num(i.caustics)) };
         let dispersion = if i.dispersion == 1.0 {

@@ -63,19 +63,54 @@ pub struct Material {
     pub normal: u32,
     /// The layer under this one (an index into `Scene::materials`), or [`NONE`].
     pub under: u32,
-    /// Index into `Scene::texture_maps`, or [`NONE`]: when set, it decides the
-    /// surface instead of this material's pigment, finish and normal.
+    /// What blends whole textures here, if anything (see [`Material::mix`]): an index
+    /// into `Scene::texture_maps`, or into `Scene::blends` with [`BLEND`] added, or
+    /// [`NONE`]. When set, it decides the surface instead of this material's pigment,
+    /// finish and normal. One field for both keeps the record small.
     pub texture_map: u32,
     /// Index into `Scene::insides`, or [`NONE`]: how light fades inside the object and
     /// its faked caustics.
     pub inside: u32,
 }
 
+/// Marks a [`Material::texture_map`] that indexes `Scene::blends`.
+pub const BLEND: u32 = 1 << 31;
+
+/// What decides a material's surface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mix {
+    /// Its own pigment, finish and normal.
+    Plain,
+    /// A texture map: an index into `Scene::texture_maps`.
+    Map(u32),
+    /// A blob's component textures: an index into `Scene::blends`.
+    Blend(u32),
+}
+
 impl Material {
+    pub fn mix(&self) -> Mix {
+        match self.texture_map {
+            NONE => Mix::Plain,
+            i if i & BLEND != 0 => Mix::Blend(i & !BLEND),
+            i => Mix::Map(i),
+        }
+    }
+
     /// A plain material of one texture layer.
     pub fn plain(pigment: FlatPigment, finish: u32, ior: f32) -> Material {
         Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, inside: NONE }
     }
+}
+
+/// The textures of a blob's components, blended at a surface point by how much each
+/// component adds to the field there (its absolute density, normalised to sum to 1).
+#[derive(Clone, Debug)]
+pub struct Blend {
+    pub blob: std::sync::Arc<crate::geometry::blob::Blob>,
+    /// From the world to the blob's own space, where its fields are evaluated.
+    pub blob_from_world: glam::DAffine3,
+    /// One material per component, in order (the blob's own for those without).
+    pub entries: Vec<u32>,
 }
 
 /// An interior's effects on light other than its index of refraction.
@@ -189,6 +224,8 @@ pub struct Scene {
     pub texture_maps: Vec<PatternNode<u32>>,
     /// What interiors do to light beyond bending it.
     pub insides: Vec<Inside>,
+    /// Blobs whose components carry their own textures.
+    pub blends: Vec<Blend>,
     /// Fogs in the order written.
     pub fogs: Vec<super::graph::Fog>,
     /// Rainbows in the order written.

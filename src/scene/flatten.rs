@@ -18,7 +18,9 @@ use std::rc::Rc;
 use glam::{DAffine3, DMat3, DVec3};
 
 use super::flat::{AreaLight, Light};
-use super::graph::{AttachedTexture, CsgOp, Interior, LightKind, LightSpec, Nested, ObjectKind, ObjectNode, Texture};
+use super::graph::{
+    AttachedTexture, CsgOp, Interior, LightKind, LightSpec, Nested, ObjectKind, ObjectNode, Primitive, Texture,
+};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
 
@@ -35,6 +37,10 @@ pub struct FlatLeaf<'a> {
     pub texture_frame: DAffine3,
     /// The texture came from a parent, so other objects are likely to use it too.
     pub texture_inherited: bool,
+    /// A blob's component textures (see [`super::graph::ObjectExtra::part_textures`]),
+    /// whose frame is `world_from_local`; empty for every other object.
+    pub part_textures: &'a [Option<Rc<Texture>>],
+    pub world_from_local: DAffine3,
     pub interior: Option<&'a Rc<Interior>>,
     pub no_shadow: bool,
     pub no_image: bool,
@@ -160,7 +166,7 @@ fn flatten_node<'a>(node: &'a ObjectNode, parent: Inherited<'a>, sink: &mut impl
     match &node.kind {
         ObjectKind::Primitive(p) if !grouped => {
             check_count(sink, node.span)?;
-            sink.object(&FlatObject::Leaf(leaf(&p.shape, &p.base, here, false, node.span)?))
+            sink.object(&FlatObject::Leaf(leaf(node, p, here, false)?))
         }
         ObjectKind::Union(children) if !grouped => {
             for child in children.iter() {
@@ -191,16 +197,18 @@ fn check_count(sink: &impl FlatSink, span: Span) -> Result<(), Diagnostic> {
 }
 
 fn leaf<'a>(
-    shape: &'a Shape,
-    base: &DAffine3,
+    node: &'a ObjectNode,
+    p: &'a Primitive,
     here: Inherited<'a>,
     inverted: bool,
-    span: Span,
 ) -> Result<FlatLeaf<'a>, Diagnostic> {
-    let world_from_object = here.world_from_parent * *base;
+    let span = node.span;
+    let world_from_object = here.world_from_parent * p.base;
     let (object_from_world, normal_to_world) = invert(&world_from_object, span)?;
     Ok(FlatLeaf {
-        shape,
+        shape: &p.shape,
+        part_textures: node.extra.as_ref().map_or(&[], |e| &e.part_textures),
+        world_from_local: here.world_from_parent,
         world_from_object,
         object_from_world,
         normal_to_world,
@@ -237,7 +245,7 @@ impl<'a> Tree<'a> {
                 check_count(sink, node.span)?;
                 // A shape without an inside (a triangle) is never inside, inverted or not.
                 let inverted = invert && p.shape.is_solid();
-                self.push(FlatNode::Leaf(leaf(&p.shape, &p.base, here, inverted, node.span)?))
+                self.push(FlatNode::Leaf(leaf(node, p, here, inverted)?))
             }
             ObjectKind::Union(children) => self.op(CsgOp::Union, children, here, invert, sink)?,
             ObjectKind::Csg(op, children) => self.op(*op, children, here, invert, sink)?,

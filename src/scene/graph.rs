@@ -472,6 +472,10 @@ pub struct ObjectExtra {
     pub clipped_by: Vec<ObjectNode>,
     /// `bounded_by { ... }`: a bound for speed only; it never changes the image.
     pub bounded_by: Vec<ObjectNode>,
+    /// A blob's components' own textures, one per component in order, each in the
+    /// blob's frame; empty when no component has one. A component without one shows
+    /// the blob's texture.
+    pub part_textures: Vec<Option<Rc<Texture>>>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
