@@ -493,6 +493,10 @@ pub struct ObjectExtra {
     pub bounded_by: Vec<ObjectNode>,
     /// `interior_texture { ... }`: the texture of the surface's back, seen from inside.
     pub interior_texture: Option<AttachedTexture>,
+    /// A blob's components' own textures, one per component in order, each in the
+    /// blob's frame; empty when no component has one. A component without one shows
+    /// the blob's texture.
+    pub part_textures: Vec<Option<Rc<Texture>>>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
