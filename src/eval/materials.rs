@@ -255,6 +255,9 @@ struct PigmentBody {
     entries_just_read: Option<(Kw, usize)>,
     /// The pattern is an `image_map`: the image's colours, with no entries.
     image_map: bool,
+    /// `quick_color red 0.9 green 0.6`: POV-Ray's old colour form, whose channel
+    /// settings belong to the preview colour, not to the pigment.
+    in_quick_colour: bool,
 }
 
 impl PigmentBody {
@@ -267,6 +270,7 @@ impl PigmentBody {
             map: None,
             entries_just_read: None,
             image_map: false,
+            in_quick_colour: false,
         };
         body.replace(base);
         body
@@ -459,6 +463,15 @@ impl Sink for PigmentBody {
             return error(format!("`{}` takes at most {n} entries", kw.text()), e.span, "one entry too many")
                 .map_err(|err| err.with_help("a colour after a block pattern's entries would replace the pattern"));
         }
+        let in_quick_colour = std::mem::take(&mut self.in_quick_colour);
+        if let ItemKind::Setting(s) = &item.kind
+            && in_quick_colour
+            && channel(s.kw).is_some()
+        {
+            ev.setting_float(s)?;
+            self.in_quick_colour = true;
+            return Ok(());
+        }
         if let Some(m) = ev.transform_item(item)? {
             self.transform(m);
             return Ok(());
@@ -500,6 +513,10 @@ impl Sink for PigmentBody {
             }
             ItemKind::Setting(s) if matches!(s.kw, Kw::QuickColor | Kw::QuickColour) => {
                 // Only for quick previews; it never changes a full render.
+                if s.args.is_empty() {
+                    self.in_quick_colour = true;
+                    return Ok(());
+                }
                 ev.eval_colour(ev.one_arg(s)?).map(|_| ())
             }
             ItemKind::Setting(s) => {

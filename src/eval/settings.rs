@@ -156,6 +156,21 @@ fn area_light(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<AreaSpec> {
 
 fn area_modifier(ev: &mut Evaluator<'_>, light: &mut LightSpec, s: &Setting) -> EvalResult<()> {
     let Some(area) = &mut light.area else {
+        // POV-Ray ignores an area light's settings on a light without `area_light`.
+        if ev.out.dialect == Some(super::Dialect::Pov) {
+            for e in &s.args {
+                ev.eval(e)?;
+            }
+            ev.warn(
+                Diagnostic::warning(
+                    "rayscene::area_light",
+                    format!("`{}` only applies to an area light, and is ignored", s.kw.text()),
+                    s.keyword_span,
+                )
+                .with_label("no `area_light` before it"),
+            );
+            return Ok(());
+        }
         return error(
             format!("`{}` only applies to an area light", s.kw.text()),
             s.keyword_span,
