@@ -223,3 +223,17 @@ fn interior_texture_shows_on_the_back_of_the_surface() {
     let inside = common::centre_pixel("camera { location <0, 0, 0> look_at <0, 0, 1> }", &sphere);
     assert_near(DVec3::from_array(inside), DVec3::new(1.0, 0.0, 0.0));
 }
+
+#[test]
+fn tiles_is_a_checker_with_its_first_texture_in_the_second_squares() {
+    let tiles = format!(
+        "texture {{ tiles {{ texture {{ pigment {{ rgb <1, 0, 0> }} {MATTE} }} tile2 texture {{ pigment {{ rgb <0, 0, 1> }} {MATTE} }} }} }}"
+    );
+    let checker = format!(
+        "texture {{ checker texture {{ pigment {{ rgb <0, 0, 1> }} {MATTE} }}, texture {{ pigment {{ rgb <1, 0, 0> }} {MATTE} }} }}"
+    );
+    for shift in ["", "translate x"] {
+        assert_near(centre(&format!("{tiles} {shift}")), centre(&format!("{checker} {shift}")));
+    }
+    assert_ne!(centre(&tiles), centre(&format!("{tiles} translate x")));
+}

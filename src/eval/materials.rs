@@ -703,6 +703,40 @@ impl Evaluator<'_> {
         }
     }
 
+    /// `tiles { TEXTURE... tile2 TEXTURE... }`: POV-Ray's old form of `checker`, with the
+    /// textures before `tile2` (layered, later ones on top) in one set of squares and those
+    /// after it in the other.
+    fn tiles(&mut self, b: &Block) -> EvalResult<[Rc<Texture>; 2]> {
+        let mut sides: [Option<Rc<Texture>>; 2] = [None, None];
+        let mut side = 0;
+        for item in &b.items {
+            match &item.kind {
+                ItemKind::Setting(s) if s.kw == Kw::Tile2 && side == 0 => side = 1,
+                ItemKind::Block(t) if t.kw == Kw::Texture => {
+                    let mut top = self.texture(t)?;
+                    if let Some(below) = sides[side].take() {
+                        if top.under.is_some() {
+                            return error(
+                                "a tile's layered texture cannot go over another layer",
+                                t.span,
+                                "layered twice",
+                            )
+                            .map_err(|e| e.with_help("write each layer as its own `texture { }`"));
+                        }
+                        top.under = Some(below);
+                    }
+                    sides[side] = Some(Rc::new(top));
+                }
+                _ => return misplaced(item, &describe(item), "`tiles { }`, which holds textures and `tile2`"),
+            }
+        }
+        match sides {
+            [Some(a), Some(b)] => Ok([a, b]),
+            _ => error("`tiles { }` needs a texture, `tile2`, and another texture", b.span, "a tile missing")
+                .map_err(|e| e.with_help("write `tiles { texture { A } tile2 texture { B } }`")),
+        }
+    }
+
     /// A block pattern's entry written as an item of its block (`object { Shape A, B }`): a
     /// value, or a block of the entries' own kind.
     fn item_entry<T>(
@@ -1209,6 +1243,14 @@ impl Sink for TextureBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
+                Kw::Tiles => {
+                    let [first, second] = ev.tiles(b)?;
+                    self.draft.pattern = Some(crate::pattern::patterns::Pattern::Checker);
+                    self.draft.at = Some(b.keyword);
+                    // Measured: the first tile takes the squares of checker's second entry.
+                    self.list = Some(vec![second, first]);
+                    Ok(())
+                }
                 Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b).map(|_| ()),
                 Kw::Object => {
                     let items = ev.object_pattern(&mut self.draft, b)?;

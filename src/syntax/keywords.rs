@@ -738,8 +738,8 @@ kw_table! {
     Threshold "threshold" Info::set(1, 1, "`blob { }` or `isosurface { }`");
     Tiff "tiff" Info::set(1, 1, IMAGE);
     Tightness "tightness" Info::set(1, 1, LIGHT);
-    Tile2 "tile2" Info::unsupported();
-    Tiles "tiles" Info::unsupported();
+    Tile2 "tile2" Info::set(0, 0, "`tiles { }`");
+    Tiles "tiles" Info::part("`texture { }`");
     Tiling "tiling" Info::set(1, 1, PATTERN);
     Tolerance "tolerance" Info::set(1, 1, "`sphere_sweep { }`");
     Toroidal "toroidal" Info::set(0, 0, WARP).and_part();
