@@ -541,16 +541,13 @@ impl Sink for PigmentBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
-                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b),
                 Kw::Object => {
                     let items = ev.object_pattern(&mut self.draft, b)?;
                     if !items.is_empty() {
-                        let list = items.iter().map(|i| {
-                            ev.item_entry(i, Kw::Pigment, Evaluator::pigment_entry, |ev, b| {
-                                ev.pigment(b, Pigment::default())
-                            })
-                        });
-                        self.list = Some(list.collect::<EvalResult<_>>()?);
+                        self.list = Some(ev.item_entries(items, Kw::Pigment, Evaluator::pigment_entry, |ev, b| {
+                            ev.pigment(b, Pigment::default())
+                        })?);
                     }
                     Ok(())
                 }
@@ -594,7 +591,7 @@ fn function_pattern(
     }
     let f = f.clone();
     let value = move |p: glam::DVec3| f.eval(&[p.x, p.y, p.z]);
-    let value = crate::pattern::patterns::ScalarFunction(std::sync::Arc::new(value));
+    let value = crate::pattern::patterns::PointClosure(std::sync::Arc::new(value));
     Ok(crate::pattern::patterns::Pattern::Function(value))
 }
 
@@ -737,20 +734,21 @@ impl Evaluator<'_> {
         }
     }
 
-    /// A block pattern's entry written as an item of its block (`object { Shape A, B }`): a
-    /// value, or a block of the entries' own kind.
-    fn item_entry<T>(
+    /// A block pattern's entries written as items of its block (`object { Shape A, B }`):
+    /// each a value, or a block of the entries' own kind.
+    fn item_entries<T>(
         &mut self,
-        item: &Item,
+        items: &[Item],
         kind: Kw,
         of_value: fn(&mut Self, &Expr) -> EvalResult<T>,
         of_block: fn(&mut Self, &Block) -> EvalResult<T>,
-    ) -> EvalResult<T> {
-        match &item.kind {
-            ItemKind::Value(e) => of_value(self, e),
-            ItemKind::Block(b) if b.kw == kind => of_block(self, b),
+    ) -> EvalResult<Vec<T>> {
+        let entry = |ev: &mut Self, item: &Item| match &item.kind {
+            ItemKind::Value(e) => of_value(ev, e),
+            ItemKind::Block(b) if b.kw == kind => of_block(ev, b),
             _ => misplaced(item, &describe(item), "the `object` pattern's entries"),
-        }
+        };
+        items.iter().map(|item| entry(self, item)).collect()
     }
 
     /// A texture from a value or a `texture { }` block: a block pattern's entries.
@@ -922,16 +920,13 @@ impl Sink for NormalBody {
                 Ok(())
             }
             ItemKind::Block(b) => match b.kw {
-                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b),
                 Kw::Object => {
                     let items = ev.object_pattern(&mut self.draft, b)?;
                     if !items.is_empty() {
-                        let list = items.iter().map(|i| {
-                            ev.item_entry(i, Kw::Normal, Evaluator::normal_entry, |ev, b| {
-                                ev.normal(b, None).map(|n| (*n).clone())
-                            })
-                        });
-                        self.list = Some(list.collect::<EvalResult<_>>()?);
+                        self.list = Some(ev.item_entries(items, Kw::Normal, Evaluator::normal_entry, |ev, b| {
+                            ev.normal(b, None).map(|n| (*n).clone())
+                        })?);
                     }
                     Ok(())
                 }
@@ -1251,14 +1246,13 @@ impl Sink for TextureBody {
                     self.list = Some(vec![second, first]);
                     Ok(())
                 }
-                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b).map(|_| ()),
+                Kw::Slope | Kw::PigmentPattern => ev.pattern_block(&mut self.draft, b),
                 Kw::Object => {
                     let items = ev.object_pattern(&mut self.draft, b)?;
                     if !items.is_empty() {
-                        let list = items.iter().map(|i| {
-                            ev.item_entry(i, Kw::Texture, Evaluator::texture_entry, |ev, b| ev.texture(b).map(Rc::new))
-                        });
-                        self.list = Some(list.collect::<EvalResult<_>>()?);
+                        self.list = Some(ev.item_entries(items, Kw::Texture, Evaluator::texture_entry, |ev, b| {
+                            ev.texture(b).map(Rc::new)
+                        })?);
                     }
                     Ok(())
                 }

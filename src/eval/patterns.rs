@@ -18,7 +18,7 @@ use crate::pattern::noise::NoiseGenerator;
 use std::rc::Rc;
 use std::sync::Arc;
 
-use crate::pattern::patterns::{Altitude, Facets, InsideTest, Pattern, ScalarFunction, Slope, SlopeTowards};
+use crate::pattern::patterns::{Altitude, Facets, Pattern, PointClosure, Slope, SlopeTowards};
 use crate::pattern::spec::PatternSpec;
 use crate::pattern::turbulence::Turbulence;
 use crate::pattern::warp::{BlackHole, Mapping, MappingKind, Repeat, Warp};
@@ -243,18 +243,17 @@ impl Evaluator<'_> {
         }))
     }
 
-    /// A pattern written as a block inside a pigment, normal or texture (`slope { }`,
-    /// `pigment_pattern { }`), read into `draft`; `false` if `b` is no such pattern.
-    pub(crate) fn pattern_block(&mut self, draft: &mut PatternDraft, b: &Block) -> EvalResult<bool> {
-        match b.kw {
-            Kw::Slope => {}
-            Kw::PigmentPattern => {
-                draft.pattern = Some(self.pigment_pattern(b)?);
-                draft.at = Some(b.keyword);
-                return Ok(true);
-            }
-            _ => return Ok(false),
-        }
+    /// A pattern written as a block inside a pigment, normal or texture, read into
+    /// `draft`: `b` is `pigment_pattern { }` or `slope { }`.
+    pub(crate) fn pattern_block(&mut self, draft: &mut PatternDraft, b: &Block) -> EvalResult<()> {
+        let pattern = if b.kw == Kw::PigmentPattern { self.pigment_pattern(b)? } else { self.slope_block(b)? };
+        draft.pattern = Some(pattern);
+        draft.at = Some(b.keyword);
+        Ok(())
+    }
+
+    /// `slope { <D> [, lo, hi] [altitude <A> [, lo, hi]] }` or `slope { point_at <P> ... }`.
+    fn slope_block(&mut self, b: &Block) -> EvalResult<Pattern> {
         let (mut values, mut point_at, mut altitude) = (Vec::new(), None, None);
         for item in &b.items {
             match &item.kind {
@@ -270,9 +269,7 @@ impl Evaluator<'_> {
             Some(s) => Some(self.slope_altitude(s, point_at.is_some())?),
             None => None,
         };
-        draft.pattern = Some(self.slope(point_at, &values, altitude, b.keyword)?);
-        draft.at = Some(b.keyword);
-        Ok(true)
+        self.slope(point_at, &values, altitude, b.keyword)
     }
 
     /// `pigment_pattern { PIGMENT }`: the grey of the pigment (0.297 r + 0.589 g + 0.114 b,
@@ -284,7 +281,7 @@ impl Evaluator<'_> {
             let [r, g, b, ..] = flat.at(p);
             crate::colour::grey(DVec3::new(r, g, b))
         };
-        Ok(Pattern::Function(ScalarFunction(Arc::new(grey))))
+        Ok(Pattern::Function(PointClosure(Arc::new(grey))))
     }
 
     /// `object { OBJECT A, B }`: the inside test into `draft`; returns the entries' items
@@ -316,7 +313,7 @@ impl Evaluator<'_> {
         }
         let probe = Arc::new(Probe::new(&node, &self.memory)?);
         let inside = move |p: DVec3| probe.inside(p);
-        draft.pattern = Some(Pattern::Object(InsideTest(Arc::new(inside))));
+        draft.pattern = Some(Pattern::Object(PointClosure(Arc::new(inside))));
         draft.at = Some(b.keyword);
         Ok(entries)
     }

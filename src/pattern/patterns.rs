@@ -107,35 +107,25 @@ pub enum Pattern {
     Image(super::image::ImageMap),
 }
 
-/// A user function as a pattern, type-erased so that patterns do not depend on the
-/// function language. Two are equal only if they are the same function.
+/// A closure of the point, type-erased so that patterns depend neither on the function
+/// language nor on the scene. Two are equal only if they are the same closure.
 #[derive(Clone)]
-pub struct ScalarFunction(pub std::sync::Arc<dyn Fn(DVec3) -> f64 + Send + Sync>);
+pub struct PointClosure<R>(pub std::sync::Arc<dyn Fn(DVec3) -> R + Send + Sync>);
 
-impl std::fmt::Debug for ScalarFunction {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("function")
-    }
-}
-
-impl PartialEq for ScalarFunction {
-    fn eq(&self, other: &ScalarFunction) -> bool {
-        std::sync::Arc::ptr_eq(&self.0, &other.0)
-    }
-}
+/// A user function (or a pigment's grey) as a pattern.
+pub type ScalarFunction = PointClosure<f64>;
 
 /// Whether a point is inside an object, for the `object` pattern.
-#[derive(Clone)]
-pub struct InsideTest(pub std::sync::Arc<dyn Fn(DVec3) -> bool + Send + Sync>);
+pub type InsideTest = PointClosure<bool>;
 
-impl std::fmt::Debug for InsideTest {
+impl<R> std::fmt::Debug for PointClosure<R> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("object")
+        f.write_str("closure")
     }
 }
 
-impl PartialEq for InsideTest {
-    fn eq(&self, other: &InsideTest) -> bool {
+impl<R> PartialEq for PointClosure<R> {
+    fn eq(&self, other: &PointClosure<R>) -> bool {
         std::sync::Arc::ptr_eq(&self.0, &other.0)
     }
 }

@@ -103,7 +103,6 @@ impl Materials {
         own || (m.under != NONE && self.opaque_material(m.under, depth + 1))
     }
 
-    /// A material of one plain layer: the common case, shaded without a layer list.
     /// The material seen at a surface: its back's (`interior_texture`) from inside.
     pub fn facing(&self, material: u32, entering: bool) -> u32 {
         if entering || self.backs.is_empty() {
@@ -115,6 +114,7 @@ impl Materials {
         }
     }
 
+    /// A material of one plain layer: the common case, shaded without a layer list.
     pub fn single(&self, material: u32) -> Option<&Material> {
         let m = &self.list[material as usize];
         (m.under == NONE && m.texture_map == NONE).then_some(m)
@@ -183,10 +183,9 @@ impl Materials {
         }
         let m = &self.list[i as usize];
         let p = at.point;
-        let through = if let Mix::Blend(b) = m.mix() {
-            self.collect_blend(&self.blends[b as usize], at, out.as_deref_mut(), weight, depth)
-        } else if let Mix::Map(t) = m.mix() {
-            match pigment::pick(&self.texture_maps[t as usize], p, Some(at)) {
+        let through = match m.mix() {
+            Mix::Blend(b) => self.collect_blend(&self.blends[b as usize], at, out.as_deref_mut(), weight, depth),
+            Mix::Map(t) => match pigment::pick(&self.texture_maps[t as usize], p, Some(at)) {
                 Pick::One(&e) => self.collect(e, at, out.as_deref_mut(), weight, depth + 1),
                 Pick::Blend(&a, &b, t) => {
                     self.collect_weighted([(1.0 - t, a), (t, b)], at, out.as_deref_mut(), weight, depth)
@@ -194,17 +193,18 @@ impl Materials {
                 Pick::Average(entries) => {
                     self.collect_weighted(entries.iter().copied(), at, out.as_deref_mut(), weight, depth)
                 }
+            },
+            Mix::Plain => {
+                // The pigment sees the normal its own texture's `normal { }` tilts, as in POV-Ray;
+                // a shadow ray's filter keeps the untilted one rather than pay for the tilt.
+                let tilted = m.normal != NONE && out.is_some();
+                let normal = if tilted { perturb(&self.normals, m.normal, p, at.normal) } else { at.normal };
+                let sample = pigment::sample_on(m.pigment, p, Some(PatternContext { normal, ..at }), &self.patterns);
+                if let Some(layers) = out.as_deref_mut() {
+                    layers.push(Layer { weight, pigment: sample, finish: &self.finishes[m.finish as usize], normal });
+                }
+                sample.transmitted()
             }
-        } else {
-            // The pigment sees the normal its own texture's `normal { }` tilts, as in POV-Ray;
-            // a shadow ray's filter keeps the untilted one rather than pay for the tilt.
-            let tilted = m.normal != NONE && out.is_some();
-            let normal = if tilted { perturb(&self.normals, m.normal, p, at.normal) } else { at.normal };
-            let sample = pigment::sample_on(m.pigment, p, Some(PatternContext { normal, ..at }), &self.patterns);
-            if let Some(layers) = out.as_deref_mut() {
-                layers.push(Layer { weight, pigment: sample, finish: &self.finishes[m.finish as usize], normal });
-            }
-            sample.transmitted()
         };
         if m.under == NONE || through == DVec3::ZERO {
             return through;

@@ -197,8 +197,9 @@ impl Lowerer<'_> {
     }
 
     fn map_entry(&mut self, pair: Pair<'_, Rule>) -> MapEntry {
-        let start =
-            Span::new(self.file, pair.as_span().start() + 1 + self.offset, pair.as_span().start() + 1 + self.offset);
+        // Just inside the `[`, for a weight left out.
+        let whole = self.span(&pair);
+        let start = Span { start: whole.start + 1, end: whole.start + 1, ..whole };
         let mut inner = pair.into_inner().peekable();
         let key = match inner.peek() {
             Some(p) if p.as_rule() == Rule::map_key => {
