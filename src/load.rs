@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 use crate::budget::Memory;
 use crate::diag::{Diagnostic, FileId, SourceMap};
 use crate::eval::{self, Options};
+use crate::scene::build::BlockTime;
 use crate::scene::dump::SceneDump;
 use crate::scene::{GraphSink, Scene, SceneBuilder};
 use crate::source::{ReadError, io_reason, read_source, utf8_error};
@@ -25,8 +26,14 @@ const STACK_SIZE: usize = syntax::PARSE_STACK;
 pub struct LoadStats {
     pub parse: Duration,
     pub evaluate: Duration,
-    /// Flattening into instances (the acceleration structure is built by the tracer).
+    /// Flattening into instances.
     pub flatten: Duration,
+    /// Building blocks of the acceleration structure on the reading thread, which
+    /// the tracer joins (and builds the rest of).
+    pub bvh_blocks: Duration,
+    /// Building them on a thread of their own, beside the reading: not part of the
+    /// time the scene took to load.
+    pub bvh_beside: Duration,
     pub loop_iterations: u64,
     /// Bytes the flattened scene's tables take, as the memory budget counts them.
     pub table_bytes: u64,
@@ -71,9 +78,15 @@ pub fn load_input(input: &Input, options: &Options) -> Result<Loaded<Scene>, Fai
 }
 
 fn load(input: &Input, options: &Options) -> Result<Loaded<Scene>, Failure> {
-    let mut builder = SceneBuilder::new(Memory::new(options.limits.max_memory));
+    let mut builder = scene_builder(options);
     let ev = parse_and_evaluate(input, options, &mut builder)?;
     build_scene(builder, ev, options)
+}
+
+fn scene_builder(options: &Options) -> SceneBuilder {
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    let parallel = options.threads.unwrap_or(cores) > 1 && cores > 1;
+    SceneBuilder::new(Memory::new(options.limits.max_memory), parallel)
 }
 
 /// Finishes the scene graph the evaluation delivered into `builder`.
@@ -83,11 +96,18 @@ fn build_scene(builder: SceneBuilder, ev: Evaluated, options: &Options) -> Resul
     let memory = builder.memory();
     let out = ev.out;
     let dialect = out.dialect.unwrap_or(eval::Dialect::Scn);
-    let scene =
+    let built =
         builder.finish(out.camera.as_ref(), out.background, out.settings, &out.atmosphere, options.image, dialect);
+    let (scene, blocks) = match built {
+        Ok((scene, blocks)) => (Ok(scene), blocks),
+        Err(e) => (Err(e), BlockTime::default()),
+    };
     let stats = LoadStats {
         table_bytes: memory.tables(),
-        flatten: flatten_during_eval + flatten_start.elapsed(),
+        // Blocks built in place were built while flattening.
+        flatten: (flatten_during_eval + flatten_start.elapsed()).saturating_sub(blocks.inline),
+        bvh_blocks: blocks.inline,
+        bvh_beside: blocks.beside,
         // Flattening happened in batches during evaluation; count it only once.
         evaluate: ev.stats.evaluate.saturating_sub(flatten_during_eval),
         ..ev.stats
@@ -152,7 +172,7 @@ fn frames_on_this_thread(
     let mut first = true;
     for &clock in clocks {
         let options = Options { clock, ..options.clone() };
-        let mut builder = SceneBuilder::new(Memory::new(options.limits.max_memory));
+        let mut builder = scene_builder(&options);
         let mut ev = eval::Evaluator::new(&mut names, &mut sources, &options, &mut builder);
         ev.reuse_includes(std::mem::take(&mut includes));
         if let Some(w) = &read_warning {
@@ -323,6 +343,8 @@ fn evaluated(
         parse: parse + out.include_parse_time,
         evaluate: evaluate.saturating_sub(out.include_parse_time),
         flatten: Duration::ZERO,
+        bvh_blocks: Duration::ZERO,
+        bvh_beside: Duration::ZERO,
         loop_iterations: out.loop_iterations,
         table_bytes: 0,
         files_parsed: scene_files + out.includes_parsed,

@@ -61,3 +61,45 @@ fn a_broken_large_scene_reports_the_same_errors_on_one_thread_and_on_several() {
     assert_eq!(one.diagnostics.len(), 6, "{:?}", one.diagnostics);
     assert_eq!(several.diagnostics, one.diagnostics);
 }
+
+/// More bounded objects than one block of the acceleration structure holds, from loops
+/// over a grid, so that the block built while the scene is read is joined, not rebuilt.
+const GRID: &str = "camera { location <-20, 60, -50> look_at <20, 10, 20> }
+light_source { <-50, 100, -80> color rgb 1 }
+#declare I = 0;
+#while (I < 50)
+  #declare J = 0;
+  #while (J < 20)
+    #declare K = 0;
+    #while (K < 70)
+      sphere { <I, J, K>, 0.45 pigment { rgb <I / 50, J / 20, K / 70> } }
+      #declare K = K + 1;
+    #end
+    #declare J = J + 1;
+  #end
+  #declare I = I + 1;
+#end
+";
+
+fn render_small(scene: Scene) -> Vec<[f32; 3]> {
+    use rayscene::render::{RenderOptions, render};
+    let opts = RenderOptions { width: 48, height: 36, threads: Some(2), ..RenderOptions::default() };
+    render(scene, &opts, &|_| {}).unwrap().0.pixels
+}
+
+#[test]
+fn blocks_built_while_reading_give_the_image_of_a_tree_built_at_once() {
+    let beside =
+        load_with(GRID, 2).unwrap_or_else(|f| panic!("{}", common::render_reports(&f.diagnostics, &f.sources)));
+    let in_place = load_with(GRID, 1).unwrap();
+    assert_eq!(beside.objects.len(), 70_000);
+    // One full block of 65536 objects; the last 4464 are left to the tracer.
+    assert_eq!(beside.blocks.len(), 1);
+    assert_eq!(in_place.blocks.len(), 1);
+    let mut at_once = load_with(GRID, 2).unwrap();
+    at_once.blocks.clear();
+    let image = render_small(beside);
+    assert!(image.iter().any(|p| p[0] > 0.3), "the grid is not in view");
+    assert_eq!(render_small(in_place), image);
+    assert_eq!(render_small(at_once), image);
+}

@@ -18,6 +18,8 @@ pub struct Totals {
     pub flatten: Duration,
     /// Building the acceleration structure.
     pub bvh: Duration,
+    /// Building blocks of it beside the reading, off the path to the image.
+    pub bvh_beside: Duration,
     pub render: Duration,
     pub write: Duration,
     pub rays: RayCounts,
@@ -35,7 +37,8 @@ impl Totals {
         self.parse += load.parse;
         self.evaluate += load.evaluate;
         self.flatten += load.flatten;
-        self.bvh += r.build;
+        self.bvh += r.build + load.bvh_blocks;
+        self.bvh_beside += load.bvh_beside;
         self.render += r.render;
         self.write += write;
         self.files_parsed += load.files_parsed;
@@ -65,10 +68,11 @@ pub fn render_text(t: &Totals) -> String {
         format!("parse      {}", secs(t.parse)),
         format!("evaluate   {}", secs(t.evaluate)),
         format!(
-            "build      {}  (flatten {:.3} s, bvh {:.3} s)",
+            "build      {}  (flatten {:.3} s, bvh {:.3} s{})",
             secs(t.flatten + t.bvh),
             t.flatten.as_secs_f64(),
-            t.bvh.as_secs_f64()
+            t.bvh.as_secs_f64(),
+            beside(t.bvh_beside)
         ),
         format!("render     {}  ({} threads)", secs(t.render), t.threads),
         format!("write      {}", secs(t.write)),
@@ -88,6 +92,11 @@ pub fn render_text(t: &Totals) -> String {
         ),
     ]);
     lines.join("\n") + "\n"
+}
+
+/// The acceleration structure's blocks built beside the reading, when there were any.
+fn beside(d: Duration) -> String {
+    if d.is_zero() { String::new() } else { format!(", and {:.3} s beside evaluation", d.as_secs_f64()) }
 }
 
 /// `--stats=json`: one object (docs/language.md, "Statistics", gives its fields).
@@ -112,6 +121,7 @@ pub fn render_json(job: &Job, t: &Totals, elapsed: Duration) -> String {
             "parse": t.parse.as_secs_f64(),
             "evaluate": t.evaluate.as_secs_f64(),
             "build": (t.flatten + t.bvh).as_secs_f64(),
+            "bvh_beside": t.bvh_beside.as_secs_f64(),
             "render": t.render.as_secs_f64(),
             "write": t.write.as_secs_f64(),
             "total": elapsed.as_secs_f64(),

@@ -200,7 +200,7 @@ impl Tracer {
     /// Builds the acceleration structure and reorders the objects to match it.
     pub fn new(mut scene: Scene) -> Tracer {
         let materials = Materials::take(&mut scene);
-        let mut bvh = Bvh::build(scene.bounds);
+        let mut bvh = Bvh::assemble(scene.bounds, scene.blocks);
         let mut objects = scene.objects;
         bvh.permute_into_leaf_order(&mut objects);
         Tracer {

@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 
 use glam::{DAffine3, DVec3};
 
+use super::blocks::BlockBuilder;
 use super::camera;
 use super::flat::{
     BLEND, Blend, Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE, PatternNode, Scene,
@@ -64,8 +65,20 @@ pub struct SceneBuilder {
     materials: Materials,
     pending: Vec<ObjectNode>,
     memory: Memory,
+    /// The acceleration structure's blocks, built as the bounds come in.
+    blocks: BlockBuilder,
     /// Time spent flattening, for `--stats`.
     pub flatten_time: Duration,
+}
+
+/// Time spent building the acceleration structure's blocks while the scene was read,
+/// for `--stats`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BlockTime {
+    /// On the reading thread, as part of flattening.
+    pub inline: Duration,
+    /// On a thread of their own, beside the reading.
+    pub beside: Duration,
 }
 
 impl GraphSink for SceneBuilder {
@@ -80,8 +93,9 @@ impl GraphSink for SceneBuilder {
 }
 
 impl SceneBuilder {
-    /// A builder whose tables count against `memory`.
-    pub fn new(memory: Memory) -> SceneBuilder {
+    /// A builder whose tables count against `memory`; `parallel`: it may build the
+    /// acceleration structure's blocks on a thread of their own.
+    pub fn new(memory: Memory, parallel: bool) -> SceneBuilder {
         SceneBuilder {
             objects: Vec::new(),
             bounds: Vec::new(),
@@ -95,6 +109,7 @@ impl SceneBuilder {
             materials: Materials::default(),
             pending: Vec::new(),
             memory,
+            blocks: BlockBuilder::new(parallel),
             flatten_time: Duration::ZERO,
         }
     }
@@ -122,7 +137,8 @@ impl SceneBuilder {
         result
     }
 
-    /// Flattens what is left and assembles the scene.
+    /// Flattens what is left and assembles the scene; also says how long the
+    /// acceleration structure's blocks took.
     pub fn finish(
         mut self,
         camera: Option<&CameraSpec>,
@@ -131,8 +147,14 @@ impl SceneBuilder {
         atmosphere: &Atmosphere,
         image: (u32, u32),
         dialect: crate::eval::Dialect,
-    ) -> Result<Scene, Diagnostic> {
+    ) -> Result<(Scene, BlockTime), Diagnostic> {
         self.flush()?;
+        let (blocks, time, beside) = self.blocks.finish();
+        let block_time = if beside {
+            BlockTime { beside: time, ..BlockTime::default() }
+        } else {
+            BlockTime { inline: time, ..BlockTime::default() }
+        };
         let spec = camera.unwrap_or(&CameraSpec::default()).clone();
         let mut camera: Camera = camera::resolve(&spec, image, dialect)?;
         if let Some(n) = &spec.normal {
@@ -157,7 +179,7 @@ impl SceneBuilder {
         for spec in specs {
             spec.take_scene_settings(settings.noise_generator, settings.number_of_waves);
         }
-        Ok(Scene {
+        let scene = Scene {
             camera,
             lights: self.lights,
             // POV-Ray premultiplies a background's transmit at parse time.
@@ -165,6 +187,7 @@ impl SceneBuilder {
             settings,
             objects: self.objects,
             bounds: self.bounds,
+            blocks,
             unbounded: self.unbounded,
             store: self.store,
             projectors: self.projectors,
@@ -179,7 +202,8 @@ impl SceneBuilder {
             fogs: atmosphere.fogs.clone(),
             rainbows: atmosphere.rainbows.clone(),
             sky,
-        })
+        };
+        Ok((scene, block_time))
     }
 }
 
@@ -256,6 +280,7 @@ impl SceneBuilder {
                 }
                 budget::push(&mut self.objects, instance, memory)?;
                 budget::push(&mut self.bounds, Box32::from_aabb(&b), memory)?;
+                self.blocks.grow(&self.bounds);
             }
             (None, None) => budget::push(&mut self.unbounded, instance, memory)?,
         }

@@ -9,7 +9,7 @@ use glam::DVec3;
 
 // Finishes and settings are plain data, the same in the graph and the flat scene.
 pub use super::graph::{Finish, GlobalSettings, Reflection};
-use crate::geometry::bvh::Box32;
+use crate::geometry::bvh::{Block, Box32};
 pub use crate::geometry::{Instance, ShapeStore};
 use crate::pattern::spec::PatternSpec;
 
@@ -210,6 +210,8 @@ pub struct Scene {
     /// Bounded objects; `bounds[i]` is the world-space box of `objects[i]`.
     pub objects: Vec<Instance>,
     pub bounds: Vec<Box32>,
+    /// Trees already built over the first bounded objects, in order.
+    pub blocks: Vec<Block>,
     /// Planes and other unbounded objects, which no box can hold.
     pub unbounded: Vec<Instance>,
     /// The matrices and CSG trees instances refer to.

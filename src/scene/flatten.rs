@@ -425,5 +425,7 @@ fn invert(m: &DAffine3, span: Span) -> Result<(DAffine3, DMat3), Diagnostic> {
 /// Whether every entry of `m` is finite and at most 1e30 in size, so that the object's
 /// bounds fit the tracer's single-precision boxes with room to spare.
 fn within_tracer_range(m: &DAffine3) -> bool {
-    m.to_cols_array().iter().all(|v| v.is_finite() && v.abs() <= 1e30)
+    // NaN and infinities fail the comparison too. No early exit, so that the twelve
+    // tests run side by side: this is on the path of every object.
+    m.to_cols_array().iter().fold(true, |ok, v| ok & (v.abs() <= 1e30))
 }

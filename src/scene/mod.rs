@@ -4,6 +4,7 @@
 //! world-space instances; `build` packs them into the compact [`flat::Scene`] the tracer
 //! reads, and `dump` prints them for `rayscene dump --scene`.
 
+mod blocks;
 pub mod build;
 pub mod camera;
 pub mod dump;

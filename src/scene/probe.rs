@@ -22,7 +22,7 @@ pub struct Probe {
 
 impl Probe {
     pub fn new(node: &ObjectNode, memory: &Memory) -> Result<Probe, Diagnostic> {
-        let mut builder = SceneBuilder::new(memory.clone());
+        let mut builder = SceneBuilder::new(memory.clone(), false);
         builder.object(node.clone())?;
         let (mut instances, unbounded, store) = builder.into_objects()?;
         // The exact boxes, not the tracer's padded single-precision ones.

@@ -81,7 +81,7 @@ impl Bvh {
         if bounds.is_empty() {
             return Bvh::default();
         }
-        let mut prims: Vec<Prim> = bounds.iter().enumerate().map(|(i, b)| Prim::new(b, i as u32)).collect();
+        let mut prims = prims_from(&bounds, 0);
         drop(bounds);
         let root = NodeBounds::of(&prims);
         let tree = build_subtree(&mut prims, 0, root);
@@ -92,6 +92,127 @@ impl Bvh {
         tree.emit(0, &mut nodes);
         Bvh { nodes, order }
     }
+}
+
+/// Primitives this many at a time get a tree of their own, a [`Block`], while the
+/// scene is still being read; [`Bvh::assemble`] joins the blocks.
+pub const BLOCK: usize = 1 << 16;
+
+/// Blocks may share at most this fraction of their total volume pairwise and still be
+/// joined; beyond it, the whole tree is built again over every primitive.
+const MAX_BLOCK_OVERLAP: f32 = 0.25;
+
+/// The tree over one contiguous run of primitives, built on its own, with leaves that
+/// already refer to the run's place in the final order.
+#[derive(Debug)]
+pub struct Block {
+    pub(super) nodes: Vec<Node>,
+    /// The input indices of the run's primitives in leaf order.
+    pub(super) order: Vec<u32>,
+    pub(super) bounds: Box32,
+}
+
+impl Block {
+    /// Builds the tree over `bounds` (not empty), the boxes of primitives `first..` in
+    /// input order. Sequential: it runs beside the scene's reading, not instead of it.
+    pub fn build(bounds: &[Box32], first: usize) -> Block {
+        debug_assert!(!bounds.is_empty());
+        let mut prims = prims_from(bounds, first);
+        let root = NodeBounds::of(&prims);
+        let mut nodes = vec![Node::default()];
+        build_sequential(&mut prims, first, root, &mut nodes, 0);
+        Block { nodes, order: prims.iter().map(Prim::index).collect(), bounds: root.boxes }
+    }
+
+    /// How many primitives the block holds.
+    pub fn len(&self) -> usize {
+        self.order.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.order.is_empty()
+    }
+}
+
+fn prims_from(bounds: &[Box32], first: usize) -> Vec<Prim> {
+    bounds.iter().enumerate().map(|(i, b)| Prim::new(b, (first + i) as u32)).collect()
+}
+
+impl Bvh {
+    /// The tree over all of `bounds`, whose first primitives already have trees in
+    /// `blocks`, in input order. The blocks and a tree over the rest are joined under a
+    /// few top nodes when their boxes overlap little, as when a scene's objects come
+    /// in spatial order (a loop over a grid); otherwise the tree is built again as by
+    /// [`Bvh::build`]. Either way the result depends only on the input, not on the
+    /// thread count.
+    pub fn assemble(bounds: Vec<Box32>, blocks: Vec<Block>) -> Bvh {
+        let covered: usize = blocks.iter().map(Block::len).sum();
+        if blocks.is_empty() || covered > bounds.len() {
+            return Bvh::build(bounds);
+        }
+        let mut tail = prims_from(&bounds[covered..], covered);
+        let tail_bounds = (!tail.is_empty()).then(|| NodeBounds::of(&tail));
+        let boxes: Vec<Box32> = blocks.iter().map(|b| b.bounds).chain(tail_bounds.map(|t| t.boxes)).collect();
+        if !little_overlap(&boxes) {
+            drop((tail, blocks));
+            return Bvh::build(bounds);
+        }
+        drop(bounds);
+        let mut order = Vec::with_capacity(covered + tail.len());
+        let mut parts = Vec::with_capacity(boxes.len());
+        for b in blocks {
+            order.extend_from_slice(&b.order);
+            parts.push((b.bounds, Subtree::Block(b.nodes)));
+        }
+        if let Some(root) = tail_bounds {
+            let tree = build_subtree(&mut tail, covered, root);
+            order.extend(tail.iter().map(Prim::index));
+            parts.push((root.boxes, tree));
+        }
+        drop(tail);
+        let tree = join(parts);
+        let mut nodes = Vec::with_capacity(tree.node_count());
+        nodes.push(Node::default());
+        tree.emit(0, &mut nodes);
+        Bvh { nodes, order }
+    }
+}
+
+/// Whether the boxes share at most [`MAX_BLOCK_OVERLAP`] of their total volume
+/// pairwise. Each box is first thickened to a thousandth of the whole's size along
+/// every axis, so that flat boxes (objects in one plane) count.
+fn little_overlap(boxes: &[Box32]) -> bool {
+    let whole = boxes.iter().fold(Box32::EMPTY, |a, b| a.union(b));
+    let least = (whole.max - whole.min).max(glam::Vec3::ZERO) * 1e-3;
+    let volume = |min: glam::Vec3, max: glam::Vec3| (max - min).max(least).element_product();
+    let total: f32 = boxes.iter().map(|b| volume(b.min, b.max)).sum();
+    let mut shared = 0.0;
+    for (i, a) in boxes.iter().enumerate() {
+        for b in &boxes[i + 1..] {
+            let (min, max) = (a.min.max(b.min), a.max.min(b.max));
+            if (max - min).cmpge(glam::Vec3::ZERO).all() {
+                shared += volume(min, max);
+            }
+        }
+    }
+    shared <= MAX_BLOCK_OVERLAP * total
+}
+
+/// Joins subtrees under splits at the median of their boxes' centres along the axis
+/// where the centres spread most.
+fn join(mut parts: Vec<(Box32, Subtree)>) -> Subtree {
+    if parts.len() == 1 {
+        return parts.pop().expect("one part").1;
+    }
+    let bounds = parts.iter().fold(Box32::EMPTY, |a, (b, _)| a.union(b));
+    let centre = |b: &Box32| b.min + b.max;
+    let (lo, hi) = parts.iter().fold((glam::Vec3::INFINITY, glam::Vec3::NEG_INFINITY), |(lo, hi), (b, _)| {
+        (lo.min(centre(b)), hi.max(centre(b)))
+    });
+    let axis = (hi - lo).max_position();
+    parts.sort_by(|(a, _), (b, _)| centre(a)[axis].total_cmp(&centre(b)[axis]));
+    let right = parts.split_off(parts.len() / 2);
+    Subtree::Split { bounds, left: Box::new(join(parts)), right: Box::new(join(right)) }
 }
 
 /// A subtree during the build: the top levels are splits built in parallel, each

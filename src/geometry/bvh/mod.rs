@@ -11,6 +11,8 @@
 
 mod build;
 
+pub use build::{BLOCK, Block};
+
 use glam::{Vec3, Vec3A};
 
 use super::{Aabb, Ray};
@@ -57,6 +59,10 @@ impl Box32 {
         let (min, max) = (b.min.as_vec3(), b.max.as_vec3());
         let pad = (min.abs().max(max.abs()) + Vec3::ONE) * 1e-6;
         Box32 { min: min - pad, max: max + pad }
+    }
+
+    pub(super) fn union(&self, o: &Box32) -> Box32 {
+        Box32 { min: self.min.min(o.min), max: self.max.max(o.max) }
     }
 
     pub(super) fn area(&self) -> f32 {
@@ -238,20 +244,97 @@ mod tests {
         for n in [1, 2, 5, 100, 40_000] {
             let b = boxes(n);
             let bvh = Bvh::build(b.iter().map(Box32::from_aabb).collect());
-            let mut seen = vec![0; n];
-            for i in &bvh.order {
-                seen[*i as usize] += 1;
-            }
-            assert!(seen.iter().all(|&c| c == 1));
-            let leaf_total: usize = bvh.nodes.iter().filter(|n| n.is_leaf()).map(|n| n.count as usize).sum();
-            assert_eq!(leaf_total, n);
-            for node in bvh.nodes.iter().filter(|n| !n.is_leaf()) {
-                for child in [&bvh.nodes[node.first as usize], &bvh.nodes[node.first as usize + 1]] {
-                    for k in 0..3 {
-                        assert!(child.min[k] >= node.min[k] && child.max[k] <= node.max[k]);
-                    }
+            assert_well_formed(&bvh, n);
+        }
+    }
+
+    /// Every primitive appears in exactly one leaf, and every box contains its
+    /// children's.
+    fn assert_well_formed(bvh: &Bvh, n: usize) {
+        let mut seen = vec![0; n];
+        for i in &bvh.order {
+            seen[*i as usize] += 1;
+        }
+        assert!(seen.iter().all(|&c| c == 1));
+        let leaf_total: usize = bvh.nodes.iter().filter(|n| n.is_leaf()).map(|n| n.count as usize).sum();
+        assert_eq!(leaf_total, n);
+        for node in bvh.nodes.iter().filter(|n| !n.is_leaf()) {
+            for child in [&bvh.nodes[node.first as usize], &bvh.nodes[node.first as usize + 1]] {
+                for k in 0..3 {
+                    assert!(child.min[k] >= node.min[k] && child.max[k] <= node.max[k]);
                 }
             }
+        }
+    }
+
+    /// Boxes on a line along x, in order, so that runs of them do not overlap.
+    fn row(n: usize) -> Vec<Box32> {
+        (0..n)
+            .map(|i| {
+                let c = DVec3::new(i as f64, 0.0, 0.0);
+                Box32::from_aabb(&Aabb::new(c - DVec3::splat(0.4), c + DVec3::splat(0.4)))
+            })
+            .collect()
+    }
+
+    /// Blocks over runs that lie apart are kept whole: the root's children are the two
+    /// blocks' roots, each with its block's box.
+    #[test]
+    fn blocks_that_lie_apart_are_joined_under_a_root() {
+        let b = row(3000);
+        let blocks = vec![Block::build(&b[..1000], 0), Block::build(&b[1000..2000], 1000)];
+        let boxes: Vec<Box32> = blocks.iter().map(|k| k.bounds).collect();
+        let bvh = Bvh::assemble(b.clone(), blocks);
+        assert_well_formed(&bvh, 3000);
+        let root = bvh.nodes[0];
+        let (left, right) = (bvh.nodes[root.first as usize], bvh.nodes[root.first as usize + 1]);
+        // Block 0 on one side; block 1 and the rest, built here, on the other.
+        assert_eq!((left.min, left.max), (boxes[0].min.to_array(), boxes[0].max.to_array()));
+        assert!(right.min[0] > 999.0 && right.min[0] < 1000.0 && right.max[0] > 2999.0 && right.max[0] < 3000.0);
+        assert_eq!(&bvh.order[..1000], &Block::build(&b[..1000], 0).order[..]);
+    }
+
+    /// Blocks whose boxes overlap (objects in no spatial order) are not joined: the
+    /// tree is the one built over everything at once.
+    #[test]
+    fn overlapping_blocks_give_the_tree_built_at_once() {
+        let b: Vec<Box32> = boxes(5000).iter().map(Box32::from_aabb).collect();
+        let blocks = vec![Block::build(&b[..2000], 0), Block::build(&b[2000..4000], 2000)];
+        let joined = Bvh::assemble(b.clone(), blocks);
+        let whole = Bvh::build(b);
+        assert_eq!(joined.nodes, whole.nodes);
+        assert_eq!(joined.order, whole.order);
+    }
+
+    /// A joined tree finds the same nearest boxes as a linear scan, also when the
+    /// blocks cover every primitive and nothing is left to build.
+    #[test]
+    fn joined_blocks_traverse_like_brute_force() {
+        let b = row(4096);
+        let blocks = (0..4).map(|k| Block::build(&b[k * 1024..(k + 1) * 1024], k * 1024)).collect();
+        let bvh = Bvh::assemble(b.clone(), blocks);
+        assert_well_formed(&bvh, 4096);
+        let mut s = 5;
+        for _ in 0..300 {
+            let x = lcg(&mut s) * 4100.0 - 2.0;
+            let ray = Ray::new(DVec3::new(x, lcg(&mut s) - 0.5, -5.0), DVec3::new(0.0, 0.0, 1.0));
+            let expected = b.iter().position(|bx| {
+                let o = ray.origin.as_vec3();
+                o.x >= bx.min.x && o.x <= bx.max.x && o.y >= bx.min.y && o.y <= bx.max.y
+            });
+            let mut found = None;
+            let mut t_max = f64::INFINITY;
+            bvh.traverse(&ray, 0.0, &mut t_max, |range, _| {
+                for i in range {
+                    let bx = &b[bvh.order[i] as usize];
+                    let o = ray.origin.as_vec3();
+                    if o.x >= bx.min.x && o.x <= bx.max.x && o.y >= bx.min.y && o.y <= bx.max.y {
+                        found = Some(bvh.order[i] as usize);
+                    }
+                }
+                false
+            });
+            assert_eq!(found, expected, "ray at x = {x}");
         }
     }
 
