@@ -87,11 +87,26 @@ impl ShapeStore {
             }
             Geom::Shape { xform, shape } => {
                 let x = &self.xforms[*xform as usize];
-                let h = shape.intersect(&x.ray_to_object(ray), range)?;
+                let h = match shape {
+                    // Every shadow ray meets every plane: the plane needs only heights.
+                    Shape::Plane => {
+                        let (oy, dy) = x.heights_to_object(ray);
+                        super::plane::intersect_heights(oy, dy, range)?
+                    }
+                    _ => shape.intersect(&x.ray_to_object(ray), range)?,
+                };
                 Some(hit(h.t, x.normal_to_world(h.normal)))
             }
             Geom::Csg(i) => self.csgs[*i as usize].nearest(ray, range),
         }
+    }
+
+    /// Whether `ray` crosses, inside `range`, the plane whose matrices are `xform`:
+    /// exactly when [`ShapeStore::nearest`] finds a hit on it.
+    #[inline]
+    pub fn crosses_plane(&self, xform: u32, ray: &Ray, range: Interval) -> bool {
+        let (oy, dy) = self.xforms[xform as usize].heights_to_object(ray);
+        super::plane::intersect_heights(oy, dy, range).is_some()
     }
 
     /// Every hit of `ray` with `inst` inside `range`, appended to `out` in ascending
@@ -151,4 +166,52 @@ fn sphere_roots(ray: &Ray, centre: DVec3, radius: f64) -> Option<(f64, f64)> {
     let o = ray.origin - centre;
     let d = ray.dir;
     solve_quadratic(d.length_squared(), o.dot(d), o.length_squared() - radius * radius)
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::{DAffine3, DQuat};
+
+    use super::*;
+
+    /// The plane tests that use heights alone agree with the full hit, ray by ray, for a
+    /// tilted, moved plane and rays from all sides, including ones parallel to it.
+    #[test]
+    fn crossing_a_plane_agrees_with_its_nearest_hit() {
+        let world_from_object = DAffine3::from_rotation_translation(
+            DQuat::from_euler(glam::EulerRot::XYZ, 0.3, -0.7, 0.2),
+            DVec3::new(1.0, -2.0, 0.5),
+        );
+        let store = ShapeStore { xforms: vec![Xform::new(&world_from_object.inverse())], csgs: Vec::new() };
+        let plane = Instance {
+            geom: Geom::Shape { xform: 0, shape: Shape::Plane },
+            material: 0,
+            medium: 0,
+            no_shadow: false,
+            no_image: false,
+            no_reflection: false,
+        };
+        let mut seed = 11u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 8.0 - 4.0
+        };
+        let (mut crossing, mut missing) = (0, 0);
+        for k in 0..2000 {
+            let origin = DVec3::new(next(), next(), next());
+            let dir = if k % 100 == 0 {
+                world_from_object.transform_vector3(DVec3::X)
+            } else {
+                DVec3::new(next(), next(), next())
+            };
+            let ray = Ray::new(origin, dir);
+            let range = Interval::new(Interval::EPSILON, next().abs() + 0.5);
+            // The general path: the whole ray carried into object space.
+            let hit = Shape::Plane.intersect(&store.xforms[0].ray_to_object(&ray), range).is_some();
+            assert_eq!(store.crosses_plane(0, &ray, range), hit, "ray {origin} {dir}");
+            assert_eq!(store.nearest(&plane, &ray, range).is_some(), hit, "ray {origin} {dir}");
+            if hit { crossing += 1 } else { missing += 1 }
+        }
+        assert!(crossing > 100 && missing > 100, "{crossing} crossing, {missing} missing");
+    }
 }

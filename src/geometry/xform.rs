@@ -38,6 +38,14 @@ impl Xform {
         }
     }
 
+    /// The object-space heights (y) of the ray's origin and direction: the parts of
+    /// [`Xform::ray_to_object`] a plane needs, computed exactly as it computes them.
+    #[inline]
+    pub fn heights_to_object(&self, ray: &Ray) -> (f64, f64) {
+        let (r1, t1) = self.row(1);
+        (r1.dot(ray.origin) + t1, r1.dot(ray.dir))
+    }
+
     /// A world-space point in object space.
     #[inline]
     pub fn point_to_object(&self, p: DVec3) -> DVec3 {

@@ -173,60 +173,66 @@ fn square_to_disc(a: f64, b: f64) -> (f64, f64) {
 /// the grid are sampled (each grid point once); the block is split into four while it
 /// is larger than one cell and either the level is below `adaptive` or two adjacent
 /// corners differ by more than 0.1 (summed over the channels); the result is the mean
-/// of the four corners (or of the four sub-blocks).
-pub struct AreaSampler<'a, F: FnMut(u32, u32) -> DVec3> {
+/// of the four corners (or of the four sub-blocks). `sample(u, v)` is the light let
+/// through from grid point (u, v).
+pub fn area_visibility(area: &AreaLight, sample: impl FnMut(u32, u32) -> DVec3) -> DVec3 {
+    // This runs for every area light at every shaded point: the samples of common grids
+    // live on the stack, in an array no larger than needed, built where it is used.
+    match area.size1 as usize * area.size2 as usize {
+        n if n <= 25 => AreaSampler { area, sample, grid: Inline::<25>::new() }.visibility(),
+        n if n <= 81 => AreaSampler { area, sample, grid: Inline::<81>::new() }.visibility(),
+        n => AreaSampler { area, sample, grid: vec![None; n] }.visibility(),
+    }
+}
+
+struct AreaSampler<'a, F: FnMut(u32, u32) -> DVec3, G: Samples> {
     area: &'a AreaLight,
     sample: F,
-    grid: Grid,
+    grid: G,
 }
 
-/// Grids up to this many points keep their samples on the stack: the sampler runs for
-/// every light at every shaded point.
-const INLINE_GRID: usize = 81;
-
-/// The samples taken so far, by grid index. The inline variant is large on purpose: it
-/// lives on the stack for one shaded point, instead of a heap allocation per point.
-#[allow(clippy::large_enum_variant)]
-enum Grid {
-    Inline { taken: u128, samples: [DVec3; INLINE_GRID] },
-    Heap(Vec<Option<DVec3>>),
+/// The samples taken so far, by grid index.
+trait Samples {
+    fn get(&self, i: usize) -> Option<DVec3>;
+    fn set(&mut self, i: usize, c: DVec3);
 }
 
-impl Grid {
-    fn new(n: usize) -> Grid {
-        if n <= INLINE_GRID {
-            Grid::Inline { taken: 0, samples: [DVec3::ZERO; INLINE_GRID] }
-        } else {
-            Grid::Heap(vec![None; n])
-        }
+/// Up to N samples (N at most 128), with a bit for each one taken.
+struct Inline<const N: usize> {
+    taken: u128,
+    samples: [DVec3; N],
+}
+
+impl<const N: usize> Inline<N> {
+    fn new() -> Self {
+        Inline { taken: 0, samples: [DVec3::ZERO; N] }
     }
+}
 
+impl<const N: usize> Samples for Inline<N> {
     fn get(&self, i: usize) -> Option<DVec3> {
-        match self {
-            Grid::Inline { taken, samples } => (taken >> i & 1 == 1).then(|| samples[i]),
-            Grid::Heap(v) => v[i],
-        }
+        (self.taken >> i & 1 == 1).then(|| self.samples[i])
     }
 
     fn set(&mut self, i: usize, c: DVec3) {
-        match self {
-            Grid::Inline { taken, samples } => {
-                *taken |= 1 << i;
-                samples[i] = c;
-            }
-            Grid::Heap(v) => v[i] = Some(c),
-        }
+        self.taken |= 1 << i;
+        self.samples[i] = c;
     }
 }
 
-impl<'a, F: FnMut(u32, u32) -> DVec3> AreaSampler<'a, F> {
-    pub fn new(area: &'a AreaLight, sample: F) -> Self {
-        let n = (area.size1 * area.size2) as usize;
-        AreaSampler { area, sample, grid: Grid::new(n) }
+impl Samples for Vec<Option<DVec3>> {
+    fn get(&self, i: usize) -> Option<DVec3> {
+        self[i]
     }
 
+    fn set(&mut self, i: usize, c: DVec3) {
+        self[i] = Some(c);
+    }
+}
+
+impl<F: FnMut(u32, u32) -> DVec3, G: Samples> AreaSampler<'_, F, G> {
     /// The light's visibility (its shadow colour) over the whole grid.
-    pub fn visibility(&mut self) -> DVec3 {
+    fn visibility(&mut self) -> DVec3 {
         self.block(0, 0, self.area.size1 - 1, self.area.size2 - 1, 0)
     }
 
@@ -333,19 +339,17 @@ mod tests {
         };
         // Fully lit: only the four corners are sampled.
         let mut calls = 0;
-        let v = AreaSampler::new(&area, |_, _| {
+        let v = area_visibility(&area, |_, _| {
             calls += 1;
             DVec3::ONE
-        })
-        .visibility();
+        });
         assert_eq!((v, calls), (DVec3::ONE, 4));
         // Half shadowed (u < 2 dark): the split follows the edge.
         let mut calls = 0;
-        let v = AreaSampler::new(&area, |u, _| {
+        let v = area_visibility(&area, |u, _| {
             calls += 1;
             if u < 2 { DVec3::ZERO } else { DVec3::ONE }
-        })
-        .visibility();
+        });
         assert!(calls > 4 && calls <= 25, "{calls}");
         assert!(v.x > 0.4 && v.x < 0.7, "{v}");
     }

@@ -10,12 +10,12 @@ use glam::DVec3;
 use super::RayCounts;
 use super::atmosphere;
 use super::dispersion::Band;
-use super::lights::{self, AreaSampler, Incidence};
+use super::lights::{self, Incidence};
 use super::pigment;
 use super::shading::{self, Surface};
 use super::surface::{self, Layer, Materials};
 use crate::geometry::bvh::Bvh;
-use crate::geometry::{Hit, Instance, Interval, Ray, ShapeStore};
+use crate::geometry::{Geom, Hit, Instance, Interval, Ray, Shape, ShapeStore};
 use crate::pattern::patterns::PatternContext;
 use crate::scene::Scene;
 use crate::scene::flat::NONE;
@@ -53,6 +53,8 @@ pub struct Tracer {
     objects: Vec<Instance>,
     bvh: Bvh,
     planes: Vec<Instance>,
+    /// The planes among them as shadow rays see them.
+    shadow_planes: ShadowPlanes,
     /// The objects of lights' `projected_through`, which are not drawn.
     projectors: Vec<Vec<Instance>>,
     store: ShapeStore,
@@ -64,6 +66,32 @@ pub struct Tracer {
     sky: Vec<FlatPigment>,
     pub settings: GlobalSettings,
     pub camera: Camera,
+}
+
+/// The unbounded objects as shadow rays test them: every shadow ray meets every one,
+/// so opaque planes that cast shadows are tested by their heights alone, and only the
+/// rest in full.
+#[derive(Debug, Default)]
+struct ShadowPlanes {
+    /// The matrices of opaque, shadow-casting planes.
+    opaque: Vec<u32>,
+    /// The other unbounded objects, by index.
+    others: Vec<usize>,
+}
+
+impl ShadowPlanes {
+    fn new(planes: &[Instance], materials: &Materials) -> ShadowPlanes {
+        let mut sorted = ShadowPlanes::default();
+        for (i, inst) in planes.iter().enumerate() {
+            match inst.geom {
+                Geom::Shape { xform, shape: Shape::Plane } if !inst.no_shadow && materials.is_opaque(inst.material) => {
+                    sorted.opaque.push(xform)
+                }
+                _ => sorted.others.push(i),
+            }
+        }
+        sorted
+    }
 }
 
 /// Per-ray recursion state.
@@ -203,10 +231,12 @@ impl Tracer {
         let mut bvh = Bvh::assemble(scene.bounds, scene.blocks);
         let mut objects = scene.objects;
         bvh.permute_into_leaf_order(&mut objects);
+        let shadow_planes = ShadowPlanes::new(&scene.unbounded, &materials);
         Tracer {
             objects,
             bvh,
             planes: scene.unbounded,
+            shadow_planes,
             projectors: scene.projectors,
             store: scene.store,
             materials,
@@ -262,7 +292,7 @@ impl Tracer {
             if inst.no_shadow {
                 return false;
             }
-            if matches!(inst.geom, crate::geometry::Geom::Csg(_)) || !self.materials.is_opaque(inst.material) {
+            if matches!(inst.geom, Geom::Csg(_)) || !self.materials.is_opaque(inst.material) {
                 crossings.clear();
                 self.store.crossings(inst, &ray, range, &mut crossings);
                 for h in crossings.iter().filter(|h| !h.no_shadow) {
@@ -282,7 +312,9 @@ impl Tracer {
             }
             self.store.nearest(inst, &ray, range).is_some()
         };
-        if self.planes.iter().any(&mut blocks) {
+        if self.shadow_planes.opaque.iter().any(|&x| self.store.crosses_plane(x, &ray, range))
+            || self.shadow_planes.others.iter().any(|&i| blocks(&self.planes[i]))
+        {
             return DVec3::ZERO;
         }
         let mut blocked = false;
@@ -299,15 +331,14 @@ impl Tracer {
     fn visibility(&self, i: usize, p: DVec3, inc: &Incidence, counts: &mut RayCounts) -> DVec3 {
         let light = &self.lights[i];
         match light.area {
-            Some(area) if inc.area => AreaSampler::new(&area, |u, v| {
+            Some(area) if inc.area => lights::area_visibility(&area, |u, v| {
                 let jitter = if area.jitter { lights::jitter(p, i, u, v) } else { (0.0, 0.0) };
                 let q = lights::area_point(light, &area, p, u, v, jitter);
                 // A parallel light's grid is centred where the point's own ray meets the
                 // light's plane, as in POV-Ray, so its shadows look alike everywhere.
                 let to = if light.parallel { inc.l * inc.dist + (q - light.location) } else { q - p };
                 self.ray_to_light(light, p, to.normalize_or_zero(), to.length(), counts)
-            })
-            .visibility(),
+            }),
             _ => self.ray_to_light(light, p, inc.l, inc.dist, counts),
         }
     }
