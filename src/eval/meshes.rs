@@ -762,8 +762,11 @@ impl HfBody<'_> {
         if self.node.is_none() {
             let b = self.block;
             let Some((HfSource::Grid { width, depth, heights }, span)) = self.source.take() else {
-                return error("this height_field has no heights", b.keyword, "nothing to build it from")
-                    .map_err(|e| e.with_help("start it with `function W, H { ... }` or an image: `png \"file.png\"`"));
+                return error("this height_field has no heights", b.keyword, "nothing to build it from").map_err(|e| {
+                    e.with_help(
+                        "start it with `function W, H { ... }` or an image: `png \"file.png\"` or `\"file.png\"`",
+                    )
+                });
             };
             let hf = HeightField::new(width, depth, heights, self.smooth, self.water_level).map_err(|_| {
                 Diagnostic::error(
@@ -842,9 +845,10 @@ impl HfBody<'_> {
     }
 
     /// `png "file"` and the other image types: grey value / maximum.
-    fn image_grid(&mut self, ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
-        let e = ev.one_arg(s)?;
-        let file = ev.image_file(Some(s.kw), e)?;
+    /// The heights from the image file `e` names, of type `kw` (`png "file.png"`) or,
+    /// without one, of the type its extension says (`"file.png"`).
+    fn image_grid(&mut self, ev: &mut Evaluator<'_>, kw: Option<Kw>, e: &crate::syntax::ast::Expr) -> EvalResult<()> {
+        let file = ev.image_file(kw, e)?;
         let (width, depth) = (file.image.width() as usize, file.image.height() as usize);
         let grey = file.image.to_luma16();
         // Image row 0 is the top, at z = 1.
@@ -870,10 +874,12 @@ impl Sink for HfBody<'_> {
             {
                 self.function_grid(ev, e)
             }
+            ItemKind::Value(e) if self.source.is_none() && self.node.is_none() => self.image_grid(ev, None, e),
             ItemKind::Setting(s)
                 if self.source.is_none() && self.node.is_none() && super::images::is_image_type(s.kw) =>
             {
-                self.image_grid(ev, s)
+                let e = ev.one_arg(s)?;
+                self.image_grid(ev, Some(s.kw), e)
             }
             ItemKind::Setting(s) if s.kw == Kw::Smooth => {
                 self.late(item)?;
