@@ -118,3 +118,38 @@ fn a_bump_map_tilts_the_lit_surface_by_its_heights() {
     let want = 1.0 / (1.0f32 + 0.3515 * 0.3515).sqrt();
     assert_close(px[0], [want; 3]);
 }
+
+/// A 3 x 3 paletted PNG, palette index 51 in the middle and 0 around it, whose palette
+/// makes index 0 white and index 51 black: grey values would give the opposite heights.
+fn paletted_png(path: &Path) {
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, 3, 3);
+    encoder.set_color(png::ColorType::Indexed);
+    encoder.set_depth(png::BitDepth::Eight);
+    let mut palette = vec![0u8; 256 * 3];
+    palette[..3].copy_from_slice(&[255, 255, 255]);
+    encoder.set_palette(palette);
+    let mut writer = encoder.write_header().unwrap();
+    writer.write_image_data(&[0, 0, 0, 0, 51, 0, 0, 0, 0]).unwrap();
+    writer.finish().unwrap();
+    std::fs::write(path, bytes).unwrap();
+}
+
+#[test]
+fn a_paletted_height_field_takes_its_heights_from_the_palette_indices() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let png = dir.join("hf_paletted.png");
+    paletted_png(&png);
+    let scene = format!(
+        "#version 3.7;
+         #declare H = height_field {{ png {:?} }}
+         #declare Up = trace(H, <0.5, 10, 0.5>, -y);
+         #declare Edge = trace(H, <0, 10, 0>, -y);
+         #debug concat(str(Up.y, 0, 6), \" \", str(Edge.y, 0, 6))",
+        png.display().to_string()
+    );
+    let loaded = rayscene::load::load_scene_text("hf.pov", &scene, &Options::default())
+        .unwrap_or_else(|f| panic!("{}", common::render_reports(&f.diagnostics, &f.sources)));
+    // The middle grid point stands 51 / 255 high, the corner at index 0 at 0.
+    assert_eq!(loaded.debug.trim(), "0.200000 0.000000");
+}

@@ -289,6 +289,23 @@ impl Evaluator<'_> {
         Ok((component, texture))
     }
 
+    /// `component strength, radius, <centre>`: POV-Ray's older form of a blob's
+    /// `sphere { <centre>, radius, strength }`.
+    fn old_blob_component(&mut self, s: &Setting) -> EvalResult<blob::Component> {
+        let [strength, radius, centre] = &s.args[..] else {
+            return error("`component` takes a strength, a radius and a centre", s.keyword_span, "three values")
+                .map_err(|e| e.with_help("write it as `component 1.0, 0.5, <0, 1, 0>`"));
+        };
+        let (strength_span, radius_span) = (strength.span, radius.span);
+        let strength = self.eval_float_named(strength, "strength")?;
+        let radius = self.eval_float_named(radius, "radius")?;
+        let centre = self.eval_vec3(centre, "a vector centre")?;
+        blob::Component::new(blob::Field::Sphere { centre }, radius, strength, DAffine3::IDENTITY).map_err(|e| {
+            let span = if matches!(e, ShapeParamError::NotPositive { .. }) { radius_span } else { strength_span };
+            param_error(Kw::Blob, &e, span)
+        })
+    }
+
     /// `contained_by { box { a, b } }` or `contained_by { sphere { c, r } }`.
     fn container(&mut self, b: &Block) -> EvalResult<(Container, Span)> {
         let shapes: Vec<&Block> = b
@@ -365,6 +382,12 @@ impl Sink for ImplicitBody {
                 let (c, texture) = ev.blob_component(b)?;
                 self.components.push((c, b.span));
                 self.part_textures.push(texture);
+                Ok(())
+            }
+            (ItemKind::Setting(s), Kw::Blob) if s.kw == Kw::Component => {
+                let c = ev.old_blob_component(s)?;
+                self.components.push((c, item.span));
+                self.part_textures.push(None);
                 Ok(())
             }
             (ItemKind::Setting(s), Kw::Blob) if s.kw == Kw::Threshold => {

@@ -850,13 +850,21 @@ impl HfBody<'_> {
     fn image_grid(&mut self, ev: &mut Evaluator<'_>, kw: Option<Kw>, e: &crate::syntax::ast::Expr) -> EvalResult<()> {
         let file = ev.image_file(kw, e)?;
         let (width, depth) = (file.image.width() as usize, file.image.height() as usize);
-        let grey = file.image.to_luma16();
+        // As in POV-Ray, a paletted image's heights are its palette indices (out of 255),
+        // whatever their colours; any other image's are its grey values.
+        let height: Box<dyn Fn(usize, usize) -> f32> = match &file.indices {
+            Some(indices) => Box::new(move |i, row| f32::from(indices[row * width + i]) / 255.0),
+            None => {
+                let grey = file.image.to_luma16();
+                Box::new(move |i, row| f32::from(grey.get_pixel(i as u32, row as u32).0[0]) / 65535.0)
+            }
+        };
         // Image row 0 is the top, at z = 1.
         let mut heights = Vec::with_capacity(width * depth);
         for j in 0..depth {
             let row = depth - 1 - j;
             for i in 0..width {
-                heights.push(f32::from(grey.get_pixel(i as u32, row as u32).0[0]) / 65535.0);
+                heights.push(height(i, row));
             }
         }
         self.source = Some((HfSource::Grid { width, depth, heights }, e.span));

@@ -373,7 +373,7 @@ kw_table! {
     ColorMap "color_map" Info::part(PIGMENT);
     Colour "colour" Info::expr();
     ColourMap "colour_map" Info::part(PIGMENT);
-    Component "component" Info::unsupported();
+    Component "component" Info::set(3, 3, "a `blob { }`");
     Composite "composite" Info::unsupported();
     Concat "concat" Info::expr();
     Cone "cone" Info::shape(&CONE);
