@@ -6,6 +6,8 @@
 //! POV-Ray's `timrom.ttf`, `cyrvetic.ttf` and others are installed). Fonts are read
 //! from there at run time. Failing those, the DejaVu fonts built into rayscene (from the
 //! `dejavu` crate) answer to their file names, so `DejaVuSans.ttf` works everywhere.
+//! A name without an extension is also tried with `.ttf` (`ttf "cyrvetic"`), as in
+//! POV-Ray.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -23,8 +25,11 @@ use crate::syntax::ast::Setting;
 
 /// The DejaVu fonts built into rayscene, by file name.
 fn builtin_font(name: &str) -> Option<&'static [u8]> {
-    let file = Path::new(name).file_name()?.to_str()?;
-    Some(match file {
+    let path = Path::new(name);
+    let file = path.file_name()?.to_str()?;
+    // A name without an extension stands for the `.ttf` file, as when looking on disk.
+    let file = if path.extension().is_none() { format!("{file}.ttf") } else { file.to_string() };
+    Some(match file.as_str() {
         "DejaVuSans.ttf" => dejavu::sans::regular(),
         "DejaVuSans-Bold.ttf" => dejavu::sans::bold(),
         "DejaVuSansMono.ttf" => dejavu::sans_mono::regular(),
@@ -143,10 +148,17 @@ impl Evaluator<'_> {
         if Path::new(name).is_absolute() {
             dirs = vec![(PathBuf::new(), PathBuf::new())];
         }
+        // As in POV-Ray, a name without an extension is also tried with `.ttf`.
+        let mut names = vec![name.to_string()];
+        if Path::new(name).extension().is_none() {
+            names.push(format!("{name}.ttf"));
+        }
         for (dir, _) in &dirs {
-            let candidate = dir.join(name);
-            if candidate.is_file() {
-                return Ok(candidate);
+            for n in &names {
+                let candidate = dir.join(n);
+                if candidate.is_file() {
+                    return Ok(candidate);
+                }
             }
         }
         let mut searched: Vec<String> = Vec::new();
