@@ -31,6 +31,7 @@ impl Evaluator<'_> {
             kind: None,
             u_steps: 0,
             v_steps: 0,
+            flatness: 0.0,
         };
         self.run(&b.items, &mut body)?;
         if body.kind.is_none() {
@@ -40,7 +41,7 @@ impl Evaluator<'_> {
                 .into());
         }
         let points = control_points(&body.points, b.keyword)?;
-        let patch = BicubicPatch::new(points, body.u_steps, body.v_steps).map_err(|e| {
+        let patch = BicubicPatch::new(points, body.u_steps, body.v_steps, body.flatness).map_err(|e| {
             Stop::from(
                 Diagnostic::error("rayscene::parameters", format!("this bicubic_patch: {e}"), b.keyword)
                     .with_label("here")
@@ -88,6 +89,7 @@ struct PatchBody {
     kind: Option<u8>,
     u_steps: u32,
     v_steps: u32,
+    flatness: f64,
 }
 
 impl Sink for PatchBody {
@@ -127,6 +129,7 @@ impl Sink for PatchBody {
                     return error(format!("`flatness` must not be negative, found {f}"), arg_span(s), "negative")
                         .map_err(|d| d.with_help("0 (the default) subdivides the patch fully"));
                 }
+                self.flatness = f;
                 Ok(())
             }
             ItemKind::Setting(s) if matches!(s.kw, Kw::USteps | Kw::VSteps) => {

@@ -3,15 +3,20 @@
 //!
 //! The surface is `S(u, v) = sum B_i(u) B_j(v) P[4i + j]` with the cubic Bernstein
 //! polynomials `B`, for u and v in [0, 1]: u runs down the four rows of points, v
-//! along each row. Like POV-Ray, the patch is traced as a grid of `2^u_steps` by
-//! `2^v_steps` cells, each cut into two triangles along the diagonal from its (u, v)
-//! corner to its (u + du, v + dv) corner, with the surface's exact normal at every grid
-//! point blended across each triangle. The triangles live in a [`Mesh`] with its own
-//! bounding tree. A patch is not a solid: it has no inside.
+//! along each row. Like POV-Ray, the patch is traced as cells of a grid of `2^u_steps`
+//! by `2^v_steps`, each cut into two triangles along the diagonal from its (u, v)
+//! corner to its (u + du, v + dv) corner, with the surface's exact normal at every
+//! corner blended across each triangle. With `flatness 0` every cell of the grid is
+//! used; with a flatness above 0 the patch is halved in both directions (each until its
+//! steps are used up) only while it is not flat enough, so a gently curved part keeps
+//! larger cells; how flat it is is measured where the patch is placed in the world
+//! ([`BicubicPatch::placed`]). Where a large cell meets smaller ones the surface may
+//! crack, as in POV-Ray. The triangles live in a [`Mesh`] with its own bounding tree. A patch is
+//! not a solid: it has no inside.
 
 use std::sync::Arc;
 
-use glam::DVec3;
+use glam::{DMat3, DVec3};
 
 use super::crossing::{Param, ShapeParamError, check_finite_vecs};
 use super::mesh::{FLAT, Mesh, MeshData, MeshTriangle};
@@ -27,7 +32,20 @@ pub struct BicubicPatch {
     pub points: [DVec3; 16],
     pub u_steps: u32,
     pub v_steps: u32,
+    pub flatness: f64,
     mesh: Mesh,
+}
+
+/// A sub-patch's sixteen control points, row by row like the patch's.
+type Net = [DVec3; 16];
+
+/// A cell of the finest grid's lines: rows `r0..r1` (along u), columns `c0..c1`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Cell {
+    r0: u32,
+    r1: u32,
+    c0: u32,
+    c1: u32,
 }
 
 /// The cubic Bernstein polynomials at `t`.
@@ -43,14 +61,44 @@ fn bernstein_slope(t: f64) -> [f64; 4] {
 }
 
 impl BicubicPatch {
-    /// The patch through `points` (row by row), cut into `2^u_steps` by `2^v_steps`
-    /// cells; steps beyond [`MAX_STEPS`] are capped.
-    pub fn new(points: [DVec3; 16], u_steps: u32, v_steps: u32) -> Result<BicubicPatch, ShapeParamError> {
+    /// The patch through `points` (row by row), cut into at most `2^u_steps` by
+    /// `2^v_steps` cells: all of them at `flatness` 0 (or below, or NaN), fewer where
+    /// the patch is flat enough otherwise. Steps beyond [`MAX_STEPS`] are capped.
+    pub fn new(
+        points: [DVec3; 16],
+        u_steps: u32,
+        v_steps: u32,
+        flatness: f64,
+    ) -> Result<BicubicPatch, ShapeParamError> {
         let named: Vec<(Param, DVec3)> = points.iter().enumerate().map(|(i, p)| (Param::Point(i), *p)).collect();
         check_finite_vecs(&named)?;
         let (u_steps, v_steps) = (u_steps.min(MAX_STEPS), v_steps.min(MAX_STEPS));
-        let mesh = Mesh::whole(Arc::new(triangulate(&points, 1 << u_steps, 1 << v_steps)));
-        Ok(BicubicPatch { points, u_steps, v_steps, mesh })
+        let flatness = if flatness > 0.0 { flatness } else { 0.0 };
+        Ok(BicubicPatch::cut(points, u_steps, v_steps, flatness, DMat3::IDENTITY))
+    }
+
+    /// The patch as placed in the world by `world_from_object`'s linear part. POV-Ray
+    /// measures flatness on the placed control points, so a patch scaled up is cut
+    /// finer; without a flatness the cells stay the same.
+    pub fn placed(&self, world_from_object: DMat3) -> BicubicPatch {
+        if self.flatness == 0.0 || world_from_object == DMat3::IDENTITY {
+            return self.clone();
+        }
+        BicubicPatch::cut(self.points, self.u_steps, self.v_steps, self.flatness, world_from_object)
+    }
+
+    /// The patch cut into cells, its flatness measured on the points mapped by `measure`.
+    fn cut(points: [DVec3; 16], u_steps: u32, v_steps: u32, flatness: f64, measure: DMat3) -> BicubicPatch {
+        let (rows, cols) = (1 << u_steps, 1 << v_steps);
+        let data = if flatness > 0.0 {
+            let mut cells = Vec::new();
+            let whole = Cell { r0: 0, r1: rows, c0: 0, c1: cols };
+            subdivide(&points.map(|p| measure * p), whole, flatness, &mut cells);
+            triangulate_cells(&points, rows, cols, &cells)
+        } else {
+            triangulate_grid(&points, rows as usize, cols as usize)
+        };
+        BicubicPatch { points, u_steps, v_steps, flatness, mesh: Mesh::whole(Arc::new(data)) }
     }
 
     /// The surface point at (u, v).
@@ -110,9 +158,75 @@ fn unit_normal(points: &[DVec3; 16], u: f64, v: f64) -> DVec3 {
     DVec3::Y
 }
 
+/// Whether a sub-patch may stand as one cell: every control point lies nearer than
+/// `flatness` to the plane through its first corner and the ends of its first row and
+/// of its first column. Where those give no plane (the first row shrunk to a point, as
+/// at a pinched edge) the last row's direction stands in for the first row's; a
+/// sub-patch with no plane either way is never flat.
+fn flat_enough(net: &Net, flatness: f64) -> bool {
+    let o = net[0];
+    let down = net[12] - o;
+    let mut n = (net[3] - o).cross(down);
+    if n == DVec3::ZERO {
+        n = (net[15] - net[12]).cross(down);
+    }
+    let len = n.length();
+    if len == 0.0 {
+        return false;
+    }
+    let limit = flatness * len;
+    net.iter().all(|p| (*p - o).dot(n).abs() < limit)
+}
+
+/// Appends the cells of `cell` (whose control points are `net`): itself when it is
+/// flat enough or has no steps left, else those of its halves, halved in every
+/// direction that still has steps.
+fn subdivide(net: &Net, cell: Cell, flatness: f64, out: &mut Vec<Cell>) {
+    let (split_u, split_v) = (cell.r1 - cell.r0 > 1, cell.c1 - cell.c0 > 1);
+    if !(split_u || split_v) || flat_enough(net, flatness) {
+        out.push(cell);
+        return;
+    }
+    let halves_u = if split_u {
+        let (a, b) = halve(net, 4, 1);
+        let rm = (cell.r0 + cell.r1) / 2;
+        [(a, Cell { r1: rm, ..cell }), (b, Cell { r0: rm, ..cell })].to_vec()
+    } else {
+        vec![(*net, cell)]
+    };
+    for (net, cell) in halves_u {
+        if split_v {
+            let (a, b) = halve(&net, 1, 4);
+            let cm = (cell.c0 + cell.c1) / 2;
+            subdivide(&a, Cell { c1: cm, ..cell }, flatness, out);
+            subdivide(&b, Cell { c0: cm, ..cell }, flatness, out);
+        } else {
+            subdivide(&net, cell, flatness, out);
+        }
+    }
+}
+
+/// The two halves of a net at the middle of one parameter, by de Casteljau's
+/// construction on each of its four curves in that direction: a curve's points are
+/// `stride` apart in the net and the curves start `across` apart (4, 1 halves u; 1, 4
+/// halves v).
+fn halve(net: &Net, stride: usize, across: usize) -> (Net, Net) {
+    let (mut a, mut b) = (*net, *net);
+    for k in 0..4 {
+        let at = |i: usize| k * across + i * stride;
+        let [p0, p1, p2, p3] = [net[at(0)], net[at(1)], net[at(2)], net[at(3)]];
+        let (p01, p12, p23) = ((p0 + p1) * 0.5, (p1 + p2) * 0.5, (p2 + p3) * 0.5);
+        let (p012, p123) = ((p01 + p12) * 0.5, (p12 + p23) * 0.5);
+        let mid = (p012 + p123) * 0.5;
+        [a[at(0)], a[at(1)], a[at(2)], a[at(3)]] = [p0, p01, p012, mid];
+        [b[at(0)], b[at(1)], b[at(2)], b[at(3)]] = [mid, p123, p23, p3];
+    }
+    (a, b)
+}
+
 /// The grid of `rows + 1` by `cols + 1` surface points and their normals, two smooth
 /// triangles a cell.
-fn triangulate(points: &[DVec3; 16], rows: usize, cols: usize) -> MeshData {
+fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize) -> MeshData {
     let mut vertices = Vec::with_capacity((rows + 1) * (cols + 1));
     let mut normals = Vec::with_capacity(vertices.capacity());
     for r in 0..=rows {
@@ -127,11 +241,42 @@ fn triangulate(points: &[DVec3; 16], rows: usize, cols: usize) -> MeshData {
     let mut triangles = Vec::with_capacity(2 * rows * cols);
     for r in 0..rows {
         for c in 0..cols {
-            let (a, b, d, e) = (at(r, c), at(r, c + 1), at(r + 1, c + 1), at(r + 1, c));
-            for v in [[a, b, d], [a, d, e]] {
-                triangles.push(MeshTriangle { v, n: v, texture: FLAT });
-            }
+            push_cell(&mut triangles, [at(r, c), at(r, c + 1), at(r + 1, c + 1), at(r + 1, c)]);
         }
+    }
+    MeshData::new(vertices, normals, triangles, None).expect("a patch has at least two triangles")
+}
+
+/// A cell's two triangles, its corners given around it from its (u, v) corner; the
+/// diagonal joins the first and the third.
+fn push_cell(triangles: &mut Vec<MeshTriangle>, [a, b, d, e]: [u32; 4]) {
+    for v in [[a, b, d], [a, d, e]] {
+        triangles.push(MeshTriangle { v, n: v, texture: FLAT });
+    }
+}
+
+/// Two smooth triangles a cell, over the surface points and normals at the corners of
+/// `cells` on a `rows` by `cols` grid; a corner shared by cells is one vertex.
+fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell]) -> MeshData {
+    let stride = cols as usize + 1;
+    let mut index = vec![u32::MAX; (rows as usize + 1) * stride];
+    let mut vertices = Vec::new();
+    let mut normals = Vec::new();
+    let mut vertex = |r: u32, c: u32| {
+        let slot = &mut index[r as usize * stride + c as usize];
+        if *slot == u32::MAX {
+            let (u, v) = (f64::from(r) / f64::from(rows), f64::from(c) / f64::from(cols));
+            *slot = vertices.len() as u32;
+            vertices.push(blend(points, bernstein(u), bernstein(v)));
+            normals.push(unit_normal(points, u, v));
+        }
+        *slot
+    };
+    let mut triangles = Vec::with_capacity(2 * cells.len());
+    for cell in cells {
+        let (a, b) = (vertex(cell.r0, cell.c0), vertex(cell.r0, cell.c1));
+        let (d, e) = (vertex(cell.r1, cell.c1), vertex(cell.r1, cell.c0));
+        push_cell(&mut triangles, [a, b, d, e]);
     }
     MeshData::new(vertices, normals, triangles, None).expect("a patch has at least two triangles")
 }

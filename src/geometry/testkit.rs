@@ -284,7 +284,7 @@ fn no_kernel_panics_on_degenerate_rays() {
     );
     let iso2 = iso.clone();
     let corners: [DVec3; 16] = std::array::from_fn(|k| DVec3::new((k % 4) as f64, (k / 4) as f64, (k % 3) as f64));
-    let patch = super::bicubic::BicubicPatch::new(corners, 2, 3).unwrap();
+    let patch = super::bicubic::BicubicPatch::new(corners, 2, 3, 0.0).unwrap();
     let julia = super::julia::Julia::new(super::julia::JuliaParams {
         c: glam::DVec4::new(-0.083, 0.0, -0.83, -0.025),
         max_iteration: 6,

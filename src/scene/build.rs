@@ -224,7 +224,7 @@ impl SceneBuilder {
                 self.primitives += 1;
                 let material = self.materials.intern(leaf, &self.memory)?;
                 let geom = self.geom(leaf)?;
-                let bounds = world_bounds(leaf.shape, &leaf.world_from_object);
+                let bounds = world_bounds(&leaf.shape, &leaf.world_from_object);
                 let instance = Instance {
                     geom,
                     material,
@@ -270,7 +270,7 @@ impl SceneBuilder {
             return Ok(Geom::Sphere { centre: leaf.world_from_object.translation, radius });
         }
         budget::push(&mut self.store.xforms, Xform::new(&leaf.object_from_world), &self.memory)?;
-        Ok(Geom::Shape { xform: (self.store.xforms.len() - 1) as u32, shape: leaf.shape.clone() })
+        Ok(Geom::Shape { xform: (self.store.xforms.len() - 1) as u32, shape: leaf.shape.clone().into_owned() })
     }
 
     /// The tree for a flattened CSG object. Leaves with the root's interior share the
@@ -293,9 +293,9 @@ impl SceneBuilder {
                         }),
                         None => medium,
                     };
-                    let bounds = if l.inverted { None } else { world_bounds(l.shape, &l.world_from_object) };
+                    let bounds = if l.inverted { None } else { world_bounds(&l.shape, &l.world_from_object) };
                     let leaf = Leaf {
-                        shape: l.shape.clone(),
+                        shape: l.shape.clone().into_owned(),
                         xform: Xform::new(&l.object_from_world),
                         inverted: l.inverted,
                         material: self.materials.intern(l, &self.memory)?,
@@ -424,7 +424,7 @@ impl Materials {
                 self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)?
             }
         };
-        let id = match o.shape {
+        let id = match &*o.shape {
             Shape::Blob(blob) if !o.part_textures.is_empty() => self.blend(o, blob, own, ior, memory)?,
             _ => own,
         };

@@ -60,7 +60,7 @@ impl SceneDump {
     fn write_object(&mut self, o: &FlatObject<'_>) {
         match o {
             FlatObject::Leaf(leaf) => {
-                let _ = writeln!(self.objects, "object {} {}", self.object_count, shape_text(leaf.shape));
+                let _ = writeln!(self.objects, "object {} {}", self.object_count, shape_text(&leaf.shape));
                 write_leaf(&mut self.objects, leaf, "  ");
             }
             FlatObject::Csg { nodes, .. } => {
@@ -69,7 +69,7 @@ impl SceneDump {
                     match n {
                         FlatNode::Leaf(leaf) => {
                             let inv = if leaf.inverted { " inverted" } else { "" };
-                            let _ = writeln!(self.objects, "  node {i} {}{inv}", shape_text(leaf.shape));
+                            let _ = writeln!(self.objects, "  node {i} {}{inv}", shape_text(&leaf.shape));
                             write_leaf(&mut self.objects, leaf, "    ");
                         }
                         FlatNode::Op { op, children, clip } => {
@@ -280,7 +280,8 @@ fn shape_text(shape: &Shape) -> String {
         Shape::Cylinder { open: true } => " open".to_string(),
         Shape::Cone { open, cut } => format!(" cut {}{}", num(*cut), if *open { " open" } else { "" }),
         Shape::BicubicPatch(p) => {
-            format!(" u_steps {} v_steps {} triangles {}", p.u_steps, p.v_steps, p.triangle_count())
+            let flatness = if p.flatness > 0.0 { format!(" flatness {}", num(p.flatness)) } else { String::new() };
+            format!(" u_steps {} v_steps {}{flatness} triangles {}", p.u_steps, p.v_steps, p.triangle_count())
         }
         Shape::Julia(j) => julia_text(&j.params),
         _ => String::new(),

@@ -13,7 +13,9 @@
 //! Textures follow POV-Ray: a child with no texture of its own takes its parent's, in
 //! the parent's frame, so a checker on a union stays continuous across the children.
 
+use std::borrow::Cow;
 use std::rc::Rc;
+use std::sync::Arc;
 
 use glam::{DAffine3, DMat3, DVec3};
 
@@ -26,7 +28,8 @@ use crate::geometry::Shape;
 
 /// One flattened primitive: a plain object, or a leaf of a CSG tree.
 pub struct FlatLeaf<'a> {
-    pub shape: &'a Shape,
+    /// The shape as written, or as placed where its placement changes it.
+    pub shape: Cow<'a, Shape>,
     pub world_from_object: DAffine3,
     pub object_from_world: DAffine3,
     /// Inverse transpose of the linear part of `world_from_object`.
@@ -214,7 +217,7 @@ fn leaf<'a>(
     let world_from_object = here.world_from_parent * p.base;
     let (object_from_world, normal_to_world) = invert(&world_from_object, span)?;
     Ok(FlatLeaf {
-        shape: &p.shape,
+        shape: placed(&p.shape, &world_from_object),
         part_textures: node.extra.as_ref().map_or(&[], |e| &e.part_textures),
         world_from_local: here.world_from_parent,
         world_from_object,
@@ -231,6 +234,17 @@ fn leaf<'a>(
         inverted,
         span,
     })
+}
+
+/// The shape to trace: a bicubic patch with a flatness is cut by how flat it is in the
+/// world, every other shape is the same wherever it is.
+fn placed<'a>(shape: &'a Shape, world_from_object: &DAffine3) -> Cow<'a, Shape> {
+    match shape {
+        Shape::BicubicPatch(p) if p.flatness > 0.0 => {
+            Cow::Owned(Shape::BicubicPatch(Arc::new(p.placed(world_from_object.matrix3))))
+        }
+        _ => Cow::Borrowed(shape),
+    }
 }
 
 /// A CSG tree being flattened.
