@@ -33,6 +33,9 @@ pub struct BicubicPatch {
     pub u_steps: u32,
     pub v_steps: u32,
     pub flatness: f64,
+    /// Some corner's normal is undefined (see [`unit_normal`]), so the placement
+    /// decides it.
+    pinched: bool,
     mesh: Mesh,
 }
 
@@ -77,28 +80,38 @@ impl BicubicPatch {
         Ok(BicubicPatch::cut(points, u_steps, v_steps, flatness, DMat3::IDENTITY))
     }
 
+    /// Whether [`BicubicPatch::placed`] can change the patch.
+    pub fn depends_on_placement(&self) -> bool {
+        self.flatness > 0.0 || self.pinched
+    }
+
     /// The patch as placed in the world by `world_from_object`'s linear part. POV-Ray
-    /// measures flatness on the placed control points, so a patch scaled up is cut
-    /// finer; without a flatness the cells stay the same.
+    /// cuts the placed control points: it measures flatness on them, so a patch scaled
+    /// up is cut finer, and a pinched corner's normal is the world's +x. Otherwise the
+    /// patch is the same wherever it is.
     pub fn placed(&self, world_from_object: DMat3) -> BicubicPatch {
-        if self.flatness == 0.0 || world_from_object == DMat3::IDENTITY {
+        if !self.depends_on_placement() || world_from_object == DMat3::IDENTITY {
             return self.clone();
         }
         BicubicPatch::cut(self.points, self.u_steps, self.v_steps, self.flatness, world_from_object)
     }
 
-    /// The patch cut into cells, its flatness measured on the points mapped by `measure`.
-    fn cut(points: [DVec3; 16], u_steps: u32, v_steps: u32, flatness: f64, measure: DMat3) -> BicubicPatch {
+    /// The patch cut into cells as placed by `world` (a linear map).
+    fn cut(points: [DVec3; 16], u_steps: u32, v_steps: u32, flatness: f64, world: DMat3) -> BicubicPatch {
         let (rows, cols) = (1 << u_steps, 1 << v_steps);
-        let data = if flatness > 0.0 {
+        // The object-space normal that the object's normal transform takes to +x; a
+        // mirroring placement turns the other normals over in POV-Ray's cut of the
+        // placed points, so there it is -x against them.
+        let pinch = (world.transpose() * DVec3::X * world.determinant().signum()).try_normalize().unwrap_or(DVec3::X);
+        let (data, pinched) = if flatness > 0.0 {
             let mut cells = Vec::new();
             let whole = Cell { r0: 0, r1: rows, c0: 0, c1: cols };
-            subdivide(&points.map(|p| measure * p), whole, flatness, &mut cells);
-            triangulate_cells(&points, rows, cols, &cells)
+            subdivide(&points.map(|p| world * p), whole, flatness, &mut cells);
+            triangulate_cells(&points, rows, cols, &cells, pinch)
         } else {
-            triangulate_grid(&points, rows as usize, cols as usize)
+            triangulate_grid(&points, rows as usize, cols as usize, pinch)
         };
-        BicubicPatch { points, u_steps, v_steps, flatness, mesh: Mesh::whole(Arc::new(data)) }
+        BicubicPatch { points, u_steps, v_steps, flatness, pinched, mesh: Mesh::whole(Arc::new(data)) }
     }
 
     /// The surface point at (u, v).
@@ -139,23 +152,15 @@ fn blend(points: &[DVec3; 16], bu: [f64; 4], bv: [f64; 4]) -> DVec3 {
     p
 }
 
-/// The unit normal `dS/du x dS/dv` at (u, v). Where the patch is pinched (a row of
-/// equal points, as at the top of a teapot's lid) the cross product vanishes; the
-/// normal is then taken a little way towards the middle of the patch.
-fn unit_normal(points: &[DVec3; 16], u: f64, v: f64) -> DVec3 {
+/// The unit normal `dS/du x dS/dv` at (u, v), or `None` where the patch is pinched (a
+/// row of equal points, as at the top of a teapot's lid) and the cross product
+/// vanishes. POV-Ray then takes the world's +x, whatever the surface around does.
+fn unit_normal(points: &[DVec3; 16], u: f64, v: f64) -> Option<DVec3> {
     let size = points.iter().fold(0.0_f64, |m, p| m.max((*p - points[0]).length())).max(1e-300);
-    let (mut u, mut v) = (u, v);
-    for _ in 0..8 {
-        let du = blend(points, bernstein_slope(u), bernstein(v));
-        let dv = blend(points, bernstein(u), bernstein_slope(v));
-        let n = du.cross(dv);
-        if n.length() > 1e-12 * size * size {
-            return n.normalize();
-        }
-        u += (0.5 - u) * 1e-3;
-        v += (0.5 - v) * 1e-3;
-    }
-    DVec3::Y
+    let du = blend(points, bernstein_slope(u), bernstein(v));
+    let dv = blend(points, bernstein(u), bernstein_slope(v));
+    let n = du.cross(dv);
+    (n.length() > 1e-12 * size * size).then(|| n.normalize())
 }
 
 /// Whether a sub-patch may stand as one cell: every control point lies nearer than
@@ -224,9 +229,10 @@ fn halve(net: &Net, stride: usize, across: usize) -> (Net, Net) {
     (a, b)
 }
 
-/// The grid of `rows + 1` by `cols + 1` surface points and their normals, two smooth
-/// triangles a cell.
-fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize) -> MeshData {
+/// The grid of `rows + 1` by `cols + 1` surface points and their normals (`pinch`
+/// where undefined), two smooth triangles a cell; and whether a normal was undefined.
+fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize, pinch: DVec3) -> (MeshData, bool) {
+    let mut pinched = false;
     let mut vertices = Vec::with_capacity((rows + 1) * (cols + 1));
     let mut normals = Vec::with_capacity(vertices.capacity());
     for r in 0..=rows {
@@ -234,7 +240,9 @@ fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize) -> MeshData 
         for c in 0..=cols {
             let v = c as f64 / cols as f64;
             vertices.push(blend(points, bernstein(u), bernstein(v)));
-            normals.push(unit_normal(points, u, v));
+            let n = unit_normal(points, u, v);
+            pinched |= n.is_none();
+            normals.push(n.unwrap_or(pinch));
         }
     }
     let at = |r: usize, c: usize| (r * (cols + 1) + c) as u32;
@@ -244,7 +252,7 @@ fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize) -> MeshData 
             push_cell(&mut triangles, [at(r, c), at(r, c + 1), at(r + 1, c + 1), at(r + 1, c)]);
         }
     }
-    MeshData::new(vertices, normals, triangles, None).expect("a patch has at least two triangles")
+    (MeshData::new(vertices, normals, triangles, None).expect("a patch has at least two triangles"), pinched)
 }
 
 /// A cell's two triangles, its corners given around it from its (u, v) corner; the
@@ -255,9 +263,11 @@ fn push_cell(triangles: &mut Vec<MeshTriangle>, [a, b, d, e]: [u32; 4]) {
     }
 }
 
-/// Two smooth triangles a cell, over the surface points and normals at the corners of
-/// `cells` on a `rows` by `cols` grid; a corner shared by cells is one vertex.
-fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell]) -> MeshData {
+/// Two smooth triangles a cell, over the surface points and normals (`pinch` where
+/// undefined) at the corners of `cells` on a `rows` by `cols` grid, a corner shared by
+/// cells one vertex; and whether a normal was undefined.
+fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell], pinch: DVec3) -> (MeshData, bool) {
+    let mut pinched = false;
     let stride = cols as usize + 1;
     let mut index = vec![u32::MAX; (rows as usize + 1) * stride];
     let mut vertices = Vec::new();
@@ -268,7 +278,9 @@ fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell])
             let (u, v) = (f64::from(r) / f64::from(rows), f64::from(c) / f64::from(cols));
             *slot = vertices.len() as u32;
             vertices.push(blend(points, bernstein(u), bernstein(v)));
-            normals.push(unit_normal(points, u, v));
+            let n = unit_normal(points, u, v);
+            pinched |= n.is_none();
+            normals.push(n.unwrap_or(pinch));
         }
         *slot
     };
@@ -278,7 +290,7 @@ fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell])
         let (d, e) = (vertex(cell.r1, cell.c1), vertex(cell.r1, cell.c0));
         push_cell(&mut triangles, [a, b, d, e]);
     }
-    MeshData::new(vertices, normals, triangles, None).expect("a patch has at least two triangles")
+    (MeshData::new(vertices, normals, triangles, None).expect("a patch has at least two triangles"), pinched)
 }
 
 #[cfg(test)]

@@ -240,7 +240,7 @@ fn leaf<'a>(
 /// world, every other shape is the same wherever it is.
 fn placed<'a>(shape: &'a Shape, world_from_object: &DAffine3) -> Cow<'a, Shape> {
     match shape {
-        Shape::BicubicPatch(p) if p.flatness > 0.0 => {
+        Shape::BicubicPatch(p) if p.depends_on_placement() => {
             Cow::Owned(Shape::BicubicPatch(Arc::new(p.placed(world_from_object.matrix3))))
         }
         _ => Cow::Borrowed(shape),

@@ -87,7 +87,7 @@ fn hits_lie_near_the_surface_and_normals_follow_it() {
             let n = c.normal.normalize();
             // Unit corner normals this close together blend to nearly unit length.
             assert!(c.normal.length() > 0.5 && n.is_finite(), "{:?}", c.normal);
-            assert!(n.dot(unit_normal(&pts, at.0, at.1)).abs() > 0.99, "{n:?} at {at:?}");
+            assert!(n.dot(unit_normal(&pts, at.0, at.1).unwrap()).abs() > 0.99, "{n:?} at {at:?}");
             found += 1;
         }
     }
@@ -102,14 +102,31 @@ fn a_patch_has_no_inside() {
 }
 
 #[test]
-fn a_pinched_edge_still_has_normals() {
+fn a_pinched_edge_has_the_worlds_x_for_its_normal() {
     // The whole first row at one point, as at the top of a lid.
-    let mut pts = grid(|i, _| i as f64);
+    let mut pts = grid(|i, j| (i * j) as f64 * 0.3);
     for p in &mut pts[..4] {
         *p = DVec3::ZERO;
     }
-    let n = unit_normal(&pts, 0.0, 0.3);
-    assert!(n.is_finite() && (n.length() - 1.0).abs() < 1e-12, "{n:?}");
+    assert_eq!(unit_normal(&pts, 0.0, 0.3), None);
+    assert!(unit_normal(&pts, 0.01, 0.3).is_some());
+    let p = BicubicPatch::new(pts, 0, 0, 0.0).unwrap();
+    assert!(p.depends_on_placement());
+    // One cell: the triangle at the point is degenerate, the other has the point's
+    // normal, +x, at its first corner. A ray just beside the point meets nearly +x.
+    let near = |p: &BicubicPatch| {
+        let q = p.point(0.0, 0.0) * 0.998 + p.point(1.0, 1.0) * 0.001 + p.point(1.0, 0.0) * 0.001;
+        let ray = Ray::new(q - DVec3::Z * 5.0, DVec3::Z);
+        all_crossings(p, &ray)[0].normal.normalize()
+    };
+    assert!(near(&p).abs().dot(DVec3::X) > 0.99, "{:?}", near(&p));
+    // Placed turned a quarter about z, the normal is still the world's +x: in the
+    // patch's own space, the one the turn takes to +x.
+    let turn = glam::DMat3::from_rotation_z(std::f64::consts::FRAC_PI_2);
+    let n = near(&p.placed(turn));
+    assert!((turn * n).abs().dot(DVec3::X) > 0.99, "{n:?}");
+    // Without a pinch or a flatness, the placement changes nothing.
+    assert!(!BicubicPatch::new(saddle(), 2, 2, 0.0).unwrap().depends_on_placement());
 }
 
 #[test]
