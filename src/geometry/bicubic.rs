@@ -33,9 +33,9 @@ pub struct BicubicPatch {
     pub u_steps: u32,
     pub v_steps: u32,
     pub flatness: f64,
-    /// Some corner's normal is undefined (see [`unit_normal`]), so the placement
+    /// The vertices whose normal is undefined (see [`unit_normal`]), so the placement
     /// decides it.
-    pinched: bool,
+    pinched: Vec<u32>,
     mesh: Mesh,
 }
 
@@ -82,7 +82,7 @@ impl BicubicPatch {
 
     /// Whether [`BicubicPatch::placed`] can change the patch.
     pub fn depends_on_placement(&self) -> bool {
-        self.flatness > 0.0 || self.pinched
+        self.flatness > 0.0 || !self.pinched.is_empty()
     }
 
     /// The patch as placed in the world by `world_from_object`'s linear part. POV-Ray
@@ -93,16 +93,21 @@ impl BicubicPatch {
         if !self.depends_on_placement() || world_from_object == DMat3::IDENTITY {
             return self.clone();
         }
-        BicubicPatch::cut(self.points, self.u_steps, self.v_steps, self.flatness, world_from_object)
+        if self.flatness > 0.0 {
+            return BicubicPatch::cut(self.points, self.u_steps, self.v_steps, self.flatness, world_from_object);
+        }
+        // The same cells: only the undefined normals change.
+        let mut data = MeshData::clone(&self.mesh.data);
+        for &i in &self.pinched {
+            data.normals[i as usize] = pinch_normal(world_from_object);
+        }
+        BicubicPatch { mesh: Mesh::whole(Arc::new(data)), ..self.clone() }
     }
 
     /// The patch cut into cells as placed by `world` (a linear map).
     fn cut(points: [DVec3; 16], u_steps: u32, v_steps: u32, flatness: f64, world: DMat3) -> BicubicPatch {
         let (rows, cols) = (1 << u_steps, 1 << v_steps);
-        // The object-space normal that the object's normal transform takes to +x; a
-        // mirroring placement turns the other normals over in POV-Ray's cut of the
-        // placed points, so there it is -x against them.
-        let pinch = (world.transpose() * DVec3::X * world.determinant().signum()).try_normalize().unwrap_or(DVec3::X);
+        let pinch = pinch_normal(world);
         let (data, pinched) = if flatness > 0.0 {
             let mut cells = Vec::new();
             let whole = Cell { r0: 0, r1: rows, c0: 0, c1: cols };
@@ -150,6 +155,14 @@ fn blend(points: &[DVec3; 16], bu: [f64; 4], bv: [f64; 4]) -> DVec3 {
         }
     }
     p
+}
+
+/// The normal of a pinched corner in the patch's space, placed by `world` (a linear
+/// map): the one the object's normal transform takes to +x. A mirroring placement
+/// turns the other normals over in POV-Ray's cut of the placed points, so there it is
+/// -x against them.
+fn pinch_normal(world: DMat3) -> DVec3 {
+    (world.transpose() * DVec3::X * world.determinant().signum()).try_normalize().unwrap_or(DVec3::X)
 }
 
 /// The unit normal `dS/du x dS/dv` at (u, v), or `None` where the patch is pinched (a
@@ -230,9 +243,10 @@ fn halve(net: &Net, stride: usize, across: usize) -> (Net, Net) {
 }
 
 /// The grid of `rows + 1` by `cols + 1` surface points and their normals (`pinch`
-/// where undefined), two smooth triangles a cell; and whether a normal was undefined.
-fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize, pinch: DVec3) -> (MeshData, bool) {
-    let mut pinched = false;
+/// where undefined), two smooth triangles a cell; and the vertices whose normal was
+/// undefined.
+fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize, pinch: DVec3) -> (MeshData, Vec<u32>) {
+    let mut pinched = Vec::new();
     let mut vertices = Vec::with_capacity((rows + 1) * (cols + 1));
     let mut normals = Vec::with_capacity(vertices.capacity());
     for r in 0..=rows {
@@ -241,7 +255,9 @@ fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize, pinch: DVec3
             let v = c as f64 / cols as f64;
             vertices.push(blend(points, bernstein(u), bernstein(v)));
             let n = unit_normal(points, u, v);
-            pinched |= n.is_none();
+            if n.is_none() {
+                pinched.push(normals.len() as u32);
+            }
             normals.push(n.unwrap_or(pinch));
         }
     }
@@ -265,9 +281,9 @@ fn push_cell(triangles: &mut Vec<MeshTriangle>, [a, b, d, e]: [u32; 4]) {
 
 /// Two smooth triangles a cell, over the surface points and normals (`pinch` where
 /// undefined) at the corners of `cells` on a `rows` by `cols` grid, a corner shared by
-/// cells one vertex; and whether a normal was undefined.
-fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell], pinch: DVec3) -> (MeshData, bool) {
-    let mut pinched = false;
+/// cells one vertex; and the vertices whose normal was undefined.
+fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell], pinch: DVec3) -> (MeshData, Vec<u32>) {
+    let mut pinched = Vec::new();
     let stride = cols as usize + 1;
     let mut index = vec![u32::MAX; (rows as usize + 1) * stride];
     let mut vertices = Vec::new();
@@ -279,7 +295,9 @@ fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell],
             *slot = vertices.len() as u32;
             vertices.push(blend(points, bernstein(u), bernstein(v)));
             let n = unit_normal(points, u, v);
-            pinched |= n.is_none();
+            if n.is_none() {
+                pinched.push(normals.len() as u32);
+            }
             normals.push(n.unwrap_or(pinch));
         }
         *slot

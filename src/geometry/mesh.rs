@@ -47,6 +47,7 @@ impl MeshTriangle {
 }
 
 /// The shared triangles of a mesh.
+#[derive(Clone)]
 pub struct MeshData {
     pub vertices: Vec<DVec3>,
     /// Unit length.

@@ -36,7 +36,7 @@ impl Node {
     }
 }
 
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct Bvh {
     pub nodes: Vec<Node>,
     /// `order[i]` is the index (in the input) of the primitive at leaf position `i`.
