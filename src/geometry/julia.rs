@@ -3,10 +3,12 @@
 //!
 //! A point `p` of 3D space is lifted onto the slice, the hyperplane `n . h = d` (with
 //! `n` made unit length), as `h0 = <p.x, p.y, p.z, w>` with the `w` that puts it there.
-//! It is inside when the orbit `h(k+1) = f(h(k)) + c` stays within the sphere of radius
-//! 4 (`|h|^2 <= 16`), as the POV-Ray manual says, for `max_iteration` steps with
-//! quaternions and one step fewer with hypercomplex numbers: that is where POV-Ray's
-//! surfaces lie, measured on cross-sections of its renders.
+//! It is inside when its orbit `h(k+1) = f(h(k)) + c` stays within the escape sphere
+//! for `max_iteration - 1` steps: of radius `1 + |c|` (`|h|^2 <= (1 + |c|)^2`) with
+//! quaternions, of radius 4 (`|h|^2 <= 16`) with hypercomplex numbers. That is where
+//! POV-Ray's surfaces lie: measured at its hit points (read from a pigment that
+//! encodes the coordinates), which sit on those spheres' preimages whatever `c`,
+//! `max_iteration` and `precision` are.
 //!
 //! Quaternions (`ij = k`, `jk = i`, `ki = j`, `ii = jj = kk = -1`) take `sqr` and `cube`.
 //! Hypercomplex numbers (`ij = ji = k`, `ii = jj = -1`, `kk = 1`) are commutative, and
@@ -18,10 +20,10 @@
 //! A ray is followed through the bounding sphere in steps of `1 / precision` (in
 //! object units), testing each sample; where the state changes, bisection finds the
 //! boundary, and the crossing is put on its outside. The normal is the gradient of
-//! `|h(N)|^2`, where `N` is the step at which the orbit of the crossing's (outside)
-//! point escapes, or the last tested step; it is carried along the iteration by its
-//! derivatives (forward differentiation), and seen through the slice. That is
-//! POV-Ray's normal too, measured at its hit points with its `slope` pattern.
+//! `|h(max_iteration)|^2`, one step further than the inside test goes; it is carried
+//! along the iteration by its derivatives (forward differentiation), and seen through
+//! the slice. That is POV-Ray's normal too, measured at its hit points by lighting
+//! them from six directions.
 
 use glam::{DVec3, DVec4};
 
@@ -70,8 +72,11 @@ impl JuliaFn {
 /// 25,000).
 const MAX_STEPS: f64 = 1e6;
 
-/// The escape test: `|h|^2` above this.
+/// The hypercomplex escape test: `|h|^2` above this.
 const BAILOUT: f64 = 16.0;
+
+/// Where the normal's orbit stops, well short of overflowing.
+const FAR: f64 = 1e100;
 
 /// What the scene says about a julia fractal.
 #[derive(Clone, Debug, PartialEq)]
@@ -108,6 +113,8 @@ pub struct Julia {
     n: DVec4,
     /// The bounding sphere's radius, about the origin.
     radius: f64,
+    /// The escape test: `|h|^2` above this.
+    bailout: f64,
 }
 
 impl Julia {
@@ -140,7 +147,8 @@ impl Julia {
         }
         params.precision = params.precision.max(1.0);
         let radius = bounding_radius(&params);
-        Ok(Julia { params, n, radius })
+        let bailout = bailout(&params);
+        Ok(Julia { params, n, radius, bailout })
     }
 
     pub fn bounds(&self) -> Option<Aabb> {
@@ -156,10 +164,7 @@ impl Julia {
 
     /// How many steps of the orbit are tested (see the module docs).
     fn steps(&self) -> u32 {
-        match self.params.algebra {
-            Algebra::Quaternion => self.params.max_iteration,
-            Algebra::Hypercomplex => self.params.max_iteration - 1,
-        }
+        self.params.max_iteration - 1
     }
 
     /// Whether the orbit of `p` stays bounded for its steps.
@@ -180,7 +185,7 @@ impl Julia {
         for _ in 0..self.steps() {
             let sq = qsqr(h);
             h = if cube { qmul(h, sq) } else { sq } + c;
-            if h.length_squared() > BAILOUT {
+            if h.length_squared() > self.bailout {
                 return false;
             }
         }
@@ -196,7 +201,7 @@ impl Julia {
             b = apply(f, b) + cb;
             let norm = 0.5 * (a.norm2() + b.norm2());
             // A function can overflow (exp of a large number): that has escaped too.
-            if norm.is_nan() || norm > BAILOUT {
+            if norm.is_nan() || norm > self.bailout {
                 return false;
             }
         }
@@ -223,7 +228,7 @@ impl Julia {
     fn quaternion_gradient(&self, mut h: DVec4, mut d: [DVec4; 3]) -> DVec3 {
         let c = self.params.c;
         let cube = self.params.function == JuliaFn::Cube;
-        for _ in 0..self.steps() {
+        for _ in 0..self.params.max_iteration {
             let sq = qsqr(h);
             for dk in &mut d {
                 *dk = if cube {
@@ -234,7 +239,7 @@ impl Julia {
             }
             h = if cube { qmul(h, sq) } else { sq } + c;
             rescale(&mut d);
-            if h.is_nan() || h.length_squared() > BAILOUT {
+            if h.is_nan() || h.length_squared() > FAR {
                 break;
             }
         }
@@ -247,7 +252,7 @@ impl Julia {
         let mut da = dirs.map(|v| split(v).0);
         let mut db = dirs.map(|v| split(v).1);
         let f = self.params.function;
-        for _ in 0..self.steps() {
+        for _ in 0..self.params.max_iteration {
             let (sa, sb) = (slope(f, a), slope(f, b));
             for k in 0..3 {
                 da[k] = sa * da[k];
@@ -262,7 +267,7 @@ impl Julia {
                 }
             }
             let norm = 0.5 * (a.norm2() + b.norm2());
-            if norm.is_nan() || norm > BAILOUT {
+            if norm.is_nan() || norm > FAR {
                 break;
             }
         }
@@ -274,7 +279,9 @@ impl Julia {
     /// Every crossing within `range`, ascending, appended to `out`.
     pub fn crossings(&self, ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
         let (o, d) = (ray.origin, ray.dir);
-        let r2 = self.radius * self.radius;
+        // Marched over a slightly larger sphere, so that it starts and ends outside even
+        // where the set reaches the bounding sphere (the unit ball of `c = 0`).
+        let r2 = (self.radius * (1.0 + 1e-9)).powi(2);
         let Some((t0, t1)) = solve_quadratic(d.length_squared(), o.dot(d), o.length_squared() - r2) else { return };
         let (start, end) = (t0.max(range.min), t1.min(range.max));
         if start.is_nan() || end.is_nan() || start >= end {
@@ -326,15 +333,28 @@ impl Julia {
     }
 }
 
-/// A sphere about the origin that holds the whole fractal. For `sqr` a point farther
-/// than `sqrt(4 + |c|)` escapes at the first step (`|h^2 + c| >= |h|^2 - |c| > 4`; a
-/// hypercomplex square is never smaller than the square of the norm either), and for
-/// `cube` beyond `cbrt(4 + |c|)`; other functions are kept to the bailout sphere.
+/// The escape radius, squared: `1 + |c|` for quaternions, 4 for hypercomplex numbers.
+/// Beyond `1 + |c|` a quaternion orbit only grows (`|h^2 + c| >= |h|^2 - |c| > |h|`,
+/// likewise for the cube), so it has escaped for good there.
+fn bailout(p: &JuliaParams) -> f64 {
+    match p.algebra {
+        Algebra::Quaternion => (1.0 + p.c.length()).powi(2),
+        Algebra::Hypercomplex => BAILOUT,
+    }
+}
+
+/// A sphere about the origin that holds the whole fractal. A quaternion point farther
+/// than the escape radius has escaped before any step (see [`bailout`]). A hypercomplex
+/// point farther than `sqrt(4 + |c|)` escapes at the first `sqr` step
+/// (`|h^2 + c| >= |h|^2 - |c| > 4`, as a hypercomplex square is never smaller than the
+/// square of the norm), and for `cube` beyond `cbrt(4 + |c|)`; other functions are kept
+/// to the bailout sphere.
 fn bounding_radius(p: &JuliaParams) -> f64 {
     let c = p.c.length();
-    match p.function {
-        JuliaFn::Sqr => (4.0 + c).sqrt(),
-        JuliaFn::Cube => (4.0 + c).cbrt().max(2.0),
+    match (p.algebra, p.function) {
+        (Algebra::Quaternion, _) => bailout(p).sqrt(),
+        (_, JuliaFn::Sqr) => (4.0 + c).sqrt(),
+        (_, JuliaFn::Cube) => (4.0 + c).cbrt().max(2.0),
         _ => BAILOUT.sqrt(),
     }
 }

@@ -5,10 +5,11 @@ use crate::geometry::crossing::ShapeParamError;
 use crate::geometry::testkit::{Rng, Solid, all_crossings, check_solid};
 use crate::geometry::{Aabb, Crossing, Interval, Ray};
 
-/// A julia fractal whose set is a ball: with `c = 0` the orbit of `h` is `h^(2^k)`,
-/// which stays within radius 4 (`|h|^2 <= 16`) for k steps exactly when
-/// `|h| <= 16^(1 / 2^(k + 1))`. Quaternions take `max_iteration` steps, hypercomplex
-/// numbers one fewer.
+/// A julia fractal whose set is a ball: with `c = 0` the orbit of `h` is `h^(2^k)`.
+/// Quaternions escape beyond radius `1 + |c| = 1`, so their set is the unit ball for
+/// any `max_iteration`; hypercomplex numbers escape beyond radius 4 (`|h|^2 > 16`),
+/// tested for `max_iteration - 1` steps, so theirs is `|h| <= 16^(1 / 2^(k + 1))` with
+/// `k` those steps.
 struct Ball(Julia, f64);
 
 impl Solid for Ball {
@@ -32,8 +33,11 @@ fn julia(c: DVec4, algebra: Algebra, function: JuliaFn, max_iteration: u32) -> J
 
 fn ball(algebra: Algebra) -> Ball {
     let m = 4;
-    let k = if algebra == Algebra::Quaternion { m } else { m - 1 };
-    Ball(julia(DVec4::ZERO, algebra, JuliaFn::Sqr, m), 16f64.powf(1.0 / f64::from(1 << (k + 1))))
+    let radius = match algebra {
+        Algebra::Quaternion => 1.0,
+        Algebra::Hypercomplex => 16f64.powf(1.0 / f64::from(1 << m)),
+    };
+    Ball(julia(DVec4::ZERO, algebra, JuliaFn::Sqr, m), radius)
 }
 
 #[test]
@@ -94,8 +98,8 @@ fn crossings_bracket_the_escape_boundary() {
 
 #[test]
 fn the_normal_is_the_gradient_of_the_last_norm() {
-    // Few steps keep |h|^2 smooth; compare with central differences over the steps
-    // tested (two for quaternions, one for hypercomplex numbers).
+    // Few steps keep |h|^2 smooth; compare with central differences over
+    // `max_iteration` steps, one more than the inside test takes.
     for (algebra, function) in [
         (Algebra::Quaternion, JuliaFn::Sqr),
         (Algebra::Quaternion, JuliaFn::Cube),
@@ -107,7 +111,7 @@ fn the_normal_is_the_gradient_of_the_last_norm() {
             match algebra {
                 Algebra::Quaternion => {
                     let mut h = h;
-                    for _ in 0..j.steps() {
+                    for _ in 0..j.params.max_iteration {
                         let sq = super::qsqr(h);
                         h = if function == JuliaFn::Cube { super::qmul(h, sq) } else { sq } + j.params.c;
                     }
@@ -116,7 +120,7 @@ fn the_normal_is_the_gradient_of_the_last_norm() {
                 Algebra::Hypercomplex => {
                     let (mut a, mut b) = split(h);
                     let (ca, cb) = split(j.params.c);
-                    for _ in 0..j.steps() {
+                    for _ in 0..j.params.max_iteration {
                         a = apply(function, a) + ca;
                         b = apply(function, b) + cb;
                     }
@@ -239,4 +243,28 @@ fn parameters_are_checked() {
         p.function = JuliaFn::Exp;
     });
     assert!(ok.is_ok());
+}
+
+#[test]
+fn quaternion_hits_lie_where_the_orbit_leaves_one_plus_c() {
+    // A ray along +z through (-0.8925, -0.0075): POV-Ray 3.7 puts its hit at
+    // z = -0.83494 (read from a coordinate-encoding pigment, to 1e-4) and its normal
+    // along (0.967, 0.001, -0.255) (from six parallel lights, to about a degree).
+    let c = DVec4::new(-0.083, 0.0, -0.83, -0.025);
+    let j = julia(c, Algebra::Quaternion, JuliaFn::Sqr, 8);
+    let radius = 1.0 + c.length();
+    assert!((j.bounds().unwrap().max - DVec3::splat(radius)).length() < 1e-15);
+    let ray = Ray::new(DVec3::new(-0.8925, -0.0075, -5.0), DVec3::Z);
+    let mut hits = Vec::new();
+    j.crossings(&ray, Interval::new(0.0, f64::INFINITY), &mut hits);
+    let p = ray.at(hits[0].t);
+    assert!((p.z - -0.83494).abs() < 2e-4, "{p:?}");
+    // There the orbit's seventh value sits on the escape sphere.
+    let mut h = j.lift(p);
+    for _ in 0..7 {
+        h = super::qsqr(h) + c;
+    }
+    assert!((h.length() - radius).abs() < 1e-9, "{h:?}");
+    let n = hits[0].normal.normalize();
+    assert!(n.dot(DVec3::new(0.967, 0.001, -0.255).normalize()) > 0.9995, "{n:?}");
 }
