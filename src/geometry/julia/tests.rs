@@ -268,3 +268,26 @@ fn quaternion_hits_lie_where_the_orbit_leaves_one_plus_c() {
     let n = hits[0].normal.normalize();
     assert!(n.dot(DVec3::new(0.967, 0.001, -0.255).normalize()) > 0.9995, "{n:?}");
 }
+
+#[test]
+fn hypercomplex_hits_lie_where_the_orbit_leaves_radius_four() {
+    // As above, for the hypercomplex fractal: POV-Ray 3.7 hits at z = -0.86833 with its
+    // normal along (0.666, 0.515, -0.540).
+    let c = DVec4::new(-0.083, 0.0, -0.83, -0.025);
+    let j = julia(c, Algebra::Hypercomplex, JuliaFn::Sqr, 8);
+    let ray = Ray::new(DVec3::new(-0.8925, -0.0075, -5.0), DVec3::Z);
+    let mut hits = Vec::new();
+    j.crossings(&ray, Interval::new(0.0, f64::INFINITY), &mut hits);
+    let p = ray.at(hits[0].t);
+    assert!((p.z - -0.86833).abs() < 2e-4, "{p:?}");
+    // There the orbit's seventh value sits on the sphere of radius 4.
+    let (mut a, mut b) = split(j.lift(p));
+    let (ca, cb) = split(c);
+    for _ in 0..7 {
+        a = apply(JuliaFn::Sqr, a) + ca;
+        b = apply(JuliaFn::Sqr, b) + cb;
+    }
+    assert!((0.5 * (a.norm2() + b.norm2()) - 16.0).abs() < 1e-9, "{a:?} {b:?}");
+    let n = hits[0].normal.normalize();
+    assert!(n.dot(DVec3::new(0.666, 0.515, -0.540).normalize()) > 0.9995, "{n:?}");
+}
