@@ -145,9 +145,9 @@ fn a_flat_bicubic_patch_is_shaded_by_its_normal() {
     assert!(at(32, 14).iter().all(|v| (v - 0.5).abs() < 1e-3), "{:?}", at(32, 14));
 }
 
-/// With `c = 0` and 4 iterations a julia fractal is the ball of radius 16^(1/32) (the
-/// orbit `h^(2^k)` stays within radius 4): rays passing nearer the origin than that hit
-/// it, the others miss.
+/// With `c = 0` a quaternion julia fractal is the unit ball (the orbit `h^(2^k)` stays
+/// within the escape radius `1 + |c| = 1`), as POV-Ray renders it: rays passing nearer
+/// the origin than 1 hit it, the others miss.
 #[test]
 fn a_julia_fractal_with_c_zero_is_a_ball() {
     let scene = "camera { location <0, 0, -5> }
@@ -155,7 +155,7 @@ fn a_julia_fractal_with_c_zero_is_a_ball() {
          julia_fractal { <0, 0, 0, 0> max_iteration 4 precision 40
            pigment { rgb <1, 0.5, 0> } finish { ambient 1 diffuse 0 } }";
     let pixels = render_text("julia_ball", scene);
-    let r = 16f64.powf(1.0 / 32.0);
+    let r = 1.0;
     let mut judged = 0;
     for y in [10, 24, 30] {
         for x in 0..WIDTH as usize {
