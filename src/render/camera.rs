@@ -89,27 +89,76 @@ fn cylinder(c: &Camera, kind: u8, u: f64, v: f64) -> Option<Ray> {
     Some(Ray::new(origin, dir.normalize()))
 }
 
-/// The omnimax projection: a 180 degree fisheye whose circle is moved down and cut
-/// at the top, as the dome theatres' films are.
+/// The omnimax projection, as POV-Ray 3.7 renders it (measured from its rays): a
+/// fisheye about the view direction, whose angle from that direction grows with the
+/// distance from the circle's centre by the measured [`OMNIMAX_ANGLES`], from 0 at the
+/// centre to 90 degrees at the rim.
+/// - The circle's radius is the frame's half-width, but at most [`OMNIMAX_MAX_RADIUS`]
+///   half-heights; a circle larger than the frame is tall has its top at the frame's top.
+/// - Rays more than 45 degrees below the view direction are not traced, which a wide
+///   frame's bottom edge just reaches.
 fn omnimax(c: &Camera, u: f64, v: f64) -> Option<Ray> {
     let (r, up, d) = (c.right, c.up, c.direction);
     let unit = |w: DVec3| w.normalize_or_zero();
     let aspect = r.length() / up.length();
-    let (x0, y0) = (2.0 * u * aspect, 2.0 * v + OMNIMAX_SHIFT);
-    let rad = x0.hypot(y0);
-    if rad > 1.0 {
+    let radius = aspect.min(OMNIMAX_MAX_RADIUS);
+    // In half-heights from the circle's centre, which sits below the frame's centre
+    // when the circle is taller than the frame.
+    let (x0, y0) = (2.0 * u * aspect, 2.0 * v + (radius - 1.0).max(0.0));
+    let rho = x0.hypot(y0) / radius;
+    if rho > 1.0 {
         return None;
     }
     let phi = y0.atan2(x0);
-    let theta = rad * PI / 2.0;
-    Some(Ray::new(
-        c.location,
-        (theta.sin() * (phi.cos() * unit(r) + phi.sin() * unit(up)) + theta.cos() * unit(d)).normalize(),
-    ))
+    let theta = omnimax_angle(rho);
+    let (ru, uu, du) = (unit(r), unit(up), unit(d));
+    let dir = theta.sin() * (phi.cos() * ru + phi.sin() * uu) + theta.cos() * du;
+    // Below the plane through the right vector at 45 degrees down: no ray.
+    if dir.dot(uu) + dir.dot(du) < 0.0 {
+        return None;
+    }
+    Some(Ray::new(c.location, dir.normalize()))
 }
 
-/// How far the omnimax circle's centre sits below the image centre, in half-heights.
-const OMNIMAX_SHIFT: f64 = 0.25;
+/// The omnimax angle from the view direction, in degrees, at distances 0, 1/40, ...,
+/// 1 from the circle's centre (as fractions of its radius): read from POV-Ray 3.7's
+/// rays along a 400-pixel radius, to within 0.01 degrees.
+const OMNIMAX_ANGLES: [f64; 41] = [
+    0.0000, 2.0218, 4.0426, 6.0622, 8.0808, 10.0978, 12.1115, 14.1242, 16.1332, 18.1397, 20.1449, 22.1467, 24.1484,
+    26.1475, 28.1460, 30.1466, 32.1479, 34.1544, 36.1654, 38.1842, 40.2132, 42.2559, 44.3138, 46.3905, 48.4913,
+    50.6199, 52.7807, 54.9788, 57.2200, 59.5095, 61.8547, 64.2623, 66.7395, 69.2960, 71.9375, 74.6753, 77.5189,
+    80.4772, 83.5631, 86.7879, 90.1617,
+];
+
+/// The largest omnimax circle, in half-heights of the frame: the one for which the
+/// frame's bottom edge lies at [`OMNIMAX_ANGLES`]' 45 degrees below the view direction
+/// when the circle's top is at the frame's top.
+const OMNIMAX_MAX_RADIUS: f64 = 1.28348;
+
+/// The angle in radians at distance `rho` (0 to 1) from the omnimax circle's centre:
+/// Catmull-Rom through [`OMNIMAX_ANGLES`], which is odd about the centre.
+fn omnimax_angle(rho: f64) -> f64 {
+    let n = OMNIMAX_ANGLES.len() - 1;
+    let at = |k: isize| -> f64 {
+        if k < 0 {
+            -OMNIMAX_ANGLES[(-k) as usize]
+        } else if k as usize > n {
+            2.0 * OMNIMAX_ANGLES[n] - OMNIMAX_ANGLES[n - 1]
+        } else {
+            OMNIMAX_ANGLES[k as usize]
+        }
+    };
+    let x = rho.clamp(0.0, 1.0) * n as f64;
+    let i = (x.floor() as isize).min(n as isize - 1);
+    let t = x - i as f64;
+    let (p0, p1, p2, p3) = (at(i - 1), at(i), at(i + 1), at(i + 2));
+    let degrees = 0.5
+        * (2.0 * p1
+            + (p2 - p0) * t
+            + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t * t
+            + (3.0 * p1 - p0 - 3.0 * p2 + p3) * t * t * t);
+    degrees.to_radians()
+}
 
 #[cfg(test)]
 mod tests {
@@ -127,6 +176,42 @@ mod tests {
             blur: None,
             normal: crate::scene::flat::NONE,
         }
+    }
+
+    /// Omnimax rays against POV-Ray 3.7's own, read from its render of a sky encoding
+    /// the ray direction (160 x 120, `right x*4/3`): pixel (40, 30), pixel (120, 90), the
+    /// top centre, and the pixel nearest the circle's centre, which sits 17 pixels below
+    /// the frame's centre.
+    #[test]
+    fn omnimax_rays_match_pov_ray() {
+        let mut cam = camera(CameraKind::Omnimax, 0.0);
+        cam.right = DVec3::X * 4.0 / 3.0;
+        let cases = [
+            ((40, 30), DVec3::new(-0.5913, 0.6962, 0.4072)),
+            ((120, 90), DVec3::new(0.667, -0.2222, 0.7111)),
+            ((80, 0), DVec3::new(0.0065, 0.9999, 0.0127)),
+            ((80, 76), DVec3::new(0.0092, 0.0093, 0.9999)),
+        ];
+        for ((x, y), want) in cases {
+            let ray = primary_ray(&cam, x as f64 + 0.5, y as f64 + 0.5, 160, 120).expect("inside the circle");
+            assert!((ray.dir - want).length() < 2e-3, "pixel ({x}, {y}): {} against {want}", ray.dir);
+        }
+        // The frame's corners are outside the circle.
+        assert!(primary_ray(&cam, 0.5, 119.5, 160, 120).is_none());
+    }
+
+    /// In a square frame the omnimax circle fills the frame, centred, and rays more than
+    /// 45 degrees below the view direction are cut: POV-Ray traces rows 0 to 92 of the
+    /// centre column of a 120 x 120 image, and row 60's ray is the view direction
+    /// tilted 0.67 degrees down.
+    #[test]
+    fn a_square_omnimax_frame_is_cut_45_degrees_down() {
+        let mut cam = camera(CameraKind::Omnimax, 0.0);
+        cam.right = DVec3::X;
+        let at = |row: u32| primary_ray(&cam, 60.0, f64::from(row) + 0.5, 120, 120);
+        assert!(at(92).is_some() && at(93).is_none());
+        let level = at(60).unwrap().dir;
+        assert!((level.y.atan2(level.z).to_degrees() + 0.674).abs() < 0.02, "{level}");
     }
 
     /// POV_REFERENCE §1 [E:cam1]: the pixel centres of an 8-wide image with the default
