@@ -54,6 +54,8 @@ impl Sink for SceneItems {
 #[derive(Default)]
 pub(crate) struct ValueSink {
     pub value: Option<Value>,
+    /// A `;` came right after the value.
+    pub ended: bool,
 }
 
 impl Sink for ValueSink {
@@ -68,6 +70,10 @@ impl Sink for ValueSink {
         }
         self.value = Some(v);
         Ok(())
+    }
+
+    fn value_end(&mut self) {
+        self.ended = self.value.is_some();
     }
 }
 

@@ -100,7 +100,9 @@ impl Evaluator<'_> {
         }
         self.assign(d, value)?;
         self.mark_deprecated(d)?;
-        if needs_semicolon && d.semicolon.is_none() {
+        // As POV-Ray reads tokens, a macro whose value ends with `;` ends the declaration.
+        let ended_by_macro = matches!(d.value.kind, ExprKind::MacroCall(..)) && self.macro_value_ended;
+        if needs_semicolon && d.semicolon.is_none() && !ended_by_macro {
             let name = self.name(d.name.sym).to_string();
             return Err(Diagnostic::error(
                 "rayscene::semicolon",
@@ -418,6 +420,7 @@ impl Evaluator<'_> {
     pub(crate) fn macro_value(&mut self, name: Ident, args: &[Expr], span: Span) -> EvalResult<Value> {
         let mut sink = ValueSink::default();
         self.call_macro(name, args, span, &mut sink)?;
+        self.macro_value_ended = sink.ended;
         match sink.value {
             Some(v) => Ok(v),
             None => error(format!("macro `{}` produces no value", self.name(name.sym)), span, "used as a value here")

@@ -263,6 +263,9 @@ pub(crate) fn error<T>(message: impl Into<String>, span: Span, label: impl Into<
 /// The context an item list is run in: it receives every item that is not a directive.
 pub(crate) trait Sink {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()>;
+
+    /// A `;` after a value in a macro body or a branch: only a macro's value minds it.
+    fn value_end(&mut self) {}
 }
 
 /// Evaluation stops after this many errors.
@@ -304,6 +307,8 @@ pub struct Evaluator<'a> {
     pub(crate) image_texels: HashMap<String, std::sync::Arc<crate::pattern::image::Texels>>,
     /// The texture just declared, which a following `texture { }` layers onto.
     pub(crate) texture_declared: Option<(Symbol, bool)>,
+    /// The last macro called for its value ended that value with `;`.
+    pub(crate) macro_value_ended: bool,
     /// Regions kept as text that are being read, innermost last, with their text as read
     /// (conditionals decided), for the regions nested in them.
     pub(crate) fragments: Vec<(Span, std::sync::Arc<str>)>,
@@ -352,6 +357,7 @@ impl<'a> Evaluator<'a> {
             version: 3.7,
             default_texture: Rc::new(Texture::new(&Rc::new(Finish::default()))),
             texture_declared: None,
+            macro_value_ended: false,
             unavailable: HashMap::new(),
             deprecated: HashMap::new(),
             map_weights: false,
@@ -440,6 +446,10 @@ impl Evaluator<'_> {
     }
 
     fn run_item(&mut self, item: &Item, sink: &mut dyn Sink) -> EvalResult<()> {
+        if let ItemKind::ValueEnd = item.kind {
+            sink.value_end();
+            return Ok(());
+        }
         if self.texture_declared.is_some() {
             if let ItemKind::Block(b) = &item.kind
                 && b.kw == Kw::Texture

@@ -64,6 +64,10 @@ pub enum ItemKind {
     /// after them (`#if (A) merge { #else union { #end ... }`); it is read once the
     /// conditions are known.
     Deferred(Span),
+    /// The `;` after a value in a macro body or a branch, which POV-Ray reads as the end
+    /// of the declaration the macro's value goes into (`#declare X = M()` with `Q;` at
+    /// the end of `M`).
+    ValueEnd,
     /// A mesh2 list of plain numbers (`vertex_vectors { 3, <0,0,0>, ... }`), read
     /// without building an expression per number.
     NumberList(Box<NumberList>),

@@ -191,7 +191,7 @@ pub(super) fn rule_phrase(rule: Rule) -> &'static str {
         Rule::value_elseif => "`#elseif`",
         Rule::value_else => "`#else`",
         Rule::value_include => "`#include`",
-        Rule::semicolon => "`;`",
+        Rule::semicolon | Rule::value_end => "`;`",
         Rule::undef | Rule::kw_undef => "`#undef`",
         Rule::version | Rule::kw_version => "`#version`",
         Rule::include | Rule::kw_include => "`#include`",

@@ -130,6 +130,7 @@ impl Lowerer<'_> {
             Rule::setting => ItemKind::Setting(self.setting(pair)?),
             Rule::pwr_setting => ItemKind::Setting(self.pwr_setting(pair)),
             Rule::value_item => ItemKind::Value(self.expr(first(pair.into_inner()))),
+            Rule::value_end => ItemKind::ValueEnd,
             Rule::unknown_block => return self.unknown_block(pair),
             Rule::unknown_directive => return self.unknown_directive(pair),
             _ => return None,

@@ -99,6 +99,7 @@ impl Printer<'_> {
             }
             ItemKind::Switch(s) => self.switch_item(item, s),
             ItemKind::Break => self.line(item, "#break".into()),
+            ItemKind::ValueEnd => self.line(item, ";".into()),
             ItemKind::Macro(m) => {
                 let params: Vec<&str> = m.params.iter().map(|p| self.names.name(p.sym)).collect();
                 self.line(item, format!("#macro {}({})", self.names.name(m.name.sym), params.join(", ")));

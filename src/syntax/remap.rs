@@ -99,7 +99,7 @@ impl Remap<'_> {
                 }
                 self.optional_items(otherwise);
             }
-            ItemKind::Break => {}
+            ItemKind::Break | ItemKind::ValueEnd => {}
             ItemKind::Macro(def) => {
                 let def = Arc::get_mut(def).expect("a freshly lowered macro has no other owner");
                 let MacroDef { name, params, body, deferred: _, span: _ } = def;
