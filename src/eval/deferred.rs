@@ -71,16 +71,34 @@ impl Evaluator<'_> {
     }
 
     /// `text` with the conditionals at its outer level decided: each one's directives
-    /// and the branches not taken become blanks.
+    /// and the branches not taken become blanks. A conditional whose branches are whole
+    /// (their braces close inside them) stays in the text, to run in order after the
+    /// items before it, since deciding it now would read variables the region has not
+    /// set yet; unless no other conditional needs deciding, when all are decided (the
+    /// region must change, or reading it would keep it as text again).
     fn resolve(&mut self, text: &str, dirs: &[Directive]) -> EvalResult<String> {
+        let out = match self.decide_outer(text, dirs, true)? {
+            Some(out) => out,
+            None => self.decide_outer(text, dirs, false)?.unwrap_or_else(|| text.as_bytes().to_vec()),
+        };
+        // Only ASCII blanks replaced whole characters, so the text is still UTF-8.
+        Ok(String::from_utf8(out).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned()))
+    }
+
+    /// The text with the outer conditionals decided, keeping whole ones if `keep_whole`;
+    /// `None` if none was decided.
+    fn decide_outer(&mut self, text: &str, dirs: &[Directive], keep_whole: bool) -> EvalResult<Option<Vec<u8>>> {
         let mut out = text.as_bytes().to_vec();
-        let mut i = 0;
-        let mut depth = 0usize;
+        let (mut i, mut depth, mut decided) = (0, 0usize, false);
         while i < dirs.len() {
-            let d = &dirs[i];
-            match &d.head {
+            match &dirs[i].head {
+                Head::If(_) | Head::Ifdef { .. } if depth == 0 && keep_whole && branches_are_whole(text, dirs, i) => {
+                    i = extent(dirs, i).map_or(i + 1, |(_, end)| end + 1);
+                    continue;
+                }
                 Head::If(_) | Head::Ifdef { .. } if depth == 0 => {
                     i = self.decide(dirs, i, &mut out)?;
+                    decided = true;
                     continue;
                 }
                 h if h.opens() => depth += 1,
@@ -89,30 +107,13 @@ impl Evaluator<'_> {
             }
             i += 1;
         }
-        // Only ASCII blanks replaced whole characters, so the text is still UTF-8.
-        Ok(String::from_utf8(out).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned()))
+        Ok(decided.then_some(out))
     }
 
     /// Decides the conditional starting at `dirs[at]`, blanks all of it but the body of
     /// the branch taken, and returns the index of the directive after its `#end`.
     fn decide(&mut self, dirs: &[Directive], at: usize, out: &mut [u8]) -> EvalResult<usize> {
-        // The branch heads at this level, and the matching #end.
-        let mut branches = vec![at];
-        let mut depth = 0usize;
-        let mut end = None;
-        for (j, d) in dirs.iter().enumerate().skip(at + 1) {
-            match &d.head {
-                h if h.opens() => depth += 1,
-                Head::End if depth == 0 => {
-                    end = Some(j);
-                    break;
-                }
-                Head::End => depth -= 1,
-                Head::Elseif(_) | Head::Else if depth == 0 => branches.push(j),
-                _ => {}
-            }
-        }
-        let Some(end) = end else {
+        let Some((branches, end)) = extent(dirs, at) else {
             let span = Span::new(self.fragments.last().map_or(crate::diag::FileId(0), |f| f.0.file), 0, 0);
             return error("this conditional has no `#end`", span, "unclosed");
         };
@@ -235,4 +236,68 @@ fn matching_end(dirs: &[Directive], at: usize) -> usize {
         }
     }
     dirs.len() - 1
+}
+
+/// The branch heads of the conditional starting at `dirs[at]` (its `#if` first) and the
+/// index of its `#end`; `None` if nothing closes it.
+fn extent(dirs: &[Directive], at: usize) -> Option<(Vec<usize>, usize)> {
+    let mut branches = vec![at];
+    let mut depth = 0usize;
+    for (j, d) in dirs.iter().enumerate().skip(at + 1) {
+        match &d.head {
+            h if h.opens() => depth += 1,
+            Head::End if depth == 0 => return Some((branches, j)),
+            Head::End => depth -= 1,
+            Head::Elseif(_) | Head::Else if depth == 0 => branches.push(j),
+            _ => {}
+        }
+    }
+    None
+}
+
+/// Whether each branch of the conditional at `dirs[at]` closes every brace it opens.
+fn branches_are_whole(text: &str, dirs: &[Directive], at: usize) -> bool {
+    let Some((branches, end)) = extent(dirs, at) else { return false };
+    branches.iter().enumerate().all(|(k, &b)| {
+        let next = branches.get(k + 1).copied().unwrap_or(end);
+        brace_balance(&text.as_bytes()[dirs[b].end..dirs[next].start]) == Some(0)
+    })
+}
+
+/// Braces opened minus closed in `src`, skipping strings and comments; `None` if a
+/// brace closes one opened before `src`.
+fn brace_balance(src: &[u8]) -> Option<i64> {
+    let (mut depth, mut i) = (0i64, 0);
+    while i < src.len() {
+        match src[i] {
+            b'"' => {
+                i += 1;
+                while i < src.len() && src[i] != b'"' {
+                    i += if src[i] == b'\\' { 2 } else { 1 };
+                }
+            }
+            b'/' if src.get(i + 1) == Some(&b'/') => {
+                while i < src.len() && src[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            b'/' if src.get(i + 1) == Some(&b'*') => {
+                i += 2;
+                while i + 1 < src.len() && !(src[i] == b'*' && src[i + 1] == b'/') {
+                    i += 1;
+                }
+                i += 1;
+            }
+            b'{' => depth += 1,
+            b'}' => {
+                depth -= 1;
+                if depth < 0 {
+                    return None;
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    Some(depth)
 }

@@ -221,7 +221,7 @@ impl Evaluator<'_> {
         Ok(Value::Vector(Vector { len: items.len() as u8, v }))
     }
 
-    fn binary(&mut self, op: BinaryOp, a: Value, b: Value, sa: Span, sb: Span) -> EvalResult<Value> {
+    pub(super) fn binary(&mut self, op: BinaryOp, a: Value, b: Value, sa: Span, sb: Span) -> EvalResult<Value> {
         if matches!(a, Value::Poison) || matches!(b, Value::Poison) {
             return Err(Stop::Poisoned);
         }
@@ -497,7 +497,7 @@ pub(crate) fn expect_vec3(v: &Value, span: Span, what: std::fmt::Arguments<'_>) 
     }
 }
 
-fn unary(op: UnaryOp, v: Value, span: Span) -> EvalResult<Value> {
+pub(super) fn unary(op: UnaryOp, v: Value, span: Span) -> EvalResult<Value> {
     let neg = |x: f64| -x;
     match (op, v) {
         (_, Value::Poison) => Err(Stop::Poisoned),

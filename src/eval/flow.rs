@@ -15,8 +15,8 @@ use super::value::Value;
 use super::{DeprecatedName, EvalResult, Evaluator, Sink, Stop, UNAVAILABLE_FUNCTION, Unavailable, error};
 use crate::diag::{Diagnostic, Note, Span};
 use crate::syntax::ast::{
-    ArrayInit, Block, CaseTest, Declare, Expr, ExprKind, For, Ident, If, IfDef, Item, ItemKind, MacroDef, MessageKind,
-    Switch, While,
+    ArrayInit, BinaryOp, Block, CaseTest, Declare, Expr, ExprKind, For, Ident, If, IfDef, Item, ItemKind, MacroDef,
+    MessageKind, Switch, UnaryOp, While,
 };
 use crate::syntax::intern::Symbol;
 use crate::syntax::keywords::Builtin;
@@ -319,8 +319,16 @@ impl Evaluator<'_> {
     /// macro can emit objects, modifiers or finish settings wherever it is called.
     pub(crate) fn call_macro(&mut self, name: Ident, args: &[Expr], span: Span, sink: &mut dyn Sink) -> EvalResult<()> {
         let def = self.lookup_macro(name)?;
-        self.check_macro_call(&def, name, args.len(), span)?;
-        let bound = self.bind_arguments(&def, args)?;
+        // One argument short, with an object followed by a signed value and no comma
+        // between them (`Align(Centre(T) -y, P)`): POV-Ray reads tokens, so the object
+        // ends its argument and the sign starts the next. Tried only in that case.
+        let split = args.len() + 1 == def.params.len() && args.iter().any(signed_tail);
+        let count = if split { def.params.len() } else { args.len() };
+        self.check_macro_call(&def, name, count, span)?;
+        let bound = self.bind_arguments(&def, args, split)?;
+        if bound.len() != def.params.len() {
+            return Err(self.arity_error(&def, name, args.len(), span));
+        }
         self.scopes.push_frame();
         for (sym, slot) in bound {
             self.scopes.bind(sym, slot);
@@ -360,22 +368,26 @@ impl Evaluator<'_> {
         }
     }
 
+    fn arity_error(&self, def: &MacroDef, name: Ident, arg_count: usize, span: Span) -> Stop {
+        let n = def.params.len();
+        Diagnostic::error(
+            "rayscene::arity",
+            format!(
+                "macro `{}` takes {n} argument{}, found {arg_count}",
+                self.name(name.sym),
+                if n == 1 { "" } else { "s" },
+            ),
+            span,
+        )
+        .with_label("called here")
+        .with_note(def.name.span, "defined here")
+        .into()
+    }
+
     /// The argument count, and the limits on calls in total and on nesting; counts the call.
     fn check_macro_call(&mut self, def: &MacroDef, name: Ident, arg_count: usize, span: Span) -> EvalResult<()> {
-        let n = def.params.len();
-        if arg_count != n {
-            return Err(Diagnostic::error(
-                "rayscene::arity",
-                format!(
-                    "macro `{}` takes {n} argument{}, found {arg_count}",
-                    self.name(name.sym),
-                    if n == 1 { "" } else { "s" },
-                ),
-                span,
-            )
-            .with_label("called here")
-            .with_note(def.name.span, "defined here")
-            .into());
+        if arg_count != def.params.len() {
+            return Err(self.arity_error(def, name, arg_count, span));
         }
         self.macro_calls += 1;
         let calls = self.options.limits.max_macro_calls;
@@ -401,9 +413,34 @@ impl Evaluator<'_> {
 
     /// Arguments are evaluated in the caller's scope. A bare identifier is passed by
     /// reference (its location), anything else by value.
-    fn bind_arguments(&mut self, def: &MacroDef, args: &[Expr]) -> EvalResult<Vec<(Symbol, Result<Value, Location>)>> {
-        let mut bound = Vec::with_capacity(args.len());
-        for (param, arg) in def.params.iter().zip(args) {
+    /// With `split`, the first argument `A - v` or `A + v` whose A is an object is
+    /// passed as two arguments, A and `-v` (or `v`).
+    fn bind_arguments(
+        &mut self,
+        def: &MacroDef,
+        args: &[Expr],
+        mut split: bool,
+    ) -> EvalResult<Vec<(Symbol, Result<Value, Location>)>> {
+        let mut bound = Vec::with_capacity(def.params.len());
+        let mut params = def.params.iter();
+        for arg in args {
+            let Some(param) = params.next() else { break };
+            if split && let ExprKind::Binary(op @ (BinaryOp::Sub | BinaryOp::Add), a, b) = &arg.kind {
+                let left = self.eval(a)?;
+                let right = self.eval(b)?;
+                if matches!(left, Value::Object(_))
+                    && let Some(next) = params.next()
+                {
+                    let right =
+                        if *op == BinaryOp::Sub { super::expr::unary(UnaryOp::Neg, right, b.span)? } else { right };
+                    bound.push((param.sym, Ok(left)));
+                    bound.push((next.sym, Ok(right)));
+                    split = false;
+                    continue;
+                }
+                bound.push((param.sym, Ok(self.binary(*op, left, right, a.span, b.span)?)));
+                continue;
+            }
             let slot = match arg.kind {
                 ExprKind::Ident(sym) => match self.scopes.find(sym) {
                     Some(loc) => Err(loc),
@@ -415,7 +452,15 @@ impl Evaluator<'_> {
         }
         Ok(bound)
     }
+}
 
+/// `A - v` or `A + v` with A a name or a macro call, which could be an object.
+fn signed_tail(arg: &Expr) -> bool {
+    matches!(&arg.kind, ExprKind::Binary(BinaryOp::Sub | BinaryOp::Add, a, _)
+        if matches!(a.kind, ExprKind::Ident(_) | ExprKind::MacroCall(..)))
+}
+
+impl Evaluator<'_> {
     /// Calls a macro in expression position; its body must produce exactly one value.
     pub(crate) fn macro_value(&mut self, name: Ident, args: &[Expr], span: Span) -> EvalResult<Value> {
         let mut sink = ValueSink::default();
