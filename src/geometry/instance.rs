@@ -89,10 +89,7 @@ impl ShapeStore {
                 let x = &self.xforms[*xform as usize];
                 let h = match shape {
                     // Every shadow ray meets every plane: the plane needs only heights.
-                    Shape::Plane => {
-                        let (oy, dy) = x.heights_to_object(ray);
-                        super::plane::intersect_heights(oy, dy, range)?
-                    }
+                    Shape::Plane => plane_hit(x, ray, range)?,
                     _ => shape.intersect(&x.ray_to_object(ray), range)?,
                 };
                 Some(hit(h.t, x.normal_to_world(h.normal)))
@@ -105,8 +102,7 @@ impl ShapeStore {
     /// exactly when [`ShapeStore::nearest`] finds a hit on it.
     #[inline]
     pub fn crosses_plane(&self, xform: u32, ray: &Ray, range: Interval) -> bool {
-        let (oy, dy) = self.xforms[xform as usize].heights_to_object(ray);
-        super::plane::intersect_heights(oy, dy, range).is_some()
+        plane_hit(&self.xforms[xform as usize], ray, range).is_some()
     }
 
     /// Every hit of `ray` with `inst` inside `range`, appended to `out` in ascending
@@ -166,6 +162,13 @@ fn sphere_roots(ray: &Ray, centre: DVec3, radius: f64) -> Option<(f64, f64)> {
     let o = ray.origin - centre;
     let d = ray.dir;
     solve_quadratic(d.length_squared(), o.dot(d), o.length_squared() - radius * radius)
+}
+
+/// The hit of `ray` on the plane through `x`, from the ray's object-space heights alone.
+#[inline]
+fn plane_hit(x: &Xform, ray: &Ray, range: Interval) -> Option<super::LocalHit> {
+    let (oy, dy) = x.heights_to_object(ray);
+    super::plane::intersect_heights(oy, dy, range)
 }
 
 #[cfg(test)]
