@@ -88,7 +88,7 @@ fn spot(light: &Light, from: DVec3, p: DVec3) -> f64 {
     if cos <= 0.0 {
         return 0.0;
     }
-    let mut a = if light.tightness > 0.0 { cos.powf(light.tightness) } else { 1.0 };
+    let mut a = if light.tightness > 0.0 { power(cos, light.tightness) } else { 1.0 };
     if cos < light.radius {
         a *= smoothstep(light.falloff, light.radius, cos);
     }
@@ -105,7 +105,7 @@ fn cylinder(light: &Light, from: DVec3, p: DVec3) -> f64 {
     if d >= light.falloff {
         return 0.0;
     }
-    let mut a = if light.tightness > 0.0 { (1.0 - d / light.falloff).powf(light.tightness) } else { 1.0 };
+    let mut a = if light.tightness > 0.0 { power(1.0 - d / light.falloff, light.tightness) } else { 1.0 };
     if d > light.radius {
         a *= smoothstep(0.0, 1.0, (light.falloff - d) / (light.falloff - light.radius));
     }
@@ -116,10 +116,17 @@ fn cylinder(light: &Light, from: DVec3, p: DVec3) -> f64 {
 /// then 1 at `fade_distance`, up to 2 nearer, falling off beyond.
 pub fn fade(light: &Light, dist: f64) -> f64 {
     if light.fade_power > 0.0 && light.fade_distance.abs() > 1e-10 {
-        2.0 / (1.0 + (dist / light.fade_distance).powf(light.fade_power))
+        2.0 / (1.0 + power(dist / light.fade_distance, light.fade_power))
     } else {
         1.0
     }
+}
+
+/// `x^e`. Tightness, fade powers and Phong sizes are mostly small whole numbers, and those take a
+/// few multiplications instead of `powf`, which is much dearer; the two agree to
+/// within rounding.
+pub fn power(x: f64, e: f64) -> f64 {
+    if e.fract() == 0.0 && e.abs() <= 64.0 { x.powi(e as i32) } else { x.powf(e) }
 }
 
 /// `(3 - 2t) t^2` of where `x` lies between `e0` and `e1`, clamped to [0, 1].
@@ -141,21 +148,26 @@ pub fn area_point(light: &Light, area: &AreaLight, p: DVec3, u: u32, v: u32, jit
     };
     let offset = |j: f64, size: u32| if size > 1 { j / f64::from(size - 1) - 0.5 } else { 0.0 };
     let (mut s, mut t) = (offset(ju, area.size1), offset(jv, area.size2));
-    let (mut a1, mut a2) = (area.axis1, area.axis2);
     if area.circular {
         (s, t) = square_to_disc(2.0 * s, 2.0 * t);
         (s, t) = (0.5 * s, 0.5 * t);
     }
-    if area.orient {
-        // The light turns to face the point, so that it looks the same from everywhere.
-        if let Some(to) = (p - light.location).try_normalize() {
-            let helper = if to.x.abs() < 0.9 { DVec3::X } else { DVec3::Y };
-            let e1 = to.cross(helper).normalize();
-            let e2 = to.cross(e1);
-            (a1, a2) = (e1 * a1.length(), e2 * a2.length());
-        }
-    }
+    let (a1, a2) = area_axes(light, area, p);
     light.location + s * a1 + t * a2
+}
+
+/// The light's two axes as seen from `p`: its own, or under `orient` turned to face
+/// the point, so that it looks the same from everywhere.
+fn area_axes(light: &Light, area: &AreaLight, p: DVec3) -> (DVec3, DVec3) {
+    let (a1, a2) = (area.axis1, area.axis2);
+    if !area.orient {
+        return (a1, a2);
+    }
+    let Some(to) = (p - light.location).try_normalize() else { return (a1, a2) };
+    let helper = if to.x.abs() < 0.9 { DVec3::X } else { DVec3::Y };
+    let e1 = to.cross(helper).normalize();
+    let e2 = to.cross(e1);
+    (e1 * a1.length(), e2 * a2.length())
 }
 
 /// Shirley and Chiu's concentric map of the square [-1, 1]^2 onto the unit disc.
@@ -284,6 +296,22 @@ mod tests {
             tightness,
             area: None,
             projected_through: None,
+        }
+    }
+
+    /// Whole powers by multiplication agree with `powf` to within rounding, and other
+    /// powers are `powf`'s own.
+    #[test]
+    fn power_matches_powf() {
+        for x in [0.0, 0.1, 0.5, 0.93, 1.0, 1.7] {
+            for e in [1.0, 2.0, 5.0, 10.0, 40.0, 64.0, -2.0] {
+                let (ours, reference) = (power(x, e), f64::powf(x, e));
+                let close = ours == reference || (ours - reference).abs() <= 1e-13 * reference.abs();
+                assert!(close, "{x}^{e}: {ours} against {reference}");
+            }
+            for e in [0.5, 2.5, 65.0, 100.0] {
+                assert_eq!(power(x, e), x.powf(e), "{x}^{e}");
+            }
         }
     }
 

@@ -16,7 +16,7 @@
 
 use glam::DVec3;
 
-use super::lights::{self, Incidence};
+use super::lights::{self, Incidence, power};
 use super::pigment::Sample;
 use crate::pattern::turbulence::Turbulence;
 use crate::scene::flat::Light;
@@ -101,7 +101,7 @@ fn lit_by(
         return DVec3::ZERO;
     }
     let (k, cos) = if back { (f.diffuse_back, -n_dot_l) } else { (f.diffuse, n_dot_l) };
-    let shaded = if f.brilliance == 1.0 { cos } else { cos.powf(f.brilliance) };
+    let shaded = if f.brilliance == 1.0 { cos } else { power(cos, f.brilliance) };
     let film = if f.irid.amount != 0.0 { iridescence(s, settings, cos) } else { DVec3::ONE };
     let mut colour = opacity * k * shaded * c * lc * film;
     if light.shadowless || back {
@@ -112,14 +112,14 @@ fn lit_by(
         let r = s.dir - 2.0 * s.dir.dot(s.normal) * s.normal;
         let r_dot_l = r.dot(l);
         if r_dot_l > 0.0 {
-            colour += f.phong * r_dot_l.powf(f.phong_size) * hc;
+            colour += f.phong * power(r_dot_l, f.phong_size) * hc;
         }
     }
     if f.specular > 0.0 {
         let h = (l - s.dir).normalize();
         let n_dot_h = s.normal.dot(h);
         if n_dot_h > 0.0 {
-            colour += f.specular * n_dot_h.powf(1.0 / f.roughness) * hc;
+            colour += f.specular * power(n_dot_h, 1.0 / f.roughness) * hc;
         }
     }
     colour

@@ -110,7 +110,7 @@ impl Bvh {
         }
         let r = RayBoxes::new(ray);
         // Deep enough for any balanced tree; a degenerate one spills to the heap.
-        let mut stack = [0u32; 64];
+        let mut stack = [0u32; 32];
         let mut spill: Vec<u32> = Vec::new();
         let mut top = 0usize;
         let root = &self.nodes[0];
