@@ -16,9 +16,13 @@ use crate::scene::flat::{Camera, CameraKind};
 /// corner of the image and (x + 0.5, y + 0.5) the centre of pixel (x, y). `None` where
 /// the projection has no ray.
 pub fn primary_ray(camera: &Camera, x: f64, y: f64, width: u32, height: u32) -> Option<Ray> {
-    let u = x / f64::from(width) - 0.5;
-    let v = 0.5 - y / f64::from(height);
+    let (u, v) = image_plane(x, y, width, height);
     project(camera, u, v)
+}
+
+/// The image-plane coordinates (u, v) of image position (`x`, `y`) in pixel units.
+pub fn image_plane(x: f64, y: f64, width: u32, height: u32) -> (f64, f64) {
+    (x / f64::from(width) - 0.5, 0.5 - y / f64::from(height))
 }
 
 /// The ray for image-plane coordinates (u, v).
@@ -59,6 +63,45 @@ pub fn project(c: &Camera, u: f64, v: f64) -> Option<Ray> {
             let (h, e) = (u * c.angle, v * c.angle_v);
             ray(h.sin() * e.cos() * unit(r) + e.sin() * unit(up) + h.cos() * e.cos() * unit(d))
         }
+    }
+}
+
+/// Where a camera `normal { }` is evaluated for the ray at image-plane (u, v): POV-Ray's
+/// `(x0, y0, 0)`, the two coordinates each projection computes its ray from. They are
+/// u and v themselves for the pinhole and orthographic cameras, and angles for most
+/// others: a fisheye's or omnimax's polar angle and angle from the view direction, an
+/// ultra-wide or spherical camera's two angles, a cylinder camera's angle and height.
+pub fn lens_point(c: &Camera, u: f64, v: f64) -> DVec3 {
+    let (r, up) = (c.right.length(), c.up.length());
+    let (x0, y0) = match c.kind {
+        CameraKind::Perspective | CameraKind::Orthographic => (u, v),
+        CameraKind::Fisheye => {
+            let (x, y) = (2.0 * u * r / up, 2.0 * v);
+            let rad = x.hypot(y);
+            (polar_angle(x, y), rad * c.angle / 2.0)
+        }
+        CameraKind::Omnimax => {
+            let radius = (r / up).min(OMNIMAX_MAX_RADIUS);
+            let (x, y) = (2.0 * u * r / up, 2.0 * v + (radius - 1.0).max(0.0));
+            (polar_angle(x, y), omnimax_angle(x.hypot(y) / radius))
+        }
+        CameraKind::UltraWideAngle => (u * c.angle, v * c.angle * up / r),
+        CameraKind::Panoramic => ((0.5 - u) * PI, v * PI),
+        CameraKind::Cylinder(1 | 3) => (u * c.angle, v * up),
+        CameraKind::Cylinder(_) => (u * r, v * c.angle),
+        CameraKind::Spherical => (u * c.angle, v * c.angle_v),
+    };
+    DVec3::new(x0, y0, 0.0)
+}
+
+/// The polar angle of (x, y) as POV-Ray's fisheye cameras take it: from the arcsine,
+/// in [-pi/2, 3 pi/2), and 0 at the centre.
+fn polar_angle(x: f64, y: f64) -> f64 {
+    let rad = x.hypot(y);
+    match rad {
+        0.0 => 0.0,
+        _ if x < 0.0 => PI - (y / rad).asin(),
+        _ => (y / rad).asin(),
     }
 }
 
@@ -163,6 +206,21 @@ fn omnimax_angle(rho: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The camera normal's evaluation points: the image-plane coordinates for the
+    /// pinhole, angles for the others, with POV-Ray's arcsine polar angle.
+    #[test]
+    fn lens_points_follow_povray() {
+        let c = camera(CameraKind::Perspective, 60.0);
+        assert_eq!(lens_point(&c, 0.25, -0.1), DVec3::new(0.25, -0.1, 0.0));
+        let c = camera(CameraKind::Panoramic, 60.0);
+        assert!((lens_point(&c, 0.25, -0.1) - DVec3::new(0.25 * PI, -0.1 * PI, 0.0)).length() < 1e-12);
+        assert_eq!(polar_angle(0.0, 0.0), 0.0);
+        assert!((polar_angle(-1.0, 0.0) - PI).abs() < 1e-12);
+        assert!((polar_angle(0.0, -1.0) + PI / 2.0).abs() < 1e-12);
+        // Below and to the left: past pi, not negative as atan2 would have it.
+        assert!((polar_angle(-1.0, -1.0) - 1.25 * PI).abs() < 1e-12);
+    }
 
     fn camera(kind: CameraKind, angle_deg: f64) -> Camera {
         Camera {

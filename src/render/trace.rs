@@ -9,6 +9,7 @@ use glam::DVec3;
 
 use super::RayCounts;
 use super::atmosphere;
+use super::camera;
 use super::dispersion::Band;
 use super::lights::{self, Incidence};
 use super::pigment;
@@ -366,15 +367,17 @@ impl Tracer {
         (fk * rk, fk * ra + fa)
     }
 
-    /// A camera ray tilted by the camera's `normal { }`, if it has one: the ray's
-    /// direction is the normal the pattern perturbs, evaluated at the point the unit
-    /// direction names.
-    pub fn tilt_camera_ray(&self, ray: Ray) -> Ray {
+    /// The camera ray through image-plane (u, v), tilted by the camera's `normal { }`
+    /// if it has one: the ray's unit direction is the normal the pattern perturbs, and
+    /// the pattern is evaluated at the ray's lens point ([`camera::lens_point`]), as in
+    /// POV-Ray.
+    pub fn tilt_camera_ray(&self, ray: Ray, (u, v): (f64, f64)) -> Ray {
         if self.camera.normal == NONE {
             return ray;
         }
         let d = ray.dir.normalize();
-        let tilted = surface::perturb(&self.materials.normals, self.camera.normal, d, d);
+        let lens = camera::lens_point(&self.camera, u, v);
+        let tilted = surface::perturb(&self.materials.normals, self.camera.normal, lens, d);
         Ray::new(ray.origin, tilted.normalize_or(d))
     }
 
