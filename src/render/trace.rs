@@ -69,6 +69,13 @@ pub struct Tracer {
     pub camera: Camera,
 }
 
+/// What a shadow ray has let through so far, and room for the crossings of the object
+/// it is passing.
+struct Passed {
+    filter: DVec3,
+    crossings: Vec<Hit>,
+}
+
 /// The unbounded objects as shadow rays test them: every shadow ray meets every one,
 /// so opaque planes that cast shadows are tested by their heights alone, and only the
 /// rest in full.
@@ -287,44 +294,56 @@ impl Tracer {
     pub fn shadow(&self, origin: DVec3, dir: DVec3, dist: f64) -> DVec3 {
         let ray = Ray::new(origin, dir);
         let range = Interval::new(Interval::EPSILON, dist - Interval::EPSILON);
-        let mut filter = DVec3::ONE;
-        let mut crossings = Vec::new();
-        let mut blocks = |inst: &Instance| -> bool {
-            if inst.no_shadow {
-                return false;
-            }
-            if matches!(inst.geom, Geom::Csg(_)) || !self.materials.is_opaque(inst.material) {
-                crossings.clear();
-                self.store.crossings(inst, &ray, range, &mut crossings);
-                for h in crossings.iter().filter(|h| !h.no_shadow) {
-                    if self.materials.is_opaque(h.material) {
-                        return true;
-                    }
-                    let point = ray.at(h.t);
-                    let n = h.normal.normalize();
-                    let normal = if n.dot(dir) < 0.0 { n } else { -n };
-                    filter *= self.materials.transmittance(h.material, PatternContext { normal, ray_dir: dir, point });
-                    let caustics = self.materials.caustics(h.material);
-                    if caustics != 0.0 {
-                        filter *= caustic_gain(caustics, h.normal.dot(dir));
-                    }
-                }
-                return filter == DVec3::ZERO;
-            }
-            self.store.nearest(inst, &ray, range).is_some()
-        };
-        if self.shadow_planes.opaque.iter().any(|&x| self.store.crosses_plane(x, &ray, range))
-            || self.shadow_planes.others.iter().any(|&i| blocks(&self.planes[i]))
-        {
+        if self.shadow_planes.opaque.iter().any(|&x| self.store.crosses_plane(x, &ray, range)) {
+            return DVec3::ZERO;
+        }
+        let mut passed = Passed { filter: DVec3::ONE, crossings: Vec::new() };
+        if self.shadow_planes.others.iter().any(|&i| self.blocks(&self.planes[i], &ray, range, &mut passed)) {
             return DVec3::ZERO;
         }
         let mut blocked = false;
         let mut t_max = range.max;
         self.bvh.traverse(&ray, range.min, &mut t_max, |leaf, _| {
-            blocked = leaf.into_iter().any(|i| blocks(&self.objects[i]));
+            blocked = leaf.into_iter().any(|i| self.blocks(&self.objects[i], &ray, range, &mut passed));
             blocked
         });
-        if blocked { DVec3::ZERO } else { filter }
+        if blocked { DVec3::ZERO } else { passed.filter }
+    }
+
+    /// Whether `inst` stops the shadow ray; surfaces that let light through multiply
+    /// `passed.filter` by what they let through instead.
+    #[inline]
+    fn blocks(&self, inst: &Instance, ray: &Ray, range: Interval, passed: &mut Passed) -> bool {
+        if inst.no_shadow {
+            return false;
+        }
+        if !matches!(inst.geom, Geom::Csg(_)) && self.materials.is_opaque(inst.material) {
+            return self.store.nearest(inst, ray, range).is_some();
+        }
+        self.filter_through(inst, ray, range, passed)
+    }
+
+    /// [`Tracer::blocks`] for an object that may let light through: every crossing
+    /// multiplies the filter, and an opaque one (a CSG's opaque part) blocks.
+    fn filter_through(&self, inst: &Instance, ray: &Ray, range: Interval, passed: &mut Passed) -> bool {
+        let crossings = &mut passed.crossings;
+        crossings.clear();
+        self.store.crossings(inst, ray, range, crossings);
+        for h in crossings.iter().filter(|h| !h.no_shadow) {
+            if self.materials.is_opaque(h.material) {
+                return true;
+            }
+            let point = ray.at(h.t);
+            let n = h.normal.normalize();
+            let normal = if n.dot(ray.dir) < 0.0 { n } else { -n };
+            passed.filter *=
+                self.materials.transmittance(h.material, PatternContext { normal, ray_dir: ray.dir, point });
+            let caustics = self.materials.caustics(h.material);
+            if caustics != 0.0 {
+                passed.filter *= caustic_gain(caustics, h.normal.dot(ray.dir));
+            }
+        }
+        passed.filter == DVec3::ZERO
     }
 
     /// How much of light `i`, arriving at `p` as `inc`, gets there: its shadow, sampled
@@ -332,13 +351,17 @@ impl Tracer {
     fn visibility(&self, i: usize, p: DVec3, inc: &Incidence, counts: &mut RayCounts) -> DVec3 {
         let light = &self.lights[i];
         match light.area {
-            Some(area) if inc.area => lights::area_visibility(&area, |u, v| {
+            Some(ref area) if inc.area => lights::area_visibility(area, |u, v| {
                 let jitter = if area.jitter { lights::jitter(p, i, u, v) } else { (0.0, 0.0) };
-                let q = lights::area_point(light, &area, p, u, v, jitter);
+                let q = lights::area_point(light, area, p, u, v, jitter);
                 // A parallel light's grid is centred where the point's own ray meets the
                 // light's plane, as in POV-Ray, so its shadows look alike everywhere.
                 let to = if light.parallel { inc.l * inc.dist + (q - light.location) } else { q - p };
-                self.ray_to_light(light, p, to.normalize_or_zero(), to.length(), counts)
+                // One square root for both the distance and the direction.
+                let dist = to.length();
+                let rcp = 1.0 / dist;
+                let dir = if rcp.is_finite() && rcp > 0.0 { to * rcp } else { DVec3::ZERO };
+                self.ray_to_light(light, p, dir, dist, counts)
             }),
             _ => self.ray_to_light(light, p, inc.l, inc.dist, counts),
         }
