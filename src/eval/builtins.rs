@@ -10,6 +10,7 @@ use super::expr::{expect_float, expect_vec3};
 use super::value::{Value, Vector};
 use super::{EvalResult, Evaluator, Stop, error};
 use crate::diag::{Diagnostic, Span};
+use crate::pattern::turbulence::Turbulence;
 use crate::syntax::ast::{Expr, ExprKind};
 use crate::syntax::keywords::Builtin;
 
@@ -93,6 +94,16 @@ impl Evaluator<'_> {
             B::Vstr => return self.vstr(args, span),
             B::Dimensions | B::DimensionSize => return self.dimensions(f, args, span),
             B::Trace | B::Inside | B::MinExtent | B::MaxExtent => return self.object_query(f, args, span),
+            B::Sum | B::Prod | B::Internal => {
+                return error(format!("`{}` is only for functions", f.text()), span, "outside a function").map_err(
+                    |e| {
+                        e.with_help(&format!(
+                            "use it inside `function {{ ... }}`, as in `#declare F = function {{ {}(...) }}`",
+                            f.text()
+                        ))
+                    },
+                );
+            }
             _ => {}
         }
         let (min, max) = arity(f);
@@ -161,6 +172,31 @@ impl Evaluator<'_> {
             B::Val => Ok(Value::Float(atof(&cx.string(0)?))),
             B::Strupr => Ok(Value::Str(cx.string(0)?.to_ascii_uppercase().into())),
             B::Strlwr => Ok(Value::Str(cx.string(0)?.to_ascii_lowercase().into())),
+            B::Datetime => {
+                let format = if values.len() > 1 { cx.string(1)? } else { super::datetime::DEFAULT_FORMAT.into() };
+                match super::datetime::format(cx.float(0)?, &format) {
+                    Ok(s) => Ok(Value::Str(s.into())),
+                    Err(bad) => error(format!("`datetime` does not know `{bad}`"), args[1].span, "unknown conversion")
+                        .map_err(|e| e.with_help(&format!("the conversions are {}", super::datetime::CONVERSIONS))),
+                }
+            }
+            B::Vturbulence => {
+                let octaves = cx.float(2)?;
+                if !(1.0..=64.0).contains(&octaves) {
+                    return error(
+                        format!("`vturbulence` with {octaves} octaves"),
+                        args[2].span,
+                        "octaves must be 1 to 64",
+                    );
+                }
+                let turbulence = Turbulence {
+                    amount: DVec3::ONE,
+                    octaves: octaves as u32,
+                    omega: cx.float(1)?,
+                    lambda: cx.float(0)?,
+                };
+                Ok(vec3(turbulence.vector(cx.vec3(3)?)))
+            }
             _ => self.math(&cx),
         }
     }
@@ -431,6 +467,8 @@ fn arity(f: Builtin) -> (usize, usize) {
         B::Atan2 | B::Pow | B::Mod | B::Div | B::Vcross | B::Vdot | B::Vrotate | B::Strcmp => (2, 2),
         B::BitwiseAnd | B::BitwiseOr | B::BitwiseXor => (2, 2),
         B::VaxisRotate | B::Str | B::Substr => (3, 3),
+        B::Datetime => (1, 2),
+        B::Vturbulence => (4, 4),
         _ => (1, 1),
     }
 }

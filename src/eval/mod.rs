@@ -12,6 +12,7 @@ mod arrays;
 mod builtins;
 mod context;
 mod datafile;
+mod datetime;
 mod deferred;
 mod expr;
 mod files;
