@@ -88,7 +88,7 @@ pub fn format(days: f64, format: &str) -> Result<String, String> {
             continue;
         }
         let Some(k) = chars.next() else { return Err("%".into()) };
-        let hour12 = if t.hour % 12 == 0 { 12 } else { t.hour % 12 };
+        let hour12 = if t.hour.is_multiple_of(12) { 12 } else { t.hour % 12 };
         let piece = match k {
             'a' => WEEKDAYS[t.weekday as usize][..3].to_string(),
             'A' => WEEKDAYS[t.weekday as usize].to_string(),
