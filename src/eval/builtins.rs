@@ -172,6 +172,8 @@ impl Evaluator<'_> {
             B::Val => Ok(Value::Float(atof(&cx.string(0)?))),
             B::Strupr => Ok(Value::Str(cx.string(0)?.to_ascii_uppercase().into())),
             B::Strlwr => Ok(Value::Str(cx.string(0)?.to_ascii_lowercase().into())),
+            B::Asc => Ok(Value::Float(cx.string(0)?.chars().next().map_or(0.0, |c| f64::from(u32::from(c))))),
+            B::FileExists => Ok(Value::Float(f64::from(u8::from(self.file_exists(&cx.string(0)?, args[0].span))))),
             B::Datetime => {
                 let format = if values.len() > 1 { cx.string(1)? } else { super::datetime::DEFAULT_FORMAT.into() };
                 match super::datetime::format(cx.float(0)?, &format) {

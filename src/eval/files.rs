@@ -285,6 +285,11 @@ impl Evaluator<'_> {
         canonical_dir(dir)
     }
 
+    /// `file_exists(name)`: whether `#fopen` could read the file.
+    pub(crate) fn file_exists(&self, name: &str, span: Span) -> bool {
+        self.resolve_read(name, span).is_ok()
+    }
+
     /// A file to read: looked for in the current folder, then the folder of the file
     /// with the `#fopen`, then the `-I` folders; it must lie under the current folder,
     /// the scene's folder or an `-I` folder once links are followed.
