@@ -570,7 +570,10 @@ impl Sink for WarpBody {
                 let (normal, distance) = match s.args.as_slice() {
                     [] => (DVec3::Z, 0.0),
                     [n, d] => (ev.eval_vec3(n, "for the plane's normal")?, ev.eval_float(d)?),
-                    _ => return error("`planar` takes a normal and a distance", s.keyword_span, "two values"),
+                    _ => {
+                        return error("`planar` takes a normal and a distance", s.keyword_span, "two values")
+                            .map_err(|e| e.with_help("write `planar z, 0` (the source plane), or `planar` alone"));
+                    }
                 };
                 Warp::Planar { normal, distance }
             }

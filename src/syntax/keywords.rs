@@ -613,7 +613,7 @@ kw_table! {
     Pigment "pigment" Info::part(TEXTURE);
     PigmentMap "pigment_map" Info::part(PIGMENT);
     PigmentPattern "pigment_pattern" Info::part(PATTERN);
-    Planar "planar" Info::set(0, 0, PATTERN).and_part();
+    Planar "planar" Info::set(0, 2, PATTERN).and_part();
     Plane "plane" Info::shape(&PLANE);
     Png "png" Info::set(1, 1, IMAGE);
     PointAt "point_at" Info::set(1, 1, LIGHT);

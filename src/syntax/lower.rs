@@ -69,10 +69,15 @@ impl Lowerer<'_> {
         };
         let arity = s.kw.info().setting;
         let max = arity.map_or(0, |a| a.max) as usize;
-        // A block is a value only of a setting that takes blocks (`checker pigment { }`);
-        // after any other (`open pigment { }`) it is an item of its own.
+        // A block is a value only of a setting that takes blocks, and only a block that
+        // can be an entry (`checker pigment { }`); after any other setting (`open
+        // pigment { }`), and a modifier block after any (`checker warp { }`), it is an
+        // item of its own.
         let takes_blocks = arity.is_some_and(|a| a.blocks);
-        let first_block = s.args.iter().position(|a| matches!(a.kind, ExprKind::Block(_)) && !takes_blocks);
+        let first_block = s.args.iter().position(|a| match &a.kind {
+            ExprKind::Block(b) => !(takes_blocks && is_entry_block(b.kw)),
+            _ => false,
+        });
         let keep = first_block.map_or(max, |b| b.min(max));
         let extra: Vec<Expr> = if s.args.len() > keep { s.args.split_off(keep) } else { Vec::new() };
         item.span = s.args.last().map_or(s.keyword_span, |last| s.keyword_span.to(last.span));
@@ -277,7 +282,7 @@ pub(super) fn absorb(prev: Option<&mut Item>, item: Item) -> Option<Item> {
     }
     let arg = match item.kind {
         ItemKind::Value(e) => e,
-        ItemKind::Block(b) if arity.blocks && matches!(b.kw, Kw::Pigment | Kw::Normal | Kw::Texture) => {
+        ItemKind::Block(b) if arity.blocks && is_entry_block(b.kw) => {
             let span = b.span;
             Expr { kind: ExprKind::Block(Box::new(b)), span }
         }
@@ -286,6 +291,11 @@ pub(super) fn absorb(prev: Option<&mut Item>, item: Item) -> Option<Item> {
     *span = span.to(arg.span);
     s.args.push(arg);
     None
+}
+
+/// Whether a block of this kind can be an entry of a block pattern.
+fn is_entry_block(kw: Kw) -> bool {
+    matches!(kw, Kw::Pigment | Kw::Normal | Kw::Texture)
 }
 
 /// A value split off a setting, as an item of its own.
