@@ -34,9 +34,8 @@ pub fn project(c: &Camera, u: f64, v: f64) -> Option<Ray> {
         CameraKind::Perspective => ray(d + u * r + v * up),
         CameraKind::Orthographic => Some(Ray::new(c.location + u * r + v * up, d.normalize())),
         CameraKind::Fisheye => {
-            // A circle of radius 1 in coordinates stretched by the frame's aspect ratio;
-            // the distance from its centre is the angle from the view direction.
-            let (x0, y0) = (2.0 * u * r.length() / up.length(), 2.0 * v);
+            // The distance from the circle's centre is the angle from the view direction.
+            let (x0, y0) = fisheye_disc(c, u, v);
             let rad = x0.hypot(y0);
             if rad > 1.0 {
                 return None;
@@ -76,13 +75,11 @@ pub fn lens_point(c: &Camera, u: f64, v: f64) -> DVec3 {
     let (x0, y0) = match c.kind {
         CameraKind::Perspective | CameraKind::Orthographic => (u, v),
         CameraKind::Fisheye => {
-            let (x, y) = (2.0 * u * r / up, 2.0 * v);
-            let rad = x.hypot(y);
-            (polar_angle(x, y), rad * c.angle / 2.0)
+            let (x, y) = fisheye_disc(c, u, v);
+            (polar_angle(x, y), x.hypot(y) * c.angle / 2.0)
         }
         CameraKind::Omnimax => {
-            let radius = (r / up).min(OMNIMAX_MAX_RADIUS);
-            let (x, y) = (2.0 * u * r / up, 2.0 * v + (radius - 1.0).max(0.0));
+            let (x, y, radius) = omnimax_disc(c, u, v);
             (polar_angle(x, y), omnimax_angle(x.hypot(y) / radius))
         }
         CameraKind::UltraWideAngle => (u * c.angle, v * c.angle * up / r),
@@ -92,6 +89,21 @@ pub fn lens_point(c: &Camera, u: f64, v: f64) -> DVec3 {
         CameraKind::Spherical => (u * c.angle, v * c.angle_v),
     };
     DVec3::new(x0, y0, 0.0)
+}
+
+/// A fisheye's coordinates for image-plane (u, v): its circle has radius 1, in
+/// coordinates stretched by the frame's aspect ratio.
+fn fisheye_disc(c: &Camera, u: f64, v: f64) -> (f64, f64) {
+    (2.0 * u * c.right.length() / c.up.length(), 2.0 * v)
+}
+
+/// An omnimax camera's coordinates for image-plane (u, v), in half-heights from its
+/// circle's centre (which sits below the frame's centre when the circle is taller than
+/// the frame), and the circle's radius.
+fn omnimax_disc(c: &Camera, u: f64, v: f64) -> (f64, f64, f64) {
+    let aspect = c.right.length() / c.up.length();
+    let radius = aspect.min(OMNIMAX_MAX_RADIUS);
+    (2.0 * u * aspect, 2.0 * v + (radius - 1.0).max(0.0), radius)
 }
 
 /// The polar angle of (x, y) as POV-Ray's fisheye cameras take it: from the arcsine,
@@ -143,11 +155,7 @@ fn cylinder(c: &Camera, kind: u8, u: f64, v: f64) -> Option<Ray> {
 fn omnimax(c: &Camera, u: f64, v: f64) -> Option<Ray> {
     let (r, up, d) = (c.right, c.up, c.direction);
     let unit = |w: DVec3| w.normalize_or_zero();
-    let aspect = r.length() / up.length();
-    let radius = aspect.min(OMNIMAX_MAX_RADIUS);
-    // In half-heights from the circle's centre, which sits below the frame's centre
-    // when the circle is taller than the frame.
-    let (x0, y0) = (2.0 * u * aspect, 2.0 * v + (radius - 1.0).max(0.0));
+    let (x0, y0, radius) = omnimax_disc(c, u, v);
     let rho = x0.hypot(y0) / radius;
     if rho > 1.0 {
         return None;

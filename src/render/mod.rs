@@ -326,11 +326,11 @@ impl View<'_> {
 fn trace_at(view: &View<'_>, x: u32, y: u32, (dx, dy): (f64, f64), counts: &mut RayCounts) -> DVec3 {
     let (tracer, w, h) = (view.tracer, view.width, view.height);
     // A pixel the projection sends no ray through is black, as in POV-Ray.
-    let (px, py) = (f64::from(x) + dx, f64::from(y) + dy);
-    let Some(ray) = camera::primary_ray(&tracer.camera, px, py, w, h) else {
+    let (u, v) = camera::image_plane(f64::from(x) + dx, f64::from(y) + dy, w, h);
+    let Some(ray) = camera::project(&tracer.camera, u, v) else {
         return DVec3::ZERO;
     };
-    let ray = tracer.tilt_camera_ray(ray, camera::image_plane(px, py, w, h));
+    let ray = tracer.tilt_camera_ray(ray, (u, v));
     match &tracer.camera.blur {
         None => {
             counts.primary += 1;
