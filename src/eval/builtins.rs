@@ -10,7 +10,7 @@ use super::expr::{expect_float, expect_vec3};
 use super::value::{Value, Vector};
 use super::{EvalResult, Evaluator, Stop, error};
 use crate::diag::{Diagnostic, Span};
-use crate::pattern::turbulence::Turbulence;
+use crate::pattern::turbulence::{MAX_OCTAVES, Turbulence};
 use crate::syntax::ast::{Expr, ExprKind};
 use crate::syntax::keywords::Builtin;
 
@@ -184,11 +184,11 @@ impl Evaluator<'_> {
             }
             B::Vturbulence => {
                 let octaves = cx.float(2)?;
-                if !(1.0..=64.0).contains(&octaves) {
+                if !(1.0..=f64::from(MAX_OCTAVES)).contains(&octaves) {
                     return error(
                         format!("`vturbulence` with {octaves} octaves"),
                         args[2].span,
-                        "octaves must be 1 to 64",
+                        format!("octaves must be 1 to {MAX_OCTAVES}"),
                     );
                 }
                 let turbulence = Turbulence {

@@ -15,12 +15,15 @@ use glam::DVec3;
 
 use super::noise::{NoiseGenerator, dnoise, noise};
 
+/// The most octaves a turbulence sums; more are treated as this many.
+pub const MAX_OCTAVES: u32 = 32;
+
 /// The parameters of a turbulence: `turbulence <amount> octaves N omega W lambda L`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Turbulence {
     /// Displacement per axis; `turbulence 0.5` is `<0.5, 0.5, 0.5>`. Any finite values.
     pub amount: DVec3,
-    /// Number of octaves; POV-Ray accepts 1..=9 (values are clamped to 1..=32 here).
+    /// Number of octaves; POV-Ray accepts 1..=9 (values are clamped to 1..=[`MAX_OCTAVES`] here).
     pub octaves: u32,
     /// Weight ratio between successive octaves (default 0.5). Any finite value.
     pub omega: f64,
@@ -42,7 +45,7 @@ impl Turbulence {
 
     /// The octave count actually used: at least one, and a bound that keeps the cost finite.
     fn octave_count(&self) -> u32 {
-        self.octaves.clamp(1, 32)
+        self.octaves.clamp(1, MAX_OCTAVES)
     }
 
     /// The weighted sum of `count` octaves, `sum_i omega^i f(lambda^i p)`.
