@@ -9,11 +9,11 @@
 //! The sources and the per-source frequencies of `waves` are POV-Ray 3.7's, measured: a
 //! render of the pattern with `number_of_waves k` against one with `k - 1` isolates source
 //! `k - 1`'s ring, and its centre and frequency were fitted to 16-bit renders of two planes to
-//! within their rounding. Each source is a unit vector; the
-//! pattern's frequency and phase act both inside the rings and again in the generic
-//! pipeline. POV-Ray has as many sources as `number_of_waves` asks for; the first 32 are
-//! measured, and beyond them the sources continue from [`dnoise`] at the integer points of
-//! the x axis, which is how POV-Ray makes its own, though from its own noise.
+//! within their rounding. Each source is a unit vector; the pattern's frequency and phase
+//! act both inside the rings and again in the generic pipeline. POV-Ray has as many
+//! sources as `number_of_waves` asks for; the first 32 are measured, and beyond them the
+//! sources continue from [`dnoise`] at the integer points of the x axis, which is how
+//! POV-Ray makes its own, though from its own noise.
 
 use std::f64::consts::TAU;
 

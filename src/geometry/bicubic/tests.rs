@@ -61,6 +61,22 @@ fn the_corners_are_control_points_and_the_edges_bezier_curves() {
     assert_eq!(p.triangle_count(), 2);
 }
 
+/// The distance from `q` to the nearest of the surface's points on an `n` by `n` grid of
+/// (u, v), and that point's (u, v).
+fn nearest_sample(p: &BicubicPatch, q: DVec3, n: usize) -> (f64, (f64, f64)) {
+    let (mut best, mut at) = (f64::MAX, (0.0, 0.0));
+    for i in 0..=n {
+        for j in 0..=n {
+            let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
+            let d = (p.point(u, v) - q).length();
+            if d < best {
+                (best, at) = (d, (u, v));
+            }
+        }
+    }
+    (best, at)
+}
+
 #[test]
 fn hits_lie_near_the_surface_and_normals_follow_it() {
     // Fine steps: the triangles stay within a small distance of the true surface.
@@ -72,17 +88,7 @@ fn hits_lie_near_the_surface_and_normals_follow_it() {
         let ray = rng.ray_at_box(&p.bounds().unwrap());
         for c in all_crossings(&p, &ray) {
             let q = ray.at(c.t);
-            // The nearest grid sample of the surface, searched finely.
-            let (mut best, mut at) = (f64::MAX, (0.0, 0.0));
-            for i in 0..=200 {
-                for j in 0..=200 {
-                    let (u, v) = (i as f64 / 200.0, j as f64 / 200.0);
-                    let d = (p.point(u, v) - q).length();
-                    if d < best {
-                        (best, at) = (d, (u, v));
-                    }
-                }
-            }
+            let (best, at) = nearest_sample(&p, q, 200);
             assert!(best < 0.02, "{best} at {q:?}");
             let n = c.normal.normalize();
             // Unit corner normals this close together blend to nearly unit length.
@@ -263,12 +269,7 @@ fn hits_with_a_flatness_lie_near_the_surface() {
         let ray = rng.ray_at_box(&p.bounds().unwrap());
         for c in all_crossings(&p, &ray) {
             let q = ray.at(c.t);
-            let mut best = f64::MAX;
-            for i in 0..=150 {
-                for j in 0..=150 {
-                    best = best.min((p.point(i as f64 / 150.0, j as f64 / 150.0) - q).length());
-                }
-            }
+            let (best, _) = nearest_sample(&p, q, 150);
             assert!(best < 2.0 * f + 0.03, "{best} at {q:?}");
             found += 1;
         }
