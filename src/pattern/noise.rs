@@ -62,9 +62,11 @@ const GEN2_OFFSET: f64 = 0.5156;
 const GEN3_SCALE: f64 = 0.5296;
 const GEN3_OFFSET: f64 = 0.494;
 
-/// Offsets that decorrelate the three components of [`dnoise`] and the Perlin generator.
-const OFFSET_Y: DVec3 = DVec3::new(31.341, -43.123, 12.089);
-const OFFSET_Z: DVec3 = DVec3::new(-27.953, 19.617, -55.372);
+/// Whole-cell offsets of the y and z components of [`dnoise`] from its x component: far-apart
+/// lattice cells have unrelated gradients, so the components are uncorrelated, and sharing the
+/// position within the cell lets one call compute all three.
+const LANE_Y: [i64; 3] = [31, -43, 12];
+const LANE_Z: [i64; 3] = [-28, 20, -55];
 /// Whole cells, so that generator 3 keeps Perlin's lattice where POV-Ray has it: its spread is
 /// lowest on the integer planes (0.138 at z = 0 against 0.151 at z = 0.37).
 const OFFSET_PERLIN: DVec3 = DVec3::new(73.0, 41.0, -67.0);
@@ -96,33 +98,57 @@ pub fn raw_noise(p: DVec3) -> f64 {
 /// [`raw_noise`] itself, as in POV-Ray. It does not depend on the noise generator.
 #[inline]
 pub fn dnoise(p: DVec3) -> DVec3 {
-    DVec3::new(raw_noise(p), raw_noise(p + OFFSET_Y), raw_noise(p + OFFSET_Z))
+    let cell = LatticeCell::containing(p * RAW_FREQUENCY + OFFSET_RAW);
+    let lanes = DVec3::new(cell.blend([0, 0, 0]), cell.blend(LANE_Y), cell.blend(LANE_Z));
+    RAW_SCALE * lanes + DVec3::splat(RAW_MEAN)
 }
 
 /// Perlin's improved noise (2002) over our own permutation; range about -1..1, zero at every
 /// lattice point.
 #[inline]
 pub fn improved_noise(p: DVec3) -> f64 {
-    let cell = DVec3::new(fast_floor(p.x), fast_floor(p.y), fast_floor(p.z));
-    let f = p - cell;
-    // The lattice repeats every 256 cells; the saturating cast keeps huge and NaN inputs in
-    // range, and two's complement makes `& 255` a Euclidean remainder for negative cells.
-    let xi = (cell.x as i64 & 255) as usize;
-    let yi = (cell.y as i64 & 255) as usize;
-    let zi = (cell.z as i64 & 255) as usize;
-    let (u, v, w) = (fade(f.x), fade(f.y), fade(f.z));
+    LatticeCell::containing(p).blend([0, 0, 0])
+}
 
-    let a = PERM[xi] as usize + yi;
-    let b = PERM[xi + 1] as usize + yi;
-    let (aa, ab) = (PERM[a] as usize + zi, PERM[a + 1] as usize + zi);
-    let (ba, bb) = (PERM[b] as usize + zi, PERM[b + 1] as usize + zi);
+/// A point's place in the noise lattice: its cell and its position inside it, with the fade
+/// weights that every lattice shares.
+struct LatticeCell {
+    cell: [i64; 3],
+    offset: DVec3,
+    fade: DVec3,
+}
 
-    let (x, y, z) = (f.x, f.y, f.z);
-    let x0 = lerp(u, grad(PERM[aa], x, y, z), grad(PERM[ba], x - 1.0, y, z));
-    let x1 = lerp(u, grad(PERM[ab], x, y - 1.0, z), grad(PERM[bb], x - 1.0, y - 1.0, z));
-    let x2 = lerp(u, grad(PERM[aa + 1], x, y, z - 1.0), grad(PERM[ba + 1], x - 1.0, y, z - 1.0));
-    let x3 = lerp(u, grad(PERM[ab + 1], x, y - 1.0, z - 1.0), grad(PERM[bb + 1], x - 1.0, y - 1.0, z - 1.0));
-    lerp(w, lerp(v, x0, x1), lerp(v, x2, x3))
+impl LatticeCell {
+    #[inline]
+    fn containing(p: DVec3) -> Self {
+        let corner = DVec3::new(fast_floor(p.x), fast_floor(p.y), fast_floor(p.z));
+        let offset = p - corner;
+        // The saturating cast keeps huge and NaN inputs finite; `blend` wraps the cell.
+        let cell = [corner.x as i64, corner.y as i64, corner.z as i64];
+        LatticeCell { cell, offset, fade: DVec3::new(fade(offset.x), fade(offset.y), fade(offset.z)) }
+    }
+
+    /// Improved noise at this position in the cell `shift` cells away: the gradients of its
+    /// eight corners, blended by the fade weights.
+    #[inline]
+    fn blend(&self, shift: [i64; 3]) -> f64 {
+        // The lattice repeats every 256 cells; two's complement makes `& 255` a Euclidean
+        // remainder for negative cells.
+        let wrap = |axis: usize| (self.cell[axis].wrapping_add(shift[axis]) & 255) as usize;
+        let (xi, yi, zi) = (wrap(0), wrap(1), wrap(2));
+        let a = PERM[xi] as usize + yi;
+        let b = PERM[xi + 1] as usize + yi;
+        let (aa, ab) = (PERM[a] as usize + zi, PERM[a + 1] as usize + zi);
+        let (ba, bb) = (PERM[b] as usize + zi, PERM[b + 1] as usize + zi);
+
+        let DVec3 { x, y, z } = self.offset;
+        let DVec3 { x: u, y: v, z: w } = self.fade;
+        let x0 = lerp(u, grad(PERM[aa], x, y, z), grad(PERM[ba], x - 1.0, y, z));
+        let x1 = lerp(u, grad(PERM[ab], x, y - 1.0, z), grad(PERM[bb], x - 1.0, y - 1.0, z));
+        let x2 = lerp(u, grad(PERM[aa + 1], x, y, z - 1.0), grad(PERM[ba + 1], x - 1.0, y, z - 1.0));
+        let x3 = lerp(u, grad(PERM[ab + 1], x, y - 1.0, z - 1.0), grad(PERM[bb + 1], x - 1.0, y - 1.0, z - 1.0));
+        lerp(w, lerp(v, x0, x1), lerp(v, x2, x3))
+    }
 }
 
 /// `x.floor()` without the library call that baseline x86-64 makes of it.
@@ -259,6 +285,23 @@ mod tests {
         assert!((m - 0.507).abs() < 0.01 && (s - 0.124).abs() < 0.008, "gen2 {m} {s}");
         let (m, s) = moments(|p| noise(p, NoiseGenerator::Perlin));
         assert!((m - 0.494).abs() < 0.01 && (s - 0.143).abs() < 0.008, "gen3 {m} {s}");
+    }
+
+    #[test]
+    fn dnoise_components_share_raw_moments_and_are_uncorrelated() {
+        let p = DVec3::new(1.3, 2.7, -0.4);
+        assert_eq!(dnoise(p).x, raw_noise(p));
+        for axis in 0..3 {
+            let (m, s) = moments(|p| dnoise(p)[axis]);
+            assert!((m + 0.017).abs() < 0.015 && (s - 0.254).abs() < 0.015, "axis {axis}: {m} {s}");
+        }
+        for (a, b) in [(0, 1), (0, 2), (1, 2)] {
+            let (ma, sa) = moments(|p| dnoise(p)[a]);
+            let (mb, sb) = moments(|p| dnoise(p)[b]);
+            let (mab, _) = moments(|p| dnoise(p)[a] * dnoise(p)[b]);
+            let correlation = (mab - ma * mb) / (sa * sb);
+            assert!(correlation.abs() < 0.05, "axes {a} {b}: {correlation}");
+        }
     }
 
     #[test]
