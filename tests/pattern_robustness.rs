@@ -112,7 +112,7 @@ fn nothing_panics_on_odd_parameters_and_points() {
                 spec.generator = Some(NoiseGenerator::from_number(a as i64));
                 spec.number_of_waves = a.abs().min(20.0) as u32;
                 for &p in &points {
-                    let context = PatternContext { normal: v, ray_dir: p, point: v };
+                    let context = PatternContext { normal: v, ray_dir: p, point: v, uv: p };
                     let _ = spec.evaluate_with(p, Some(context));
                     let _ = spec.block(p);
                     let _ = perturb(&spec, p, DVec3::Y, a, a, None);

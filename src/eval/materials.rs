@@ -258,6 +258,9 @@ struct PigmentBody {
     /// `quick_color red 0.9 green 0.6`: POV-Ray's old colour form, whose channel
     /// settings belong to the preview colour, not to the pigment.
     in_quick_colour: bool,
+    /// The base pigment is `uv_mapping`ed, so transforms no longer move it (see
+    /// [`PigmentBody::start_uv_mapping`]).
+    sealed: bool,
 }
 
 impl PigmentBody {
@@ -271,6 +274,7 @@ impl PigmentBody {
             entries_just_read: None,
             image_map: false,
             in_quick_colour: false,
+            sealed: false,
         };
         body.replace(base);
         body
@@ -285,11 +289,25 @@ impl PigmentBody {
         self.list = None;
         self.map = None;
         self.image_map = matches!(&p.pattern, Pattern::Mapped(m) if m.is_image_map());
+        self.sealed = p.uv_mapped;
         self.pigment = p;
     }
 
     fn transform(&mut self, m: DAffine3) {
-        self.pigment.transform = self.pigment.transform.then(m);
+        if !self.sealed {
+            self.pigment.transform = self.pigment.transform.then(m);
+        }
+    }
+
+    /// `uv_mapping`. POV-Ray reads it as a wrapper around the rest of its block: the
+    /// pattern is evaluated at the surface coordinates with the transforms written after
+    /// the keyword, and a transform applied to the wrapper from outside (`pigment {
+    /// UvPigment scale 2 }`, an object's `scale`) changes nothing (measured). Pigments,
+    /// normals and textures alike.
+    fn start_uv_mapping(&mut self) {
+        self.pigment.uv_mapped = true;
+        self.pigment.transform = Transform::IDENTITY;
+        self.sealed = false;
     }
 
     /// A warp applies after the transforms written before it, which therefore move into
@@ -494,7 +512,8 @@ impl Sink for PigmentBody {
                         let c = ev.colour_of(&v, e.span)?;
                         finite(&c.to_array(), e.span)?;
                         let transform = self.pigment.transform.clone();
-                        self.replace(Pigment { pattern: Pattern::Solid(c), transform });
+                        let uv_mapped = self.pigment.uv_mapped;
+                        self.replace(Pigment { pattern: Pattern::Solid(c), transform, uv_mapped });
                     }
                 }
                 Ok(())
@@ -509,6 +528,11 @@ impl Sink for PigmentBody {
                 };
                 let v = ev.setting_float(s)?;
                 set_channel(c, s.kw, v);
+                Ok(())
+            }
+            ItemKind::Setting(s) if s.kw == Kw::UvMapping => {
+                ev.no_args(s)?;
+                self.start_uv_mapping();
                 Ok(())
             }
             ItemKind::Setting(s) if matches!(s.kw, Kw::QuickColor | Kw::QuickColour) => {
@@ -774,6 +798,9 @@ struct NormalBody {
     list: Option<Vec<Normal>>,
     map: Option<MapOf<Normal>>,
     transform: Transform,
+    uv_mapped: bool,
+    /// The base normal is `uv_mapping`ed (see [`PigmentBody::start_uv_mapping`]).
+    sealed: bool,
 }
 
 impl NormalBody {
@@ -787,6 +814,8 @@ impl NormalBody {
             list: None,
             map: None,
             transform: Transform::IDENTITY,
+            uv_mapped: false,
+            sealed: false,
         };
         if let Some(n) = base {
             body.replace(n);
@@ -802,6 +831,8 @@ impl NormalBody {
         self.list = None;
         self.map = None;
         self.transform = n.transform.clone();
+        self.uv_mapped = n.uv_mapped;
+        self.sealed = n.uv_mapped;
         self.normal = Some(n);
     }
 
@@ -813,6 +844,7 @@ impl NormalBody {
             return match base {
                 Some(mut n) => {
                     n.transform = self.transform;
+                    n.uv_mapped = self.uv_mapped;
                     Ok(n)
                 }
                 None if !pov => error("this `normal { }` names no pattern", span, "no pattern")
@@ -826,6 +858,7 @@ impl NormalBody {
                     slope_map: self.slope_map,
                     entries: None,
                     transform: self.transform,
+                    uv_mapped: self.uv_mapped,
                 }),
             };
         };
@@ -848,6 +881,7 @@ impl NormalBody {
             slope_map: self.slope_map,
             entries,
             transform: self.transform,
+            uv_mapped: self.uv_mapped,
         })
     }
 }
@@ -855,7 +889,9 @@ impl NormalBody {
 impl Sink for NormalBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
         if let Some(m) = ev.transform_item(item)? {
-            self.transform = self.transform.then(m);
+            if !self.sealed {
+                self.transform = self.transform.then(m);
+            }
             return Ok(());
         }
         match &item.kind {
@@ -876,6 +912,11 @@ impl Sink for NormalBody {
                         _ => err,
                     }),
             },
+            ItemKind::Setting(s) if s.kw == Kw::UvMapping => {
+                ev.no_args(s)?;
+                (self.uv_mapped, self.sealed, self.transform) = (true, false, Transform::IDENTITY);
+                Ok(())
+            }
             ItemKind::Setting(s) if matches!(s.kw, Kw::BumpSize | Kw::Accuracy | Kw::NoBumpScale) => {
                 match s.kw {
                     Kw::BumpSize => self.amount = Some(ev.setting_float(s)?),
@@ -1137,6 +1178,8 @@ struct TextureBody {
     map: Option<MapOf<Rc<Texture>>>,
     /// The transforms written so far, for a pattern of textures.
     transform: Transform,
+    /// The base texture is `uv_mapping`ed (see [`PigmentBody::start_uv_mapping`]).
+    sealed: bool,
 }
 
 impl TextureBody {
@@ -1147,6 +1190,7 @@ impl TextureBody {
             list: None,
             map: None,
             transform: Transform::IDENTITY,
+            sealed: false,
         };
         body.replace(base);
         body
@@ -1165,12 +1209,15 @@ impl TextureBody {
                 Entries::List(l) => self.list = Some(l.clone()),
             }
         }
+        self.sealed = t.uv_mapped;
         self.texture = t;
     }
 
     fn transform(&mut self, m: DAffine3) {
-        self.texture.transform_by(m);
-        self.transform = self.transform.then(m);
+        if !self.sealed {
+            self.texture.transform_by(m);
+            self.transform = self.transform.then(m);
+        }
     }
 
     fn finish(mut self, span: Span) -> EvalResult<Texture> {
@@ -1221,6 +1268,11 @@ impl Sink for TextureBody {
                         _ => err,
                     }),
             },
+            ItemKind::Setting(s) if s.kw == Kw::UvMapping => {
+                ev.no_args(s)?;
+                (self.texture.uv_mapped, self.sealed) = (true, false);
+                Ok(())
+            }
             ItemKind::Setting(s) => {
                 let Some(rest) = ev.pattern_setting(&mut self.draft, s, PatternUse::Texture)? else {
                     return misplaced(item, &describe(item), "a texture");
@@ -1374,7 +1426,7 @@ impl Sink for MaterialBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
         if let Some(m) = ev.transform_item(item)? {
             if let Some(t) = &mut self.material.texture {
-                t.transform_by(m);
+                t.move_by(m);
             }
             return Ok(());
         }

@@ -13,7 +13,7 @@
 use std::rc::Rc;
 use std::sync::Arc;
 
-use glam::{DAffine3, DVec3};
+use glam::{DAffine3, DVec2, DVec3};
 
 use super::context::misplaced;
 use super::value::Value;
@@ -21,7 +21,7 @@ use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
 use crate::geometry::height_field::HeightField;
-use crate::geometry::mesh::{FLAT, Mesh, MeshData, MeshTriangle};
+use crate::geometry::mesh::{FLAT, Mesh, MeshData, MeshTriangle, MeshUvs};
 use crate::geometry::smooth_triangle::SmoothTriangle;
 use crate::geometry::triangle::Triangle;
 use crate::scene::graph::{ObjectKind, ObjectNode, Primitive, Texture};
@@ -53,7 +53,12 @@ struct MeshBody<'b> {
     inside_vector: Option<DVec3>,
     /// mesh2: which lists have been read, in order, and their sizes.
     read: Vec<Kw>,
-    uv_count: usize,
+    /// `uv_vectors` (mesh2, or an imported model's texture coordinates), or each mesh
+    /// triangle's three.
+    uvs: Vec<DVec2>,
+    /// The indices into `uvs` of each triangle's corners, parallel to `triangles`; empty
+    /// when the mesh has no surface coordinates.
+    uv_corners: Vec<[u32; 3]>,
     /// mesh2: the face list's entries, until the normal indices (if any) are known.
     faces: Vec<Face>,
     degenerate: usize,
@@ -65,6 +70,8 @@ struct MeshBody<'b> {
 struct Face {
     v: [u32; 3],
     n: [u32; 3],
+    /// Indices into the uv list; the vertex indices until `uv_indices` says otherwise.
+    uv: [u32; 3],
     texture: u32,
     span: Span,
 }
@@ -79,7 +86,8 @@ impl<'b> MeshBody<'b> {
             textures: Vec::new(),
             inside_vector: None,
             read: Vec::new(),
-            uv_count: 0,
+            uvs: Vec::new(),
+            uv_corners: Vec::new(),
             faces: Vec::new(),
             degenerate: 0,
             node: None,
@@ -125,11 +133,14 @@ impl<'b> MeshBody<'b> {
                 })
             });
         }
-        let data = MeshData::new(
+        let uvs = (!self.uv_corners.is_empty())
+            .then(|| MeshUvs { coords: std::mem::take(&mut self.uvs), corners: std::mem::take(&mut self.uv_corners) });
+        let data = MeshData::with_uvs(
             std::mem::take(&mut self.vertices),
             std::mem::take(&mut self.normals),
             std::mem::take(&mut self.triangles),
             self.inside_vector,
+            uvs,
         )
         .expect("the triangles are not empty");
         let data = Arc::new(data);
@@ -175,7 +186,7 @@ impl<'b> MeshBody<'b> {
 
     /// `triangle { }` or `smooth_triangle { }` in a mesh; a degenerate one is dropped.
     fn triangle(&mut self, ev: &mut Evaluator<'_>, b: &Block) -> EvalResult<()> {
-        let mut sink = TriangleBody { values: Vec::new(), texture: None };
+        let mut sink = TriangleBody { values: Vec::new(), texture: None, uv: None };
         ev.run(&b.items, &mut sink)?;
         let args = ev.positional(b.kw, &sink.values, b.keyword.after())?;
         let texture = match sink.texture {
@@ -208,7 +219,22 @@ impl<'b> MeshBody<'b> {
             self.normals.extend(t.normals);
             self.triangles.push(MeshTriangle { v, n: [nb, nb + 1, nb + 2], texture });
         }
+        self.push_triangle_uvs(sink.uv);
         Ok(())
+    }
+
+    /// The corner coordinates of the mesh triangle just added: once one triangle has
+    /// `uv_vectors`, every triangle has coordinates, zero where none are written.
+    fn push_triangle_uvs(&mut self, uv: Option<[DVec2; 3]>) {
+        if uv.is_none() && self.uv_corners.is_empty() {
+            return;
+        }
+        while self.uv_corners.len() < self.triangles.len() {
+            let base = self.uvs.len() as u32;
+            let last = self.uv_corners.len() + 1 == self.triangles.len();
+            self.uvs.extend(if last { uv.unwrap_or([DVec2::ZERO; 3]) } else { [DVec2::ZERO; 3] });
+            self.uv_corners.push([base, base + 1, base + 2]);
+        }
     }
 
     /// One mesh2 list, evaluated or pre-read.
@@ -277,7 +303,7 @@ impl<'b> MeshBody<'b> {
                         }
                         self.normals = normals;
                     }
-                    _ => self.uv_count = entries.len(),
+                    _ => self.uvs = entries.iter().map(|e| DVec2::new(e.v[0], e.v[1])).collect(),
                 }
             }
             Kw::FaceIndices => self.face_list(ev, keyword, count, entries)?,
@@ -294,12 +320,14 @@ impl<'b> MeshBody<'b> {
                 let (limit, of) = if kw == Kw::NormalIndices {
                     (self.normals.len(), "normal_vectors")
                 } else {
-                    (self.uv_count, "uv_vectors")
+                    (self.uvs.len(), "uv_vectors")
                 };
                 for (i, e) in entries.iter().enumerate() {
                     let ix = indices(kw, i, e, limit, of, file)?;
                     if kw == Kw::NormalIndices {
                         self.faces[i].n = ix;
+                    } else {
+                        self.faces[i].uv = ix;
                     }
                 }
             }
@@ -373,7 +401,7 @@ impl<'b> MeshBody<'b> {
             let end = if scalars > 0 { entries[k + scalars - 1].end } else { e.end };
             let span = Span::new(file, e.start as usize, end as usize);
             k += scalars;
-            faces.push(Face { v, n: [FLAT; 3], texture, span });
+            faces.push(Face { v, n: [FLAT; 3], uv: v, texture, span });
         }
         if faces.len() != count {
             return error(
@@ -408,7 +436,21 @@ impl<'b> MeshBody<'b> {
             )
             .map_err(|e| e.with_help("add `normal_indices { }`, or give one normal per vertex"));
         }
+        let uv_by_vertex = !self.uvs.is_empty() && !self.read.contains(&Kw::UvIndices);
+        if uv_by_vertex && self.uvs.len() < self.vertices.len() {
+            return error(
+                format!(
+                    "this mesh2 has {} uv_vectors but {} vertices, and no uv_indices",
+                    self.uvs.len(),
+                    self.vertices.len()
+                ),
+                b.keyword,
+                "uv vectors without indices",
+            )
+            .map_err(|e| e.with_help("add `uv_indices { }`, or give one uv vector per vertex"));
+        }
         let mut triangles = Vec::with_capacity(self.faces.len());
+        let mut uv_corners = Vec::new();
         for f in &self.faces {
             let corners = f.v.map(|i| self.vertices[i as usize]);
             if crate::geometry::triangle::Triangle::new(corners[0], corners[1], corners[2]).is_err() {
@@ -418,9 +460,13 @@ impl<'b> MeshBody<'b> {
             let _ = f.span;
             let n = if by_vertex { f.v } else { f.n };
             triangles.push(MeshTriangle { v: f.v, n, texture: f.texture });
+            if !self.uvs.is_empty() {
+                uv_corners.push(f.uv);
+            }
         }
         self.faces = Vec::new();
         self.triangles = triangles;
+        self.uv_corners = uv_corners;
         Ok(())
     }
 
@@ -456,7 +502,9 @@ impl<'b> MeshBody<'b> {
                 .with_help("`import` reads Wavefront OBJ files")
         })?;
         let with_normals = models.iter().all(|m| !m.mesh.normals.is_empty());
+        let with_uvs = models.iter().all(|m| !m.mesh.texcoords.is_empty());
         let (mut vertices, mut normals, mut faces) = (Vec::new(), Vec::new(), Vec::new());
+        let mut uvs = Vec::new();
         for m in &models {
             let base = vertices.len() as u32;
             let mesh = &m.mesh;
@@ -473,6 +521,9 @@ impl<'b> MeshBody<'b> {
                     normals.push(n);
                 }
             }
+            if with_uvs {
+                uvs.extend(mesh.texcoords.chunks_exact(2).map(|t| DVec2::new(t[0].into(), t[1].into())));
+            }
             for f in mesh.indices.chunks_exact(3) {
                 let v = [f[0] + base, f[1] + base, f[2] + base];
                 if let Some(&bad) = v.iter().find(|&&i| i as usize >= vertices.len()) {
@@ -482,12 +533,15 @@ impl<'b> MeshBody<'b> {
                         "index out of range in this file",
                     );
                 }
-                faces.push(Face { v, n: [FLAT; 3], texture: FLAT, span: e.span });
+                faces.push(Face { v, n: [FLAT; 3], uv: v, texture: FLAT, span: e.span });
             }
         }
         self.vertices = vertices;
         if with_normals && normals.len() == self.vertices.len() {
             self.normals = normals;
+        }
+        if with_uvs && uvs.len() == self.vertices.len() {
+            self.uvs = uvs;
         }
         self.faces = faces;
         self.read = vec![Kw::VertexVectors, Kw::NormalVectors, Kw::UvVectors, Kw::TextureList, Kw::FaceIndices];
@@ -664,6 +718,8 @@ fn is_list(kw: Kw) -> bool {
 struct TriangleBody {
     values: Vec<(Value, Span)>,
     texture: Option<Texture>,
+    /// `uv_vectors <uv1>, <uv2>, <uv3>`: the corners' surface coordinates.
+    uv: Option<[DVec2; 3]>,
 }
 
 impl Sink for TriangleBody {
@@ -678,8 +734,14 @@ impl Sink for TriangleBody {
                 self.texture = Some(ev.texture(b)?);
                 Ok(())
             }
-            _ => misplaced(item, &super::context::describe(item), "a mesh's triangle")
-                .map_err(|e| e.with_help("a triangle in a mesh takes its points and at most a `texture { }`")),
+            ItemKind::Setting(s) if s.kw == Kw::UvVectors => {
+                let help = "write `uv_vectors <0, 0>, <1, 0>, <1, 1>` after the points, one `<u, v>` for each corner";
+                self.uv = Some(super::patch::uv_points(ev, s, "a mesh triangle", "three", help)?);
+                Ok(())
+            }
+            _ => misplaced(item, &super::context::describe(item), "a mesh's triangle").map_err(|e| {
+                e.with_help("a triangle in a mesh takes its points, `uv_vectors` and at most a `texture { }`")
+            }),
         }
     }
 }

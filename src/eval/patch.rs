@@ -6,13 +6,13 @@
 
 use std::sync::Arc;
 
-use glam::{DAffine3, DVec3};
+use glam::{DAffine3, DVec2, DVec3};
 
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, Stop, error};
 use crate::diag::{Diagnostic, Span};
 use crate::geometry::Shape;
-use crate::geometry::bicubic::BicubicPatch;
+use crate::geometry::bicubic::{BicubicPatch, DEFAULT_UV_CORNERS};
 use crate::scene::graph::{ObjectKind, ObjectNode, Primitive};
 use crate::syntax::ast::{Block, Item, ItemKind, Setting};
 use crate::syntax::keywords::Kw;
@@ -32,6 +32,7 @@ impl Evaluator<'_> {
             u_steps: 0,
             v_steps: 0,
             flatness: 0.0,
+            uv_corners: DEFAULT_UV_CORNERS,
         };
         self.run(&b.items, &mut body)?;
         if body.kind.is_none() {
@@ -41,13 +42,14 @@ impl Evaluator<'_> {
                 .into());
         }
         let points = control_points(&body.points, b.keyword)?;
-        let patch = BicubicPatch::new(points, body.u_steps, body.v_steps, body.flatness).map_err(|e| {
+        let mut patch = BicubicPatch::new(points, body.u_steps, body.v_steps, body.flatness).map_err(|e| {
             Stop::from(
                 Diagnostic::error("rayscene::parameters", format!("this bicubic_patch: {e}"), b.keyword)
                     .with_label("here")
                     .with_help(USAGE),
             )
         })?;
+        patch.uv_corners = body.uv_corners;
         if body.node.inverse {
             return error(
                 "`inverse` has no effect on a bicubic_patch, which has no inside",
@@ -90,6 +92,7 @@ struct PatchBody {
     u_steps: u32,
     v_steps: u32,
     flatness: f64,
+    uv_corners: [DVec2; 4],
 }
 
 impl Sink for PatchBody {
@@ -150,28 +153,46 @@ impl Sink for PatchBody {
                 }
                 Ok(())
             }
-            ItemKind::Setting(s) if s.kw == Kw::UvVectors => uv_corners(ev, s),
+            ItemKind::Setting(s) if s.kw == Kw::UvVectors => {
+                self.uv_corners = uv_corners(ev, s)?;
+                Ok(())
+            }
             _ => ev.object_modifier(&mut self.node, item),
         }
     }
 }
 
-/// `uv_vectors <u1, v1>, <u2, v2>, <u3, v3>, <u4, v4>`: the (u, v) of the four corners,
-/// checked and kept for nothing, since no pattern uses uv coordinates.
-fn uv_corners(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
+/// `uv_vectors <u1, v1>, <u2, v2>, <u3, v3>, <u4, v4>`: the surface coordinates of the
+/// four corners, for `uv_mapping`.
+fn uv_corners(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<[DVec2; 4]> {
     let help = "write `uv_vectors <0, 0>, <1, 0>, <1, 1>, <0, 1>`, one `<u, v>` for each corner";
-    if s.args.len() != 4 {
+    uv_points(ev, s, "a bicubic_patch", "four", help)
+}
+
+/// `uv_vectors` with one `<u, v>` for each of `N` corners (`count` in words) of `what`.
+pub(super) fn uv_points<const N: usize>(
+    ev: &mut Evaluator<'_>,
+    s: &Setting,
+    what: &str,
+    count: &str,
+    help: &str,
+) -> EvalResult<[DVec2; N]> {
+    if s.args.len() != N {
         let at = s.args.last().map_or(s.keyword_span.after(), |a| a.span.after());
         return error(
-            format!("`uv_vectors` in a bicubic_patch takes the four corners' `<u, v>`, found {}", s.args.len()),
+            format!("`uv_vectors` in {what} takes the {count} corners' `<u, v>`, found {}", s.args.len()),
             at,
-            "four corners expected",
+            format!("{count} corners expected"),
         )
         .map_err(|d| d.with_help(help));
     }
-    for a in &s.args {
+    let mut corners = [DVec2::ZERO; N];
+    for (a, corner) in s.args.iter().zip(&mut corners) {
         match ev.eval(a)? {
-            Value::Vector(v) if v.len == 2 => super::expr::finite(&v.v[..2], a.span)?,
+            Value::Vector(v) if v.len == 2 => {
+                super::expr::finite(&v.v[..2], a.span)?;
+                *corner = DVec2::new(v.v[0], v.v[1]);
+            }
             Value::Poison => return Err(Stop::Poisoned),
             other => {
                 return error(
@@ -183,7 +204,7 @@ fn uv_corners(ev: &mut Evaluator<'_>, s: &Setting) -> EvalResult<()> {
             }
         }
     }
-    Ok(())
+    Ok(corners)
 }
 
 fn arg_span(s: &Setting) -> Span {

@@ -23,14 +23,14 @@ pub(super) fn rebase_texture(t: &mut Texture, world_from_local: DAffine3, local_
     }
     let world_from_texture = world_from_local * local_from_texture.matrix();
     if world_from_texture != DAffine3::IDENTITY {
-        t.transform_by(world_from_texture);
+        t.move_by(world_from_texture);
     }
 }
 
 /// Re-expresses a patterned pigment attached with `local_from_texture` in the frame of
 /// the current point of the body (`world_from_local`), ready to be attached again there.
 pub(super) fn rebase(p: &mut Pigment, world_from_local: DAffine3, local_from_texture: &Transform) {
-    if p.is_uniform() {
+    if p.is_uniform() || p.uv_mapped {
         return;
     }
     let world_from_texture = world_from_local * local_from_texture.matrix();

@@ -16,10 +16,10 @@
 
 use std::sync::Arc;
 
-use glam::{DMat3, DVec3};
+use glam::{DMat3, DVec2, DVec3};
 
 use super::crossing::{Param, ShapeParamError, check_finite_vecs};
-use super::mesh::{FLAT, Mesh, MeshData, MeshTriangle};
+use super::mesh::{FLAT, Mesh, MeshData, MeshTriangle, MeshUvs};
 use super::{Aabb, Crossing, Interval, LocalHit, Ray};
 
 /// The most subdivision steps in each direction: 2^10 cells a side is already a
@@ -37,7 +37,14 @@ pub struct BicubicPatch {
     /// decides it.
     pinched: Vec<u32>,
     mesh: Mesh,
+    /// `uv_vectors`: the surface coordinates of the corners at (u, v) = (0, 0), (1, 0),
+    /// (1, 1) and (0, 1); in between they blend bilinearly.
+    pub uv_corners: [DVec2; 4],
 }
+
+/// The corners' surface coordinates without `uv_vectors`: the patch's own (u, v).
+pub const DEFAULT_UV_CORNERS: [DVec2; 4] =
+    [DVec2::new(0.0, 0.0), DVec2::new(1.0, 0.0), DVec2::new(1.0, 1.0), DVec2::new(0.0, 1.0)];
 
 /// A sub-patch's sixteen control points, row by row like the patch's.
 type Net = [DVec3; 16];
@@ -116,7 +123,15 @@ impl BicubicPatch {
         } else {
             triangulate_grid(&points, rows as usize, cols as usize, pinch)
         };
-        BicubicPatch { points, u_steps, v_steps, flatness, pinched, mesh: Mesh::whole(Arc::new(data)) }
+        let mesh = Mesh::whole(Arc::new(data));
+        BicubicPatch { points, u_steps, v_steps, flatness, pinched, mesh, uv_corners: DEFAULT_UV_CORNERS }
+    }
+
+    /// The surface coordinates at the patch parameters `param`, through the corners'.
+    pub fn uv(&self, param: DVec2) -> DVec2 {
+        let [a, b, c, d] = self.uv_corners;
+        let (u, v) = (param.x, param.y);
+        a * ((1.0 - u) * (1.0 - v)) + b * (u * (1.0 - v)) + c * (u * v) + d * ((1.0 - u) * v)
     }
 
     /// The surface point at (u, v).
@@ -249,10 +264,12 @@ fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize, pinch: DVec3
     let mut pinched = Vec::new();
     let mut vertices = Vec::with_capacity((rows + 1) * (cols + 1));
     let mut normals = Vec::with_capacity(vertices.capacity());
+    let mut params = Vec::with_capacity(vertices.capacity());
     for r in 0..=rows {
         let u = r as f64 / rows as f64;
         for c in 0..=cols {
             let v = c as f64 / cols as f64;
+            params.push(DVec2::new(v, u));
             vertices.push(blend(points, bernstein(u), bernstein(v)));
             let n = unit_normal(points, u, v);
             if n.is_none() {
@@ -268,7 +285,16 @@ fn triangulate_grid(points: &[DVec3; 16], rows: usize, cols: usize, pinch: DVec3
             push_cell(&mut triangles, [at(r, c), at(r, c + 1), at(r + 1, c + 1), at(r + 1, c)]);
         }
     }
-    (MeshData::new(vertices, normals, triangles, None).expect("a patch has at least two triangles"), pinched)
+    (patch_mesh(vertices, normals, triangles, params), pinched)
+}
+
+/// The patch's triangles as a mesh whose surface coordinates are the vertices' patch
+/// parameters, POV-Ray's u running along each row of four control points and v across
+/// the rows.
+fn patch_mesh(vertices: Vec<DVec3>, normals: Vec<DVec3>, triangles: Vec<MeshTriangle>, params: Vec<DVec2>) -> MeshData {
+    let corners = triangles.iter().map(|t| t.v).collect();
+    let uvs = MeshUvs { coords: params, corners };
+    MeshData::with_uvs(vertices, normals, triangles, None, Some(uvs)).expect("a patch has at least two triangles")
 }
 
 /// A cell's two triangles, its corners given around it from its (u, v) corner; the
@@ -288,11 +314,13 @@ fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell],
     let mut index = vec![u32::MAX; (rows as usize + 1) * stride];
     let mut vertices = Vec::new();
     let mut normals = Vec::new();
+    let mut params = Vec::new();
     let mut vertex = |r: u32, c: u32| {
         let slot = &mut index[r as usize * stride + c as usize];
         if *slot == u32::MAX {
             let (u, v) = (f64::from(r) / f64::from(rows), f64::from(c) / f64::from(cols));
             *slot = vertices.len() as u32;
+            params.push(DVec2::new(v, u));
             vertices.push(blend(points, bernstein(u), bernstein(v)));
             let n = unit_normal(points, u, v);
             if n.is_none() {
@@ -308,7 +336,7 @@ fn triangulate_cells(points: &[DVec3; 16], rows: u32, cols: u32, cells: &[Cell],
         let (d, e) = (vertex(cell.r1, cell.c1), vertex(cell.r1, cell.c0));
         push_cell(&mut triangles, [a, b, d, e]);
     }
-    (MeshData::new(vertices, normals, triangles, None).expect("a patch has at least two triangles"), pinched)
+    (patch_mesh(vertices, normals, triangles, params), pinched)
 }
 
 #[cfg(test)]

@@ -51,7 +51,7 @@ fn candidates(ray: &Ray, open: bool, cut: f64) -> [Option<LocalHit>; 4] {
             }
             let p = ray.at(t);
             if (cut..=1.0).contains(&p.y) {
-                out[slot] = Some(LocalHit { t, normal: DVec3::new(p.x, -p.y, p.z) });
+                out[slot] = Some(LocalHit::new(t, DVec3::new(p.x, -p.y, p.z)));
             }
         }
     }
@@ -63,7 +63,7 @@ fn candidates(ray: &Ray, open: bool, cut: f64) -> [Option<LocalHit>; 4] {
             let t = (y - o.y) / d.y;
             let p = ray.at(t);
             if p.x * p.x + p.z * p.z <= y * y {
-                out[2 + slot] = Some(LocalHit { t, normal: DVec3::new(0.0, ny, 0.0) });
+                out[2 + slot] = Some(LocalHit::new(t, DVec3::new(0.0, ny, 0.0)));
             }
         }
     }

@@ -15,9 +15,9 @@
 //! union or merge becomes an intersection of inverted children, and an inverted
 //! intersection a merge of them.
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
-use super::instance::{Hit, with_scratch};
+use super::instance::{Hit, crossing_uv, hit_uv, with_scratch};
 use super::{Aabb, Interval, Ray, Shape, Xform};
 
 /// A CSG object: its nodes, the root last.
@@ -56,6 +56,8 @@ pub struct Leaf {
     pub material: u32,
     pub medium: u32,
     pub no_shadow: bool,
+    /// Its texture is `uv_mapping`ed: hits carry surface coordinates.
+    pub uv_mapped: bool,
 }
 
 thread_local! {
@@ -93,12 +95,29 @@ impl CsgTree {
             hits.clear();
             self.leaf_candidates(self.root(), ray, range, hits);
             hits.sort_unstable_by(|a, b| a.0.t.total_cmp(&b.0.t));
-            hits.iter().find(|(h, leaf)| self.survives(*leaf, ray.at(h.t))).map(|(h, _)| *h)
+            hits.iter().find(|(h, leaf)| self.survives(*leaf, ray.at(h.t))).map(|&(h, leaf)| self.with_uv(h, leaf, ray))
         };
         CANDIDATES.with(|h| match h.try_borrow_mut() {
             Ok(mut hits) => nearest(&mut hits),
             Err(_) => nearest(&mut Vec::new()),
         })
+    }
+
+    /// `h`, the hit of `ray` on the leaf `id`, with its surface coordinates if the leaf's
+    /// texture is `uv_mapping`ed: found only for the hit that is kept.
+    fn with_uv(&self, mut h: Hit, id: u32, ray: &Ray) -> Hit {
+        if let NodeKind::Leaf(l) = &self.nodes[id as usize].kind
+            && l.uv_mapped
+        {
+            // The leaf is hit again at the kept distance for its object-space hit.
+            let local = l.xform.ray_to_object(ray);
+            let slack = 1e-9 * h.t.abs().max(1.0);
+            h.uv = match l.shape.intersect(&local, Interval::new(h.t - slack, h.t + slack)) {
+                Some(again) => hit_uv(&l.shape, &local, &again, ray.at(h.t)),
+                None => ray.at(h.t).truncate(),
+            };
+        }
+        h
     }
 
     /// The crossings of every leaf under `id` whose bounds the ray meets, unfiltered,
@@ -219,14 +238,21 @@ impl CsgTree {
 
 fn leaf_crossings(l: &Leaf, ray: &Ray, range: Interval, out: &mut Vec<Hit>) {
     let sign = if l.inverted { -1.0 } else { 1.0 };
+    let local_ray = l.xform.ray_to_object(ray);
     with_scratch(|local| {
-        l.shape.crossings(&l.xform.ray_to_object(ray), range, local);
-        out.extend(local.iter().map(|c| leaf_hit(l, c.t, sign * l.xform.normal_to_world(c.normal))));
+        l.shape.crossings(&local_ray, range, local);
+        out.extend(local.iter().map(|c| {
+            let mut h = leaf_hit(l, c.t, sign * l.xform.normal_to_world(c.normal));
+            if l.uv_mapped {
+                h.uv = crossing_uv(&l.shape, &local_ray, c, ray.at(c.t));
+            }
+            h
+        }));
     });
 }
 
 fn leaf_hit(l: &Leaf, t: f64, normal: DVec3) -> Hit {
-    Hit { t, normal, material: l.material, medium: l.medium, no_shadow: l.no_shadow }
+    Hit { t, normal, uv: DVec2::ZERO, material: l.material, medium: l.medium, no_shadow: l.no_shadow }
 }
 
 #[cfg(test)]
@@ -239,7 +265,15 @@ mod tests {
         let bounds = if inverted { None } else { shape.local_bounds().map(|b| b.transformed(&world_from_object)) };
         let xform = Xform::new(&world_from_object.inverse());
         CsgNode {
-            kind: NodeKind::Leaf(Leaf { shape, xform, inverted, material, medium: material, no_shadow: false }),
+            kind: NodeKind::Leaf(Leaf {
+                shape,
+                xform,
+                inverted,
+                material,
+                medium: material,
+                no_shadow: false,
+                uv_mapped: false,
+            }),
             bounds,
             clip: Vec::new(),
         }

@@ -1,16 +1,16 @@
 //! `box { A, B }` is the cube [-1, 1]^3, scaled to half the extent and moved to the
 //! centre. Intersected with the slab method. Inside is closed: the surface is inside.
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use super::{Crossing, Interval, LocalHit, Ray};
 
 pub(super) fn intersect(ray: &Ray, range: Interval) -> Option<LocalHit> {
     let s = slabs(ray)?;
     if range.surrounds(s.near) {
-        Some(LocalHit { t: s.near, normal: s.near_normal })
+        Some(LocalHit::new(s.near, s.near_normal))
     } else if range.surrounds(s.far) {
-        Some(LocalHit { t: s.far, normal: s.far_normal })
+        Some(LocalHit::new(s.far, s.far_normal))
     } else {
         None
     }
@@ -68,4 +68,28 @@ fn slabs(ray: &Ray) -> Option<Slabs> {
         }
     }
     Some(s)
+}
+
+/// POV-Ray's box surface coordinates of a point `p` on the face with outward `normal`:
+/// the six faces laid out as an unfolded cube in the unit square, columns of a quarter
+/// and rows of a third, each face seen unmirrored from outside.
+pub(super) fn uv(p: DVec3, normal: DVec3) -> DVec2 {
+    // The corner at -1 moves to 0, the one at +1 to 1.
+    let q = (p + DVec3::ONE) * 0.5;
+    let (third, quarter) = (1.0 / 3.0, 0.25);
+    let a = normal.abs();
+    let (u, v) = if a.x >= a.y && a.x >= a.z {
+        if normal.x < 0.0 { (q.z * quarter, third + q.y * third) } else { (0.75 - q.z * quarter, third + q.y * third) }
+    } else if a.y >= a.z {
+        if normal.y < 0.0 {
+            (quarter + q.x * quarter, q.z * third)
+        } else {
+            (quarter + q.x * quarter, 1.0 - q.z * third)
+        }
+    } else if normal.z < 0.0 {
+        (1.0 - q.x * quarter, third + q.y * third)
+    } else {
+        (quarter + q.x * quarter, third + q.y * third)
+    };
+    DVec2::new(u, v)
 }

@@ -35,7 +35,7 @@ fn candidates(ray: &Ray, open: bool) -> [Option<LocalHit>; 4] {
         for (slot, t) in [t0, t1].into_iter().enumerate() {
             let p = ray.at(t);
             if (0.0..=1.0).contains(&p.y) {
-                out[slot] = Some(LocalHit { t, normal: DVec3::new(p.x, 0.0, p.z) });
+                out[slot] = Some(LocalHit::new(t, DVec3::new(p.x, 0.0, p.z)));
             }
         }
     }
@@ -44,7 +44,7 @@ fn candidates(ray: &Ray, open: bool) -> [Option<LocalHit>; 4] {
             let t = (y - o.y) / d.y;
             let p = ray.at(t);
             if p.x * p.x + p.z * p.z <= 1.0 {
-                out[2 + slot] = Some(LocalHit { t, normal: DVec3::new(0.0, ny, 0.0) });
+                out[2 + slot] = Some(LocalHit::new(t, DVec3::new(0.0, ny, 0.0)));
             }
         }
     }

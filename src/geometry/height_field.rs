@@ -186,7 +186,7 @@ impl HeightField {
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<LocalHit> {
         super::instance::with_scratch(|xs| {
             self.walk(ray, range, true, xs);
-            xs.iter().min_by(|a, b| a.t.total_cmp(&b.t)).map(|c| LocalHit { t: c.t, normal: c.normal })
+            xs.iter().min_by(|a, b| a.t.total_cmp(&b.t)).map(|c| LocalHit::new(c.t, c.normal))
         })
     }
 

@@ -2,10 +2,10 @@
 //! without a matrix, so that a million of them stay small), any canonical shape through
 //! its matrix, or a CSG tree. The shape store holds what instances refer to.
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use super::csg::CsgTree;
-use super::{Aabb, Crossing, Interval, Ray, Shape, Xform, solve_quadratic};
+use super::{Aabb, Crossing, Interval, LocalHit, Ray, Shape, Xform, solve_quadratic};
 
 /// One renderable object. `material` and `medium` are the scene's: the material to
 /// shade a hit with, and the identity of the object's interior for the refraction
@@ -21,6 +21,8 @@ pub struct Instance {
     pub no_image: bool,
     /// `no_reflection`: reflected rays do not see the object.
     pub no_reflection: bool,
+    /// Its texture is `uv_mapping`ed: hits carry surface coordinates.
+    pub uv_mapped: bool,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -39,6 +41,8 @@ pub enum Geom {
 pub struct Hit {
     pub t: f64,
     pub normal: DVec3,
+    /// The surface coordinates, for a `uv_mapping`ed texture; zero for other objects.
+    pub uv: DVec2,
     pub material: u32,
     pub medium: u32,
     pub no_shadow: bool,
@@ -72,9 +76,10 @@ impl ShapeStore {
     /// The nearest hit of `ray` with `inst` inside `range`.
     #[inline]
     pub fn nearest(&self, inst: &Instance, ray: &Ray, range: Interval) -> Option<Hit> {
-        let hit = |t: f64, normal: DVec3| Hit {
+        let hit = |t: f64, normal: DVec3, uv: DVec2| Hit {
             t,
             normal,
+            uv,
             material: inst.material,
             medium: inst.medium,
             no_shadow: inst.no_shadow,
@@ -83,16 +88,22 @@ impl ShapeStore {
             Geom::Sphere { centre, radius } => {
                 let (t0, t1) = sphere_roots(ray, *centre, *radius)?;
                 let t = [t0, t1].into_iter().find(|&t| range.surrounds(t))?;
-                Some(hit(t, (ray.at(t) - *centre) / *radius))
+                let n = (ray.at(t) - *centre) / *radius;
+                Some(hit(t, n, if inst.uv_mapped { super::sphere::uv(n) } else { DVec2::ZERO }))
             }
             Geom::Shape { xform, shape } => {
                 let x = &self.xforms[*xform as usize];
-                let h = match shape {
-                    // Every shadow ray meets every plane: the plane needs only heights.
-                    Shape::Plane => plane_hit(x, ray, range)?,
-                    _ => shape.intersect(&x.ray_to_object(ray), range)?,
-                };
-                Some(hit(h.t, x.normal_to_world(h.normal)))
+                if !inst.uv_mapped {
+                    let h = match shape {
+                        // Every shadow ray meets every plane: the plane needs only heights.
+                        Shape::Plane => plane_hit(x, ray, range)?,
+                        _ => shape.intersect(&x.ray_to_object(ray), range)?,
+                    };
+                    return Some(hit(h.t, x.normal_to_world(h.normal), DVec2::ZERO));
+                }
+                let local = x.ray_to_object(ray);
+                let h = shape.intersect(&local, range)?;
+                Some(hit(h.t, x.normal_to_world(h.normal), hit_uv(shape, &local, &h, ray.at(h.t))))
             }
             Geom::Csg(i) => self.csgs[*i as usize].nearest(ray, range),
         }
@@ -108,9 +119,10 @@ impl ShapeStore {
     /// Every hit of `ray` with `inst` inside `range`, appended to `out` in ascending
     /// order.
     pub fn crossings(&self, inst: &Instance, ray: &Ray, range: Interval, out: &mut Vec<Hit>) {
-        let hit = |t: f64, normal: DVec3| Hit {
+        let hit = |t: f64, normal: DVec3, uv: DVec2| Hit {
             t,
             normal,
+            uv,
             material: inst.material,
             medium: inst.medium,
             no_shadow: inst.no_shadow,
@@ -119,15 +131,21 @@ impl ShapeStore {
             Geom::Sphere { centre, radius } => {
                 if let Some((t0, t1)) = sphere_roots(ray, *centre, *radius) {
                     for t in [t0, t1].into_iter().filter(|&t| range.surrounds(t)) {
-                        out.push(hit(t, (ray.at(t) - *centre) / *radius));
+                        let n = (ray.at(t) - *centre) / *radius;
+                        out.push(hit(t, n, if inst.uv_mapped { super::sphere::uv(n) } else { DVec2::ZERO }));
                     }
                 }
             }
             Geom::Shape { xform, shape } => {
                 let x = &self.xforms[*xform as usize];
+                let ray_local = x.ray_to_object(ray);
                 with_scratch(|local| {
-                    shape.crossings(&x.ray_to_object(ray), range, local);
-                    out.extend(local.iter().map(|c| hit(c.t, x.normal_to_world(c.normal))));
+                    shape.crossings(&ray_local, range, local);
+                    out.extend(local.iter().map(|c| {
+                        let uv =
+                            if inst.uv_mapped { crossing_uv(shape, &ray_local, c, ray.at(c.t)) } else { DVec2::ZERO };
+                        hit(c.t, x.normal_to_world(c.normal), uv)
+                    }));
                 });
             }
             Geom::Csg(i) => self.csgs[*i as usize].crossings(ray, range, out),
@@ -154,6 +172,26 @@ impl ShapeStore {
             Geom::Csg(i) => self.csgs[*i as usize].bounds(),
         }
     }
+}
+
+/// The surface coordinates of the hit `h` of the object-space ray `local` on `shape`, for
+/// `uv_mapping`: the shape's own, or as in POV-Ray the world point's x and y for shapes
+/// without them.
+pub(crate) fn hit_uv(shape: &Shape, local: &Ray, h: &LocalHit, world: DVec3) -> DVec2 {
+    shape.surface_uv(local, h).unwrap_or(world.truncate())
+}
+
+/// [`hit_uv`] for a crossing, which carries no coordinates: a shape whose coordinates
+/// are its own (a mesh's, a patch's) is hit again at the crossing's distance for them.
+pub(crate) fn crossing_uv(shape: &Shape, local: &Ray, c: &Crossing, world: DVec3) -> DVec2 {
+    let mut h = LocalHit::new(c.t, c.normal);
+    if matches!(shape, Shape::Mesh(_) | Shape::BicubicPatch(_) | Shape::Parametric(_)) {
+        let slack = 1e-9 * c.t.abs().max(1.0);
+        if let Some(again) = shape.intersect(local, Interval::new(c.t - slack, c.t + slack)) {
+            h = again;
+        }
+    }
+    hit_uv(shape, local, &h, world)
 }
 
 /// The roots of |origin + t dir - centre|^2 = r^2.
@@ -193,6 +231,7 @@ mod tests {
             no_shadow: false,
             no_image: false,
             no_reflection: false,
+            uv_mapped: false,
         };
         let mut seed = 11u64;
         let mut next = || {

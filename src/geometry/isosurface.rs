@@ -205,7 +205,7 @@ impl Isosurface {
     pub fn first_hit(&self, ray: &Ray, range: Interval) -> Option<LocalHit> {
         let mut first = None;
         self.search(ray, range, &mut |c| {
-            first = Some(LocalHit { t: c.t, normal: c.normal });
+            first = Some(LocalHit::new(c.t, c.normal));
             false
         });
         first

@@ -177,6 +177,27 @@ impl Lathe {
         DVec3::new(n2.x * p.x / rho, n2.y, n2.x * p.z / rho)
     }
 
+    /// POV-Ray's surface coordinates of the point `p`: u about the y axis as on a
+    /// sphere; v the curve's parameter there, each segment an equal share of 0..1.
+    pub fn uv(&self, p: DVec3) -> DVec2 {
+        let at = DVec2::new(p.x.hypot(p.z), p.y);
+        let mut best = (f64::INFINITY, 0.0);
+        let mut roots = SmallRoots::new();
+        for (j, seg) in self.segs.iter().enumerate() {
+            // The parameters at the point's height, or at its radius on a level piece.
+            for axis in [1, 0] {
+                seg.solve_axis(axis, at[axis], &mut roots);
+                for &s in roots.as_slice() {
+                    let miss = seg.at(s).distance_squared(at);
+                    if miss < best.0 {
+                        best = (miss, j as f64 + s);
+                    }
+                }
+            }
+        }
+        DVec2::new(super::sphere::turn_about_y(p), (best.1 / self.segs.len() as f64).min(1.0))
+    }
+
     /// POV-Ray's inside test (see the module docs).
     pub fn inside(&self, p: DVec3) -> bool {
         self.inside_profile(p.x.hypot(p.z), p.y)

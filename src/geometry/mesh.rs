@@ -21,7 +21,7 @@
 use std::fmt;
 use std::sync::Arc;
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use super::bvh::{Box32, Bvh};
 use super::triangle::WatertightRay;
@@ -58,6 +58,16 @@ pub struct MeshData {
     bounds: Aabb,
     /// The direction of the inside test's ray; `None`: the mesh has no inside.
     pub inside_vector: Option<DVec3>,
+    /// The surface coordinates of the triangles' corners, if the mesh has them.
+    uvs: Option<MeshUvs>,
+}
+
+/// A mesh's `uv_vectors`: the coordinates, and for each triangle (in the order of
+/// [`MeshData::triangles`]) the indices of its corners' coordinates.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MeshUvs {
+    pub coords: Vec<DVec2>,
+    pub corners: Vec<[u32; 3]>,
 }
 
 impl fmt::Debug for MeshData {
@@ -83,17 +93,49 @@ impl MeshData {
     pub fn new(
         vertices: Vec<DVec3>,
         normals: Vec<DVec3>,
+        triangles: Vec<MeshTriangle>,
+        inside_vector: Option<DVec3>,
+    ) -> Result<MeshData, MeshError> {
+        Self::with_uvs(vertices, normals, triangles, inside_vector, None)
+    }
+
+    /// [`MeshData::new`] with surface coordinates: `uvs.corners` has one entry per
+    /// triangle, in the order of `triangles`, and its indices are in range.
+    pub fn with_uvs(
+        vertices: Vec<DVec3>,
+        normals: Vec<DVec3>,
         mut triangles: Vec<MeshTriangle>,
         inside_vector: Option<DVec3>,
+        mut uvs: Option<MeshUvs>,
     ) -> Result<MeshData, MeshError> {
         if triangles.is_empty() {
             return Err(MeshError::Empty);
         }
         let boxes: Vec<Box32> = triangles.iter().map(|t| Box32::from_aabb(&tri_bounds(&vertices, t))).collect();
         let mut bvh = Bvh::build(boxes);
-        bvh.permute_into_leaf_order(&mut triangles);
+        match uvs.as_mut().filter(|u| u.corners.len() == triangles.len()) {
+            Some(u) => {
+                // The tree reorders the triangles once: their coordinates move with them.
+                let mut paired: Vec<(MeshTriangle, [u32; 3])> =
+                    triangles.iter().copied().zip(u.corners.iter().copied()).collect();
+                bvh.permute_into_leaf_order(&mut paired);
+                (triangles, u.corners) = paired.into_iter().unzip();
+            }
+            None => {
+                uvs = None;
+                bvh.permute_into_leaf_order(&mut triangles);
+            }
+        }
         let bounds = triangles.iter().fold(Aabb::EMPTY, |b, t| b.union(tri_bounds(&vertices, t)));
-        Ok(MeshData { vertices, normals, triangles, bvh, bounds, inside_vector })
+        Ok(MeshData { vertices, normals, triangles, bvh, bounds, inside_vector, uvs })
+    }
+
+    /// The surface coordinates at barycentric `weights` of the triangle at position
+    /// `index`; zero for a mesh without coordinates.
+    fn uv(&self, index: usize, weights: DVec3) -> DVec2 {
+        let Some(uvs) = &self.uvs else { return DVec2::ZERO };
+        let [a, b, c] = uvs.corners[index].map(|i| uvs.coords[i as usize]);
+        a * weights.x + b * weights.y + c * weights.z
     }
 
     pub fn bounds(&self) -> Aabb {
@@ -124,13 +166,14 @@ impl MeshData {
         ray: &Ray,
         range: Interval,
         nearest: bool,
-        mut found: impl FnMut(f64, &MeshTriangle, DVec3),
+        mut found: impl FnMut(f64, usize, DVec3),
     ) {
         let Some(w) = WatertightRay::new(ray) else { return };
         let mut t_max = range.max;
         bvh.traverse(ray, range.min, &mut t_max, |leaf, t_max| {
             for i in leaf {
-                let tri = &self.triangles[tris.map_or(i, |t| t[i] as usize)];
+                let position = tris.map_or(i, |t| t[i] as usize);
+                let tri = &self.triangles[position];
                 let [p0, p1, p2] = self.corners(tri);
                 if let Some(h) = w.hit(p0, p1, p2)
                     && range.min < h.t
@@ -139,7 +182,7 @@ impl MeshData {
                     if nearest {
                         *t_max = h.t;
                     }
-                    found(h.t, tri, h.weights);
+                    found(h.t, position, h.weights);
                 }
             }
             false
@@ -237,7 +280,7 @@ impl Mesh {
         Some(self.part.as_ref().map_or(self.data.bounds, |p| p.bounds))
     }
 
-    fn walk(&self, ray: &Ray, range: Interval, nearest: bool, found: impl FnMut(f64, &MeshTriangle, DVec3)) {
+    fn walk(&self, ray: &Ray, range: Interval, nearest: bool, found: impl FnMut(f64, usize, DVec3)) {
         match &self.part {
             None => self.data.walk(&self.data.bvh, None, ray, range, nearest, found),
             Some(p) => self.data.walk(&p.bvh, Some(&p.tris), ray, range, nearest, found),
@@ -246,19 +289,25 @@ impl Mesh {
 
     /// The nearest hit within `range`.
     pub fn intersect(&self, ray: &Ray, range: Interval) -> Option<LocalHit> {
-        let mut best: Option<(f64, MeshTriangle, DVec3)> = None;
-        self.walk(ray, range, true, |t, tri, w| {
+        let mut best: Option<(f64, usize, DVec3)> = None;
+        self.walk(ray, range, true, |t, position, w| {
             if best.is_none_or(|b| t < b.0) {
-                best = Some((t, *tri, w));
+                best = Some((t, position, w));
             }
         });
-        best.map(|(t, tri, w)| LocalHit { t, normal: self.data.normal(&tri, w) })
+        best.map(|(t, position, w)| LocalHit {
+            t,
+            normal: self.data.normal(&self.data.triangles[position], w),
+            uv: self.data.uv(position, w),
+        })
     }
 
     /// Every crossing within `range`, ascending.
     pub fn crossings(&self, ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
         let start = out.len();
-        self.walk(ray, range, false, |t, tri, w| out.push(Crossing { t, normal: self.data.normal(tri, w) }));
+        self.walk(ray, range, false, |t, i, w| {
+            out.push(Crossing { t, normal: self.data.normal(&self.data.triangles[i], w) })
+        });
         super::crossing::sort_from(out, start);
     }
 

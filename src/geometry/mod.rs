@@ -59,7 +59,7 @@ pub use ray::Ray;
 pub use shape::Shape;
 pub use xform::Xform;
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 /// A hit in object space: distance along the ray and the unnormalised object-space
 /// outward normal, which for these shapes needs no computation: sphere <x,y,z>, plane
@@ -68,6 +68,17 @@ use glam::DVec3;
 pub struct LocalHit {
     pub t: f64,
     pub normal: DVec3,
+    /// The surface coordinates the shape itself carries (a mesh's interpolated
+    /// `uv_vectors`, a patch's or a parametric surface's parameters); zero for shapes whose
+    /// coordinates follow from the point (see [`Shape::surface_uv`]).
+    pub uv: DVec2,
+}
+
+impl LocalHit {
+    /// A hit whose surface coordinates, if any, follow from its point.
+    pub const fn new(t: f64, normal: DVec3) -> LocalHit {
+        LocalHit { t, normal, uv: DVec2::ZERO }
+    }
 }
 
 /// The two roots of `a t^2 + 2 b t + c = 0` (note the halved `b`), ascending, or `None`

@@ -106,7 +106,7 @@ impl Parametric {
         let (u1, v1) = self.p.uv_max;
         let mut s = Search { par: self, ray, range, container, limit: range.max, leaves: None };
         s.piece(u0.min(u1), u0.max(u1), v0.min(v1), v0.max(v1), 0, &mut best);
-        best.map(|(t, u, v)| LocalHit { t, normal: self.normal(u, v, ray) })
+        best.map(|(t, u, v)| LocalHit { t, normal: self.normal(u, v, ray), uv: glam::DVec2::new(u, v) })
     }
 
     /// Every crossing: the pieces the ray meets at full depth, one crossing per group

@@ -14,7 +14,7 @@ pub(super) fn intersect(ray: &Ray, range: Interval) -> Option<LocalHit> {
 #[inline]
 pub(super) fn intersect_heights(oy: f64, dy: f64, range: Interval) -> Option<LocalHit> {
     let t = root(oy, dy)?;
-    range.surrounds(t).then_some(LocalHit { t, normal: DVec3::Y })
+    range.surrounds(t).then_some(LocalHit::new(t, DVec3::Y))
 }
 
 pub(super) fn crossings(ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {

@@ -15,7 +15,7 @@
 //! one point's), as in POV-Ray (which skips a disc of squared radius below 1e-4).
 //! Inside: between those heights and within r^2 <= f(y) of the segment holding y.
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use super::crossing::{Crossing, Param, ShapeParamError, check_finite, clip_to_box, sort_from};
 use super::solve::{SmallRoots, roots_in};
@@ -107,6 +107,25 @@ impl Sor {
         let base_r2 = pieces[0].f(0.0).max(0.0);
         let cap_r2 = pieces[pieces.len() - 1].f(1.0).max(0.0);
         Ok(Sor { pieces, open, radius: max_r2.sqrt(), base_r2, cap_r2 })
+    }
+
+    /// POV-Ray's surface coordinates of the point `p` with outward `normal`: u about the
+    /// y axis as on a sphere; v along the curve, each segment an equal share of 0..1 by
+    /// height, and on the discs -1..0 (base, centre to rim) and 2..1 (cap).
+    pub fn uv(&self, p: DVec3, normal: DVec3) -> DVec2 {
+        let u = super::sphere::turn_about_y(p);
+        let rho = p.x.hypot(p.z);
+        let on_disc = !self.open && normal.x == 0.0 && normal.z == 0.0;
+        let v = if on_disc && normal.y < 0.0 && self.base_r2 > 0.0 {
+            rho / self.base_r2.sqrt() - 1.0
+        } else if on_disc && normal.y > 0.0 && self.cap_r2 > 0.0 {
+            2.0 - rho / self.cap_r2.sqrt()
+        } else {
+            let n = self.pieces.len();
+            let i = self.pieces.iter().position(|s| p.y <= s.hi).unwrap_or(n - 1);
+            (self.pieces[i].u(p.y) + i as f64) / n as f64
+        };
+        DVec2::new(u, v)
     }
 
     fn height1(&self) -> f64 {

@@ -8,7 +8,7 @@
 //! r^2, which lies inside the solid; POV-Ray's quartic shows it through transparent
 //! tori, but it is no boundary of POV-Ray's inside, so it is dropped here.
 
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 
 use super::crossing::{Crossing, Param, ShapeParamError, check_finite, clip_to_box, sort_from};
 use super::solve::{SmallRoots, roots_in};
@@ -26,6 +26,15 @@ pub struct Torus {
 }
 
 impl Torus {
+    /// POV-Ray's torus surface coordinates of the point `p`: u once round the major
+    /// circle (clockwise seen from +y, from -x), v once round the tube, both 0..1.
+    pub fn uv(&self, p: DVec3) -> DVec2 {
+        use std::f64::consts::{PI, TAU};
+        let u = 1.0 - (p.z.atan2(p.x) + PI) / TAU;
+        let v = (p.y.atan2(p.x.hypot(p.z) - self.major) + PI) / TAU;
+        DVec2::new(u, v)
+    }
+
     /// Both radii must be finite and not negative (POV-Ray silently draws nothing for a
     /// negative radius). A zero minor radius is a torus with no surface.
     pub fn new(major: f64, minor: f64, sturm: bool) -> Result<Torus, ShapeParamError> {

@@ -169,6 +169,9 @@ pub struct PatternContext {
     pub ray_dir: DVec3,
     /// The surface point in world space (`slope { point_at P }` aims from it).
     pub point: DVec3,
+    /// The surface coordinates `(u, v, 0)` there, where a `uv_mapping`ed pattern is
+    /// evaluated instead of at `point`.
+    pub uv: DVec3,
 }
 
 /// `slope { <Direction> [, Lo, Hi] [altitude <A> [, Lo_alt, Hi_alt]] }` or
@@ -531,7 +534,7 @@ mod tests {
         // Orthographic view of a unit sphere along +z: at x = -0.733, y = 0 POV-Ray gives 0.73796.
         let (x, y) = (-0.733_333_f64, 0.0_f64);
         let normal = DVec3::new(x, y, -(1.0 - x * x - y * y).sqrt());
-        let context = PatternContext { normal, ray_dir: DVec3::Z, point: normal };
+        let context = PatternContext { normal, ray_dir: DVec3::Z, point: normal, uv: DVec3::ZERO };
         let env = PatternEnv { context: Some(context), ..PatternEnv::default() };
         assert!(close(Pattern::Aoi.value_in(normal, &env), 0.73796));
         assert_eq!(Pattern::Aoi.value(DVec3::ZERO), 0.5);
@@ -540,7 +543,7 @@ mod tests {
     /// The slope at a point of the unit sphere seen along +z, as POV-Ray reports it.
     fn slope_at(slope: Slope, y: f64) -> f64 {
         let normal = DVec3::new(0.0, y, -(1.0 - y * y).sqrt());
-        let context = PatternContext { normal, ray_dir: DVec3::Z, point: normal };
+        let context = PatternContext { normal, ray_dir: DVec3::Z, point: normal, uv: DVec3::ZERO };
         let env = PatternEnv { context: Some(context), ..PatternEnv::default() };
         Pattern::Slope(slope).value_in(normal, &env)
     }

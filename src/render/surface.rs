@@ -198,7 +198,8 @@ impl Materials {
                 // The pigment sees the normal its own texture's `normal { }` tilts, as in POV-Ray;
                 // a shadow ray's filter keeps the untilted one rather than pay for the tilt.
                 let tilted = m.normal != NONE && out.is_some();
-                let normal = if tilted { perturb(&self.normals, m.normal, p, at.normal) } else { at.normal };
+                let here = SurfacePoint { point: p, uv: at.uv };
+                let normal = if tilted { perturb(&self.normals, m.normal, here, at.normal) } else { at.normal };
                 let sample = pigment::sample_on(m.pigment, p, Some(PatternContext { normal, ..at }), &self.patterns);
                 if let Some(layers) = out.as_deref_mut() {
                     layers.push(Layer { weight, pigment: sample, finish: &self.finishes[m.finish as usize], normal });
@@ -221,8 +222,9 @@ fn entries<T>(e: &FlatEntries<T>) -> Box<dyn Iterator<Item = &T> + '_> {
 }
 
 /// The normal `n` (unit, facing the ray) at `p` tilted by normal `i`.
-pub fn perturb(normals: &[FlatNormal], i: u32, p: DVec3, n: DVec3) -> DVec3 {
+pub fn perturb(normals: &[FlatNormal], i: u32, at: SurfacePoint, n: DVec3) -> DVec3 {
     let normal = &normals[i as usize];
+    let p = if normal.uv_mapped { at.uv } else { at.point };
     match &normal.entries {
         None => {
             let slope = normal.slope_map.as_deref().map(|m| move |v: f64| slope_lookup(m, v));
@@ -231,23 +233,31 @@ pub fn perturb(normals: &[FlatNormal], i: u32, p: DVec3, n: DVec3) -> DVec3 {
         }
         Some(FlatEntries::List(list)) => {
             let e = list[normal.spec.block(p).min(list.len() - 1)];
-            perturb(normals, e, p, n)
+            perturb(normals, e, at, n)
         }
         Some(FlatEntries::Map(map)) => match pigment::map_lookup(map, normal.spec.evaluate(p)) {
-            Pick::One(&e) => perturb(normals, e, p, n),
+            Pick::One(&e) => perturb(normals, e, at, n),
             Pick::Blend(&a, &b, t) => {
-                let blended = perturb(normals, a, p, n) * (1.0 - t) + perturb(normals, b, p, n) * t;
+                let blended = perturb(normals, a, at, n) * (1.0 - t) + perturb(normals, b, at, n) * t;
                 blended.normalize_or(n)
             }
-            Pick::Average(entries) => average_normal(normals, entries, p, n),
+            Pick::Average(entries) => average_normal(normals, entries, at, n),
         },
-        Some(FlatEntries::Average(entries)) => average_normal(normals, entries, p, n),
+        Some(FlatEntries::Average(entries)) => average_normal(normals, entries, at, n),
     }
 }
 
-/// The normals of `entries` at `p`, averaged by weight.
-fn average_normal(normals: &[FlatNormal], entries: &[(f64, u32)], p: DVec3, n: DVec3) -> DVec3 {
-    let sum: DVec3 = entries.iter().map(|&(w, e)| w * perturb(normals, e, p, n)).sum();
+/// A surface point in world space with its surface coordinates `(u, v, 0)`, where
+/// `uv_mapping`ed normals are evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct SurfacePoint {
+    pub point: DVec3,
+    pub uv: DVec3,
+}
+
+/// The normals of `entries` at `at`, averaged by weight.
+fn average_normal(normals: &[FlatNormal], entries: &[(f64, u32)], at: SurfacePoint, n: DVec3) -> DVec3 {
+    let sum: DVec3 = entries.iter().map(|&(w, e)| w * perturb(normals, e, at, n)).sum();
     sum.normalize_or(n)
 }
 

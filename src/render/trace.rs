@@ -14,7 +14,7 @@ use super::dispersion::Band;
 use super::lights::{self, Incidence};
 use super::pigment;
 use super::shading::{self, Surface};
-use super::surface::{self, Layer, Materials};
+use super::surface::{self, Layer, Materials, SurfacePoint};
 use crate::geometry::bvh::Bvh;
 use crate::geometry::{Geom, Hit, Instance, Interval, Ray, Shape, ShapeStore};
 use crate::pattern::patterns::PatternContext;
@@ -336,8 +336,8 @@ impl Tracer {
             let point = ray.at(h.t);
             let n = h.normal.normalize();
             let normal = if n.dot(ray.dir) < 0.0 { n } else { -n };
-            passed.filter *=
-                self.materials.transmittance(h.material, PatternContext { normal, ray_dir: ray.dir, point });
+            let context = PatternContext { normal, ray_dir: ray.dir, point, uv: h.uv.extend(0.0) };
+            passed.filter *= self.materials.transmittance(h.material, context);
             let caustics = self.materials.caustics(h.material);
             if caustics != 0.0 {
                 passed.filter *= caustic_gain(caustics, h.normal.dot(ray.dir));
@@ -400,7 +400,8 @@ impl Tracer {
         }
         let d = ray.dir.normalize();
         let lens = camera::lens_point(&self.camera, u, v);
-        let tilted = surface::perturb(&self.materials.normals, self.camera.normal, lens, d);
+        let at = SurfacePoint { point: lens, uv: lens };
+        let tilted = surface::perturb(&self.materials.normals, self.camera.normal, at, d);
         Ray::new(ray.origin, tilted.normalize_or(d))
     }
 
@@ -469,11 +470,13 @@ impl Tracer {
         let n = if entering { n } else { -n };
         let at = At { ray, hit, p, entering };
         let tables = &self.materials;
-        let surface = PatternContext { normal: n, ray_dir: ray.dir, point: p };
+        let uv = hit.uv.extend(0.0);
+        let surface = PatternContext { normal: n, ray_dir: ray.dir, point: p, uv };
         let material = tables.facing(hit.material, entering);
         match tables.single(material) {
             Some(m) => {
-                let normal = if m.normal == NONE { n } else { surface::perturb(&tables.normals, m.normal, p, n) };
+                let here = SurfacePoint { point: p, uv };
+                let normal = if m.normal == NONE { n } else { surface::perturb(&tables.normals, m.normal, here, n) };
                 let context = Some(PatternContext { normal, ..surface });
                 let pigment = pigment::sample_on(m.pigment, p, context, &tables.patterns);
                 let finish = &tables.finishes[m.finish as usize];

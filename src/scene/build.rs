@@ -4,7 +4,7 @@
 //! builder flattens objects in batches, so the graph of a million-object scene is never
 //! held in memory at once, and flattening time is measured apart from evaluation.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::rc::Rc;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -158,14 +158,16 @@ impl SceneBuilder {
         let spec = camera.unwrap_or(&CameraSpec::default()).clone();
         let mut camera: Camera = camera::resolve(&spec, image, dialect)?;
         if let Some(n) = &spec.normal {
-            camera.normal =
-                self.materials.normal(n, DAffine3::IDENTITY, &self.memory).map_err(|e| over_budget(e, spec.span))?;
+            camera.normal = self
+                .materials
+                .normal(n, DAffine3::IDENTITY, false, &self.memory)
+                .map_err(|e| over_budget(e, spec.span))?;
         }
         let mut sky = Vec::with_capacity(atmosphere.sky.len());
         for p in &atmosphere.sky {
             sky.push(
                 self.materials
-                    .pigment(p, DAffine3::IDENTITY, &self.memory)
+                    .pigment(p, DAffine3::IDENTITY, false, &self.memory)
                     .map_err(|e| over_budget(e, Span::default()))?,
             );
         }
@@ -247,7 +249,8 @@ impl SceneBuilder {
             FlatObject::Leaf(leaf) => {
                 self.primitives += 1;
                 let material = self.materials.intern(leaf, &self.memory)?;
-                let geom = self.geom(leaf)?;
+                let uv_mapped = self.materials.uses_uv(material);
+                let geom = self.geom(leaf, uv_mapped)?;
                 let bounds = world_bounds(&leaf.shape, &leaf.world_from_object);
                 let instance = Instance {
                     geom,
@@ -256,6 +259,7 @@ impl SceneBuilder {
                     no_shadow: leaf.no_shadow,
                     no_image: leaf.no_image,
                     no_reflection: leaf.no_reflection,
+                    uv_mapped,
                 };
                 (instance, bounds)
             }
@@ -268,7 +272,9 @@ impl SceneBuilder {
                 budget::push(&mut self.store.csgs, tree, &self.memory)?;
                 let geom = Geom::Csg((self.store.csgs.len() - 1) as u32);
                 // The tree's leaves carry their own materials and shadow flags.
-                (Instance { geom, material: 0, medium, no_shadow: false, no_image, no_reflection }, bounds)
+                let instance =
+                    Instance { geom, material: 0, medium, no_shadow: false, no_image, no_reflection, uv_mapped: false };
+                (instance, bounds)
             }
         };
         let memory = &self.memory;
@@ -287,9 +293,11 @@ impl SceneBuilder {
         Ok(())
     }
 
-    /// A sphere that is only moved and uniformly scaled (or rotated) needs no matrix.
-    fn geom(&mut self, leaf: &FlatLeaf<'_>) -> Result<Geom, OverBudget> {
+    /// A sphere that is only moved and uniformly scaled (or rotated) needs no matrix,
+    /// unless a `uv_mapping`ed texture follows its rotation.
+    fn geom(&mut self, leaf: &FlatLeaf<'_>, uv_mapped: bool) -> Result<Geom, OverBudget> {
         if *leaf.shape == Shape::Sphere
+            && !uv_mapped
             && let Some(radius) = uniform_scale(&leaf.world_from_object)
         {
             return Ok(Geom::Sphere { centre: leaf.world_from_object.translation, radius });
@@ -319,13 +327,15 @@ impl SceneBuilder {
                         None => medium,
                     };
                     let bounds = if l.inverted { None } else { world_bounds(&l.shape, &l.world_from_object) };
+                    let material = self.materials.intern(l, &self.memory)?;
                     let leaf = Leaf {
                         shape: l.shape.clone().into_owned(),
                         xform: Xform::new(&l.object_from_world),
                         inverted: l.inverted,
-                        material: self.materials.intern(l, &self.memory)?,
+                        material,
                         medium: leaf_medium,
                         no_shadow: l.no_shadow,
+                        uv_mapped: self.materials.uses_uv(material),
                     };
                     CsgNode { kind: NodeKind::Leaf(leaf), bounds, clip: Vec::new() }
                 }
@@ -409,9 +419,19 @@ struct Materials {
     /// `Rc` keeps its address from being reused.
     last_finish: Option<(Rc<Finish>, u32)>,
     shared: HashMap<(*const Texture, *const Interior), SharedMaterial>,
+    /// How many `uv_mapping`ed pattern nodes have been made, to tell which materials
+    /// have one.
+    uv_nodes: u64,
+    /// The materials with a `uv_mapping`ed pattern in them (in a layer, a texture under
+    /// them or their interior texture): their objects' hits need surface coordinates.
+    uv_materials: HashSet<u32>,
 }
 
 impl Materials {
+    fn uses_uv(&self, material: u32) -> bool {
+        self.uv_materials.contains(&material)
+    }
+
     fn intern(&mut self, o: &FlatLeaf<'_>, memory: &Memory) -> Result<u32, OverBudget> {
         if !o.part_textures.is_empty() {
             return self.push(o, memory);
@@ -443,7 +463,7 @@ impl Materials {
         memory.check(nodes.saturating_mul(std::mem::size_of::<PatternNode<FlatPigment>>() as u64))?;
         let ior = o.interior.map_or(1.0, |i| i.ior) as f32;
         let own = match o.texture {
-            Some(t) => self.texture(t, o.texture_frame, ior, memory)?,
+            Some(t) => self.texture(t, o.texture_frame, ior, false, memory)?,
             None => {
                 let finish = self.default_finish(memory)?;
                 self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)?
@@ -454,8 +474,12 @@ impl Materials {
             _ => own,
         };
         if let Some((back, frame)) = o.interior_texture {
-            let back = self.texture(back, frame, ior, memory)?;
+            let back = self.texture(back, frame, ior, false, memory)?;
             budget::push(&mut self.backs, (id, back), memory)?;
+            // Hits carry surface coordinates if either side needs them.
+            if self.uses_uv(back) {
+                self.uv_materials.insert(id);
+            }
         }
         if let Some(interior) = o.interior {
             let fade = interior.fade.filter(|f| f.distance > 0.0 && f.power > 0.0);
@@ -486,15 +510,21 @@ impl Materials {
         let mut entries = Vec::with_capacity(o.part_textures.len());
         for part in o.part_textures {
             entries.push(match part {
-                Some(t) => self.texture(t, o.world_from_local, ior, memory)?,
+                Some(t) => self.texture(t, o.world_from_local, ior, false, memory)?,
                 None => own,
             });
         }
+        let uv_mapped = entries.iter().any(|&e| self.uses_uv(e));
         let blend = Blend { blob: blob.clone(), blob_from_world: o.object_from_world, entries };
         budget::push(&mut self.blends, blend, memory)?;
         let finish = self.default_finish(memory)?;
         let texture_map = BLEND | (self.blends.len() - 1) as u32;
-        self.add(Material { texture_map, ..Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior) }, memory)
+        let plain = Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior);
+        let id = self.add(Material { texture_map, ..plain }, memory)?;
+        if uv_mapped {
+            self.uv_materials.insert(id);
+        }
+        Ok(id)
     }
 
     fn add(&mut self, m: Material, memory: &Memory) -> Result<u32, OverBudget> {
@@ -503,56 +533,71 @@ impl Materials {
     }
 
     /// The material of `t` with its layers under it, `world_from_frame` being where the
-    /// texture's enclosing space sits in the world.
+    /// texture's enclosing space sits in the world; `uv` when an enclosing texture is
+    /// `uv_mapping`ed.
     fn texture(
         &mut self,
         t: &Texture,
         world_from_frame: DAffine3,
         ior: f32,
+        uv: bool,
         memory: &Memory,
     ) -> Result<u32, OverBudget> {
         let under = match &t.under {
-            Some(u) => self.texture(u, world_from_frame, ior, memory)?,
+            Some(u) => self.texture(u, world_from_frame, ior, uv, memory)?,
             None => NONE,
         };
+        let world_from_frame = uv_frame(world_from_frame, uv, t.uv_mapped);
+        let uv = uv || t.uv_mapped;
+        let nodes_before = self.uv_nodes;
         let material = match &t.mapped {
             Some((mapped, transform)) => {
                 let world_from_pattern = world_from_frame * transform.matrix();
-                let entries = flat_entries(&mapped.entries, |tex| self.texture(tex, world_from_pattern, ior, memory))?;
-                let node = PatternNode { spec: world_spec(&mapped.spec, world_from_pattern), entries };
+                let entries =
+                    flat_entries(&mapped.entries, |tex| self.texture(tex, world_from_pattern, ior, uv, memory))?;
+                let node = PatternNode { spec: world_spec(&mapped.spec, world_from_pattern), entries, uv_mapped: uv };
+                self.uv_nodes += u64::from(uv);
                 budget::push(&mut self.texture_maps, node, memory)?;
                 let finish = self.default_finish(memory)?;
                 let texture_map = (self.texture_maps.len() - 1) as u32;
                 Material { under, texture_map, ..Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior) }
             }
             None => {
-                let pigment = self.pigment(&t.pigment, world_from_frame, memory)?;
+                let pigment = self.pigment(&t.pigment, world_from_frame, uv, memory)?;
                 let finish = self.finish(&t.finish, memory)?;
                 let normal = match &t.normal {
-                    Some(n) if !n.tilts_nothing() => self.normal(n, world_from_frame, memory)?,
+                    Some(n) if !n.tilts_nothing() => self.normal(n, world_from_frame, uv, memory)?,
                     _ => NONE,
                 };
                 Material { normal, under, ..Material::plain(pigment, finish, ior) }
             }
         };
-        self.add(material, memory)
+        // Every uv-mapped node made for this texture (its layers' included) is counted.
+        let id = self.add(material, memory)?;
+        if self.uv_nodes > nodes_before || (under != NONE && self.uses_uv(under)) {
+            self.uv_materials.insert(id);
+        }
+        Ok(id)
     }
 
-    fn normal(&mut self, n: &Normal, world_from_frame: DAffine3, memory: &Memory) -> Result<u32, OverBudget> {
-        let world_from_pattern = world_from_frame * n.transform.matrix();
+    fn normal(&mut self, n: &Normal, world_from_frame: DAffine3, uv: bool, memory: &Memory) -> Result<u32, OverBudget> {
+        let world_from_pattern = uv_frame(world_from_frame, uv, n.uv_mapped) * n.transform.matrix();
+        let uv = uv || n.uv_mapped;
         let (spec, entries) = match &n.entries {
             Some(m) => {
-                let entries = flat_entries(&m.entries, |sub| self.normal(sub, world_from_pattern, memory))?;
+                let entries = flat_entries(&m.entries, |sub| self.normal(sub, world_from_pattern, uv, memory))?;
                 (&m.spec, Some(entries))
             }
             None => (&n.spec, None),
         };
+        self.uv_nodes += u64::from(uv);
         let flat = FlatNormal {
             spec: world_spec(spec, world_from_pattern),
             amount: n.amount,
             accuracy: n.accuracy,
             slope_map: n.slope_map.as_ref().map(|m| m.to_vec()),
             entries,
+            uv_mapped: uv,
         };
         budget::push(&mut self.normals, flat, memory)?;
         Ok((self.normals.len() - 1) as u32)
@@ -584,26 +629,46 @@ impl Materials {
         self.finish_by_value(&Finish::default(), memory)
     }
 
-    /// `world_from_frame` is where the pigment's enclosing space sits in the world.
-    fn pigment(&mut self, p: &Pigment, world_from_frame: DAffine3, memory: &Memory) -> Result<FlatPigment, OverBudget> {
-        flatten_pigment(p, world_from_frame, &mut self.patterns, memory)
+    /// `world_from_frame` is where the pigment's enclosing space sits in the world; `uv`
+    /// when an enclosing texture is `uv_mapping`ed.
+    fn pigment(
+        &mut self,
+        p: &Pigment,
+        world_from_frame: DAffine3,
+        uv: bool,
+        memory: &Memory,
+    ) -> Result<FlatPigment, OverBudget> {
+        let before = self.patterns.len();
+        let flat = flatten_pigment(p, world_from_frame, uv, &mut self.patterns, memory)?;
+        self.uv_nodes += self.patterns[before..].iter().filter(|n| n.uv_mapped).count() as u64;
+        Ok(flat)
     }
 }
 
+/// The frame a pattern's own transforms start from. Surface coordinates do not move
+/// with the object, as POV-Ray has it (measured: an object's `scale` or `translate`
+/// leaves its `uv_mapping`ed pattern where it was on the surface), so where `uv_mapping`
+/// begins only the transforms written inside it count.
+fn uv_frame(world_from_frame: DAffine3, enclosed_in_uv: bool, uv_mapped: bool) -> DAffine3 {
+    if uv_mapped && !enclosed_in_uv { DAffine3::IDENTITY } else { world_from_frame }
+}
+
 /// Flattens `p`, whose enclosing space sits at `world_from_frame`, appending its
-/// pattern nodes to `patterns`.
+/// pattern nodes to `patterns`; `uv` when something enclosing it is `uv_mapping`ed.
 fn flatten_pigment(
     p: &Pigment,
     world_from_frame: DAffine3,
+    uv: bool,
     patterns: &mut Vec<PatternNode<FlatPigment>>,
     memory: &Memory,
 ) -> Result<FlatPigment, OverBudget> {
-    let world_from_pattern = world_from_frame * p.transform.matrix();
+    let world_from_pattern = uv_frame(world_from_frame, uv, p.uv_mapped) * p.transform.matrix();
+    let uv = uv || p.uv_mapped;
     Ok(match &p.pattern {
         Pattern::Solid(c) => FlatPigment::Solid(c.to_array().map(|v| v as f32)),
         Pattern::Mapped(m) => {
-            let entries = flat_entries(&m.entries, |e| flatten_pigment(e, world_from_pattern, patterns, memory))?;
-            let node = PatternNode { spec: world_spec(&m.spec, world_from_pattern), entries };
+            let entries = flat_entries(&m.entries, |e| flatten_pigment(e, world_from_pattern, uv, patterns, memory))?;
+            let node = PatternNode { spec: world_spec(&m.spec, world_from_pattern), entries, uv_mapped: uv };
             budget::push(patterns, node, memory)?;
             FlatPigment::Pattern((patterns.len() - 1) as u32)
         }
@@ -634,7 +699,7 @@ pub struct StandalonePigment {
 impl StandalonePigment {
     pub fn new(p: &Pigment, memory: &Memory) -> Result<StandalonePigment, OverBudget> {
         let mut patterns = Vec::new();
-        let root = flatten_pigment(p, DAffine3::IDENTITY, &mut patterns, memory)?;
+        let root = flatten_pigment(p, DAffine3::IDENTITY, false, &mut patterns, memory)?;
         Ok(StandalonePigment { root, patterns })
     }
 

@@ -213,7 +213,7 @@ impl SceneDump {
             let _ = writeln!(out, "global_settings irid_wavelength {}", vec3(settings.irid_wavelength));
         }
         for p in &atmosphere.sky {
-            let _ = writeln!(out, "sky_sphere pigment {}", pigment_text(p, &DAffine3::IDENTITY));
+            let _ = writeln!(out, "sky_sphere pigment {}", pigment_text(p, Frame::world(DAffine3::IDENTITY)));
         }
         for r in &atmosphere.rainbows {
             out.push_str(&rainbow_text(r));
@@ -318,7 +318,7 @@ fn write_part_textures(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
         match part {
             Some(t) => {
                 let _ = writeln!(out, "{indent}component {i} texture");
-                write_texture(out, t, &o.world_from_local, &deeper);
+                write_texture(out, t, Frame::world(o.world_from_local), &deeper);
             }
             None => {
                 let _ = writeln!(out, "{indent}component {i} texture (the blob's)");
@@ -331,10 +331,13 @@ fn write_part_textures(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
 fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
     write_matrix(out, indent, "world_from_object", &o.world_from_object);
     match o.texture {
-        Some(t) => write_texture(out, t, &o.texture_frame, indent),
+        Some(t) => write_texture(out, t, Frame::world(o.texture_frame), indent),
         None => {
-            let _ =
-                writeln!(out, "{indent}pigment (default) {}", pigment_text(&Pigment::default(), &DAffine3::IDENTITY));
+            let _ = writeln!(
+                out,
+                "{indent}pigment (default) {}",
+                pigment_text(&Pigment::default(), Frame::world(DAffine3::IDENTITY))
+            );
             let _ = writeln!(out, "{indent}finish (default)");
         }
     }
@@ -350,7 +353,7 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
     }
     if let Some((t, frame)) = o.interior_texture {
         let _ = writeln!(out, "{indent}interior_texture");
-        write_texture(out, t, &frame, &format!("{indent}  "));
+        write_texture(out, t, Frame::world(frame), &format!("{indent}  "));
     }
     for (set, word) in [(o.no_shadow, "no_shadow"), (o.no_image, "no_image"), (o.no_reflection, "no_reflection")] {
         if set {
@@ -373,13 +376,42 @@ fn write_matrix(out: &mut String, indent: &str, name: &str, m: &DAffine3) {
     }
 }
 
+/// Where a texture's parts sit: the world from their enclosing frame, and whether a
+/// `uv_mapping` encloses them (then the frame is the surface coordinates' own).
+#[derive(Clone, Copy)]
+struct Frame {
+    world_from_frame: DAffine3,
+    uv: bool,
+}
+
+impl Frame {
+    fn world(world_from_frame: DAffine3) -> Frame {
+        Frame { world_from_frame, uv: false }
+    }
+
+    /// The frame inside a part that may be `uv_mapping`ed, then moved by `transform`.
+    fn enter(self, uv_mapped: bool, transform: DAffine3) -> Frame {
+        let start = if uv_mapped && !self.uv { DAffine3::IDENTITY } else { self.world_from_frame };
+        Frame { world_from_frame: start * transform, uv: self.uv || uv_mapped }
+    }
+
+    fn mark(self, uv_mapped: bool) -> &'static str {
+        if uv_mapped && !self.uv { "uv_mapping " } else { "" }
+    }
+}
+
 /// A texture's pigment, finish and normal, or its pattern of textures, then the layers
 /// under it.
-fn write_texture(out: &mut String, t: &Texture, frame: &DAffine3, indent: &str) {
+fn write_texture(out: &mut String, t: &Texture, frame: Frame, indent: &str) {
+    if !frame.mark(t.uv_mapped).is_empty() {
+        let _ = writeln!(out, "{indent}uv_mapping");
+    }
+    let inner = frame.enter(t.uv_mapped, DAffine3::IDENTITY);
     match &t.mapped {
         Some((m, transform)) => {
-            let frame = *frame * transform.matrix();
-            let _ = writeln!(out, "{indent}texture pattern {}{}", spec_text(&m.spec), frame_text(&frame));
+            let frame = inner.enter(false, transform.matrix());
+            let _ =
+                writeln!(out, "{indent}texture pattern {}{}", spec_text(&m.spec), frame_text(&frame.world_from_frame));
             let entries: Vec<(String, &Texture)> = match &m.entries {
                 Entries::List(l) => l.iter().enumerate().map(|(i, e)| (format!("entry {i}"), &**e)).collect(),
                 Entries::Map(map) | Entries::Average(map) => {
@@ -388,20 +420,21 @@ fn write_texture(out: &mut String, t: &Texture, frame: &DAffine3, indent: &str) 
             };
             for (key, e) in entries {
                 let _ = writeln!(out, "{indent}  {key}");
-                write_texture(out, e, &frame, &format!("{indent}    "));
+                write_texture(out, e, frame, &format!("{indent}    "));
             }
         }
         None => {
-            let _ = writeln!(out, "{indent}pigment {}", pigment_text(&t.pigment, frame));
+            let _ = writeln!(out, "{indent}pigment {}", pigment_text(&t.pigment, inner));
             let _ = writeln!(out, "{indent}finish {}", finish_text(&t.finish));
             if let Some(n) = &t.normal {
-                let frame = *frame * n.transform.matrix();
+                let mark = inner.mark(n.uv_mapped);
+                let frame = inner.enter(n.uv_mapped, n.transform.matrix());
                 let _ = writeln!(
                     out,
-                    "{indent}normal {} amount {}{}",
+                    "{indent}{mark}normal {} amount {}{}",
                     spec_text(&n.spec),
                     num(n.amount),
-                    frame_text(&frame)
+                    frame_text(&frame.world_from_frame)
                 );
             }
         }
@@ -412,18 +445,19 @@ fn write_texture(out: &mut String, t: &Texture, frame: &DAffine3, indent: &str) 
     }
 }
 
-fn pigment_text(p: &Pigment, world_from_frame: &DAffine3) -> String {
-    let frame = *world_from_frame * p.transform.matrix();
+fn pigment_text(p: &Pigment, frame: Frame) -> String {
+    let mark = frame.mark(p.uv_mapped);
+    let frame = frame.enter(p.uv_mapped, p.transform.matrix());
     match &p.pattern {
-        Pattern::Solid(c) => colour_text(c),
+        Pattern::Solid(c) => format!("{mark}{}", colour_text(c)),
         Pattern::Mapped(m) => {
             let entries: Vec<String> = match &m.entries {
-                Entries::List(l) => l.iter().map(|e| pigment_text(e, &frame)).collect(),
+                Entries::List(l) => l.iter().map(|e| pigment_text(e, frame)).collect(),
                 Entries::Map(map) | Entries::Average(map) => {
-                    map.iter().map(|(v, e)| format!("[{} {}]", num(*v), pigment_text(e, &frame))).collect()
+                    map.iter().map(|(v, e)| format!("[{} {}]", num(*v), pigment_text(e, frame))).collect()
                 }
             };
-            format!("{}({}){}", spec_text(&m.spec), entries.join(", "), frame_text(&frame))
+            format!("{mark}{}({}){}", spec_text(&m.spec), entries.join(", "), frame_text(&frame.world_from_frame))
         }
     }
 }

@@ -28,6 +28,8 @@ pub enum FlatPigment {
 pub struct PatternNode<T> {
     pub spec: PatternSpec,
     pub entries: FlatEntries<T>,
+    /// `uv_mapping`: evaluated at the surface's (u, v, 0), not the world point.
+    pub uv_mapped: bool,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -49,6 +51,8 @@ pub struct FlatNormal {
     pub slope_map: Option<Vec<(f64, [f64; 2])>>,
     /// Indices into `Scene::normals`.
     pub entries: Option<FlatEntries<u32>>,
+    /// `uv_mapping`: evaluated at the surface's (u, v, 0), not the world point.
+    pub uv_mapped: bool,
 }
 
 /// No normal, layer or texture map.

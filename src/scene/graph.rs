@@ -158,11 +158,13 @@ pub struct Pigment {
     pub pattern: Pattern,
     /// `world_from_pattern` as written inside the pigment (`checker ... scale 0.5`).
     pub transform: Transform,
+    /// `uv_mapping`: evaluated at the surface's (u, v, 0) instead of the point.
+    pub uv_mapped: bool,
 }
 
 impl Pigment {
     pub fn solid(c: Colour) -> Pigment {
-        Pigment { pattern: Pattern::Solid(c), transform: Transform::IDENTITY }
+        Pigment { pattern: Pattern::Solid(c), transform: Transform::IDENTITY, uv_mapped: false }
     }
 
     /// A pigment whose colour does not depend on the point.
@@ -204,6 +206,8 @@ pub struct Normal {
     pub entries: Option<Rc<Mapped<Normal>>>,
     /// `world_from_pattern`.
     pub transform: Transform,
+    /// `uv_mapping`: evaluated at the surface's (u, v, 0) instead of the point.
+    pub uv_mapped: bool,
 }
 
 impl Normal {
@@ -359,11 +363,20 @@ pub struct Texture {
     /// The layer under this one: `texture { A } texture { B }` puts B over A, and A shows
     /// where B lets light through.
     pub under: Option<Rc<Texture>>,
+    /// `uv_mapping`: every pattern of this layer is evaluated at the surface's (u, v, 0).
+    pub uv_mapped: bool,
 }
 
 impl Texture {
     pub fn new(default_finish: &Rc<Finish>) -> Texture {
-        Texture { pigment: Pigment::default(), finish: default_finish.clone(), normal: None, mapped: None, under: None }
+        Texture {
+            pigment: Pigment::default(),
+            finish: default_finish.clone(),
+            normal: None,
+            mapped: None,
+            under: None,
+            uv_mapped: false,
+        }
     }
 
     /// A texture that looks the same everywhere, so its frame does not matter.
@@ -374,12 +387,23 @@ impl Texture {
             && self.under.as_ref().is_none_or(|t| t.is_uniform())
     }
 
-    /// Moves the texture by `m` (applied after the transforms it already has).
+    /// Moves the texture from outside its block, by an object's transform or another
+    /// texture's: [`Texture::transform_by`], except that a `uv_mapping`ed texture does not
+    /// move.
+    pub fn move_by(&mut self, m: DAffine3) {
+        if !self.uv_mapped {
+            self.transform_by(m);
+        }
+    }
+
+    /// Moves the texture by `m` (applied after the transforms it already has). A
+    /// `uv_mapping`ed part does not move: its pattern follows the surface coordinates,
+    /// which only transforms written inside it change, as in POV-Ray.
     pub fn transform_by(&mut self, m: DAffine3) {
-        if !self.pigment.is_uniform() {
+        if !self.pigment.is_uniform() && !self.pigment.uv_mapped {
             self.pigment.transform = self.pigment.transform.then(m);
         }
-        if let Some(n) = &mut self.normal {
+        if let Some(n) = self.normal.as_mut().filter(|n| !n.uv_mapped) {
             let n = Rc::make_mut(n);
             n.transform = n.transform.then(m);
         }
@@ -387,7 +411,7 @@ impl Texture {
             *t = t.then(m);
         }
         if let Some(u) = &mut self.under {
-            Rc::make_mut(u).transform_by(m);
+            Rc::make_mut(u).move_by(m);
         }
     }
 }

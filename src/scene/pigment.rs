@@ -53,7 +53,7 @@ pub fn sample_on(
         FlatPigment::Pattern(i) => {
             let node = &patterns[i as usize];
             if let Some(image) = image_map(node) {
-                let c = image.colour(node.spec.pattern_point(at));
+                let c = image.colour(node.spec.pattern_point(node_point(node, at, context)));
                 return Sample { rgb: DVec3::new(c[0], c[1], c[2]), filter: c[3], transmit: c[4] };
             }
             let sample = |e: FlatPigment| sample_on(e, at, context, patterns);
@@ -93,8 +93,19 @@ pub enum Pick<'a, T> {
     Average(&'a [(f64, T)]),
 }
 
+/// Where `node` is evaluated for the world point `at`: there, or at the surface
+/// coordinates of `context` if the node is `uv_mapping`ed.
+#[inline]
+pub fn node_point<T>(node: &PatternNode<T>, at: DVec3, context: Option<PatternContext>) -> DVec3 {
+    match context {
+        Some(c) if node.uv_mapped => c.uv,
+        _ => at,
+    }
+}
+
 /// The entry or entries of `node` at the world point `at`.
 pub fn pick<T>(node: &PatternNode<T>, at: DVec3, context: Option<PatternContext>) -> Pick<'_, T> {
+    let at = node_point(node, at, context);
     match &node.entries {
         FlatEntries::List(list) => Pick::One(&list[node.spec.block(at).min(list.len() - 1)]),
         FlatEntries::Map(map) => map_lookup(map, node.spec.evaluate_with(at, context)),

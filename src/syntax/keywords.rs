@@ -772,8 +772,8 @@ kw_table! {
     UseIndex "use_index" Info::set(0, 0, "`bump_map { }`");
     Utf8 "utf8" Info::unsupported();
     UvIndices "uv_indices" Info::part(MESH);
-    UvMapping "uv_mapping" Info::unsupported();
-    UvVectors "uv_vectors" Info::part("`mesh2 { }` or `bicubic_patch { }`").and_set(4, 4);
+    UvMapping "uv_mapping" Info::set(0, 0, PIGMENT);
+    UvVectors "uv_vectors" Info::part("`mesh2 { }`, `bicubic_patch { }` or a mesh triangle").and_set(3, 4);
     V "v" Info::expr();
     VSteps "v_steps" Info::set(1, 1, PATCH);
     Val "val" Info::expr();
