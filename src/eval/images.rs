@@ -17,12 +17,15 @@ use std::path::{Path, PathBuf};
 use std::rc::Rc;
 use std::sync::Arc;
 
+use glam::DAffine3;
+
 use super::context::{describe, misplaced};
 use super::patterns::PatternDraft;
 use super::{EvalResult, Evaluator, Sink, error};
 use crate::diag::{Diagnostic, Span};
 use crate::pattern::image::{ImageMap, ImageValue, Interpolate, MapType, Texels};
 use crate::pattern::patterns::Pattern;
+use crate::scene::graph::Texture;
 use crate::syntax::ast::{Block, Expr, ExprKind, Item, ItemKind, Setting};
 use crate::syntax::keywords::Kw;
 
@@ -161,6 +164,24 @@ impl Evaluator<'_> {
         Ok(file)
     }
 
+    /// `material_map { FILE [map_type N] [once] [interpolate N] texture { } ...
+    /// [transforms] }`: the textures, and as the pattern that picks them the image's
+    /// palette index, or for an image without a palette its red value 0 to 255, taken
+    /// modulo the number of textures (as in POV-Ray); with the transforms written in it.
+    pub(crate) fn material_map(&mut self, b: &Block) -> EvalResult<(ImageMap, Vec<Rc<Texture>>, DAffine3)> {
+        let mut body =
+            MaterialMapBody { image: ImageBody::new(b.kw), textures: Vec::new(), transform: DAffine3::IDENTITY };
+        self.run(&b.items, &mut body)?;
+        if body.textures.is_empty() {
+            return error("this `material_map` has no textures", b.span, "no textures").map_err(|e| {
+                e.with_help("after the image, write the textures it picks: `texture { ... } texture { ... }`")
+            });
+        }
+        let (mut map, _) = body.image.finish(self, b)?;
+        map.value = ImageValue::Index;
+        Ok((map, body.textures, body.transform))
+    }
+
     /// `image_map { }`, `image_pattern { }` or `bump_map { }` as the pattern of `draft`;
     /// returns a bump map's `bump_size`.
     pub(crate) fn image_pattern(&mut self, draft: &mut PatternDraft, b: &Block) -> EvalResult<Option<f64>> {
@@ -260,7 +281,7 @@ impl ImageBody {
                 .map_err(|e| e.with_help(&help));
         };
         let gamma = self.gamma.unwrap_or(if self.kw == Kw::ImageMap { file.gamma } else { FileGamma::Power(1.0) });
-        let key = format!("{}|{gamma:?}|{:?}|{:?}", file.key, self.premultiplied, self.transparency);
+        let key = format!("{}|{gamma:?}|{:?}|{:?}|{:?}", file.key, self.premultiplied, self.transparency, self.kw);
         let texels = match ev.image_texels.get(&key) {
             Some(t) => t.clone(),
             None => {
@@ -311,7 +332,12 @@ impl ImageBody {
                 }
             }
         }
-        Texels::new(width, height, colours, file.indices.clone())
+        // A material map picks by palette index, or by red value without a palette.
+        let indices = match &file.indices {
+            None if self.kw == Kw::MaterialMap => Some(file.image.to_rgb8().pixels().map(|p| p.0[0]).collect()),
+            indices => indices.clone(),
+        };
+        Texels::new(width, height, colours, indices)
     }
 
     fn setting(&mut self, ev: &mut Evaluator<'_>, s: &Setting, item: &Item) -> EvalResult<()> {
@@ -370,6 +396,38 @@ impl ImageBody {
             }
         }
         Ok(())
+    }
+}
+
+/// The body of a `material_map { }`: an image body, with textures and transforms.
+struct MaterialMapBody {
+    image: ImageBody,
+    textures: Vec<Rc<Texture>>,
+    transform: DAffine3,
+}
+
+impl Sink for MaterialMapBody {
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        if let Some(m) = ev.transform_item(item)? {
+            self.transform = m * self.transform;
+            return Ok(());
+        }
+        match &item.kind {
+            ItemKind::Block(b) if b.kw == Kw::Texture => {
+                self.textures.push(Rc::new(ev.texture(b)?));
+                Ok(())
+            }
+            ItemKind::Setting(s)
+                if !matches!(s.kw, Kw::MapType | Kw::Once | Kw::Interpolate) && !is_image_type(s.kw) =>
+            {
+                misplaced(item, &describe(item), "`material_map { }`").map_err(|e| {
+                    e.with_help(
+                        "a material_map takes its image, `map_type`, `once`, `interpolate`, textures and transforms",
+                    )
+                })
+            }
+            _ => self.image.accept(ev, item),
+        }
     }
 }
 

@@ -1229,8 +1229,11 @@ impl TextureBody {
             }
             return Ok(self.texture);
         };
+        let material_map = matches!(spec.pattern, crate::pattern::patterns::Pattern::Image(_));
         let entries = match (spec.pattern.block_count(), self.list.take(), self.map.take()) {
             (Some(n), Some(list), _) if list.len() == n => Entries::List(list),
+            // A material_map's image picks its textures by index.
+            (None, Some(list), None) if material_map => Entries::List(list),
             (None, _, Some(map)) => entries_of_map(&spec, map, span)?,
             (Some(n), _, _) => {
                 return error(format!("this pattern of textures needs {n} textures"), span, "textures missing")
@@ -1328,6 +1331,15 @@ impl Sink for TextureBody {
                 Kw::ImagePattern => {
                     ev.image_pattern(&mut self.draft, b)?;
                     self.list = None;
+                    Ok(())
+                }
+                Kw::MaterialMap => {
+                    let (map, textures, transform) = ev.material_map(b)?;
+                    self.draft.pattern = Some(crate::pattern::patterns::Pattern::Image(map));
+                    self.draft.at = Some(b.keyword);
+                    self.list = Some(textures);
+                    self.map = None;
+                    self.transform = self.transform.then(transform);
                     Ok(())
                 }
                 Kw::Warp => {

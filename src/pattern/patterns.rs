@@ -255,6 +255,8 @@ impl Pattern {
             Pattern::Square => blocks::square(p),
             Pattern::Triangular => blocks::triangular(p),
             Pattern::Cubic => blocks::cubic(p),
+            // A material map: the texel's index (interpolated first, as in POV-Ray).
+            Pattern::Image(m) => m.value(p).max(0.0) as usize,
             _ => 0,
         }
     }

@@ -107,10 +107,19 @@ pub fn node_point<T>(node: &PatternNode<T>, at: DVec3, context: Option<PatternCo
 pub fn pick<T>(node: &PatternNode<T>, at: DVec3, context: Option<PatternContext>) -> Pick<'_, T> {
     let at = node_point(node, at, context);
     match &node.entries {
-        FlatEntries::List(list) => Pick::One(&list[node.spec.block(at).min(list.len() - 1)]),
+        FlatEntries::List(list) => Pick::One(&list[list_entry(node.spec.block(at), list.len())]),
         FlatEntries::Map(map) => map_lookup(map, node.spec.evaluate_with(at, context)),
         FlatEntries::Average(entries) => Pick::Average(entries),
     }
+}
+
+/// The entry of a list of `n` that `index` picks. Block patterns pick within their own
+/// count; a material map's image index can be larger, and then POV-Ray's rule applies:
+/// an index above `n` wraps round modulo `n`, and an index of exactly `n` (or any left
+/// out of range) takes the last entry.
+pub fn list_entry(index: usize, n: usize) -> usize {
+    let i = if index > n { index % n } else { index };
+    i.min(n - 1)
 }
 
 /// POV-Ray's map lookup: below the first entry or above the last, that entry; between
@@ -147,6 +156,15 @@ pub fn always_opaque(p: FlatPigment, patterns: &[PatternNode<FlatPigment>]) -> b
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn list_entries_wrap_as_povray_material_maps_do() {
+        // Measured with three textures and image indices 0 to 5: A B C C B C.
+        let picked: Vec<usize> = (0..6).map(|i| list_entry(i, 3)).collect();
+        assert_eq!(picked, [0, 1, 2, 2, 1, 2]);
+        assert_eq!(list_entry(255, 4), 3);
+        assert_eq!(list_entry(0, 1), 0);
+    }
 
     fn value(p: Pick<'_, u32>) -> f64 {
         match p {

@@ -542,7 +542,7 @@ kw_table! {
     Maps "maps" Info::unsupported();
     Marble "marble" Info::set(0, 0, PATTERN);
     Material "material" Info::part(OBJECT);
-    MaterialMap "material_map" Info::unsupported();
+    MaterialMap "material_map" Info::part("`texture { }`");
     Matrix "matrix" Info::set(1, 1, TRANSFORM);
     Max "max" Info::expr();
     MaxExtent "max_extent" Info::expr();
