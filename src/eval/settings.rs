@@ -74,7 +74,12 @@ impl Evaluator<'_> {
     }
 
     pub(crate) fn global_settings(&mut self, b: &Block) -> EvalResult<()> {
-        self.run(&b.items, &mut GlobalBody)
+        let mut body = GlobalBody { charset: None };
+        self.run(&b.items, &mut body)?;
+        match body.charset {
+            Some(at) => charset_missing(at),
+            None => Ok(()),
+        }
     }
 }
 
@@ -340,14 +345,35 @@ impl Sink for BackgroundBody {
     }
 }
 
-struct GlobalBody;
+struct GlobalBody {
+    /// A `charset` keyword waiting for its character set.
+    charset: Option<Span>,
+}
+
+/// `charset` (at `at`) without `ascii`, `utf8` or `sys` after it.
+fn charset_missing<T>(at: Span) -> EvalResult<T> {
+    error("`charset` needs a character set after it", at.after(), "expected `ascii`, `utf8` or `sys`")
+        .map_err(|e| e.with_help("write `charset utf8`; rayscene reads every scene's strings as UTF-8"))
+}
 
 impl Sink for GlobalBody {
     fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
         let ItemKind::Setting(s) = &item.kind else {
             return misplaced(item, &describe(item), "global_settings");
         };
+        // `charset ascii | utf8 | sys`: accepted, and changes nothing, since strings are
+        // read as UTF-8 (a scene's Latin-1 bytes are decoded, with a warning, when read).
+        if let Some(at) = self.charset.take() {
+            if !matches!(s.kw, Kw::Ascii | Kw::Utf8 | Kw::Sys) || !s.args.is_empty() {
+                return charset_missing(at);
+            }
+            return Ok(());
+        }
         match s.kw {
+            Kw::Charset => {
+                ev.no_args(s)?;
+                self.charset = Some(s.keyword_span);
+            }
             Kw::AmbientLight => ev.out.settings.ambient_light = ev.setting_rgb(s)?,
             // Deprecated in POV-Ray 3.7, where it changes nothing and warns.
             Kw::HfGray16 => {

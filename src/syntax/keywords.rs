@@ -244,6 +244,7 @@ const PATTERN: &str = PIGMENT;
 const CAMERA: &str = "`camera { }`";
 const LIGHT: &str = "`light_source { }`";
 const GLOBAL: &str = "`global_settings { }`";
+const CHARSET: &str = "`charset` in `global_settings { }`";
 const INTERIOR: &str = "`interior { }`";
 const OBJECT: &str = "an object";
 const TEXTURE: &str = "an object or a texture";
@@ -320,7 +321,7 @@ kw_table! {
     AreaLight "area_light" Info::set(4, 4, LIGHT).absorbing();
     Array "array" Info::expr();
     Asc "asc" Info::expr();
-    Ascii "ascii" Info::unsupported();
+    Ascii "ascii" Info::set(0, 0, CHARSET);
     Asin "asin" Info::expr().and_set(0, 0);
     Asinh "asinh" Info::expr().and_set(0, 0);
     AssumedGamma "assumed_gamma" Info::set(1, 1, GLOBAL);
@@ -360,7 +361,7 @@ kw_table! {
     CbSpline "cb_spline" Info::set(0, 0, SPLINE);
     Ceil "ceil" Info::expr();
     Cells "cells" Info::set(0, 0, PATTERN);
-    Charset "charset" Info::set(1, 1, GLOBAL);
+    Charset "charset" Info::set(0, 0, GLOBAL);
     Checker "checker" Info::set(0, 2, PATTERN).with_entries();
     Chr "chr" Info::expr();
     Circular "circular" Info::set(0, 0, LIGHT);
@@ -770,7 +771,7 @@ kw_table! {
     UseColor "use_color" Info::set(0, 0, "`bump_map { }`");
     UseColour "use_colour" Info::set(0, 0, "`bump_map { }`");
     UseIndex "use_index" Info::set(0, 0, "`bump_map { }`");
-    Utf8 "utf8" Info::unsupported();
+    Utf8 "utf8" Info::set(0, 0, CHARSET);
     UvIndices "uv_indices" Info::part(MESH);
     UvMapping "uv_mapping" Info::set(0, 0, PIGMENT);
     UvVectors "uv_vectors" Info::part("`mesh2 { }`, `bicubic_patch { }` or a mesh triangle").and_set(3, 4);
