@@ -87,6 +87,8 @@ pub enum Pattern {
     Slope(Slope),
     /// `square`: block pattern, 4 entries.
     Square,
+    /// `tiling N`: one of the 27 tilings of the xz plane, N in 1..=27 (others read as 1).
+    Tiling(u32),
     /// `triangular`: block pattern, 6 entries.
     Triangular,
     /// `waves`: broader rings about the wave sources.
@@ -314,6 +316,7 @@ impl Pattern {
             Pattern::Spherical => 1.0 - p.length().min(1.0),
             Pattern::Spiral1(arms) => spiral1(p, *arms) + classic_scalar(p, env, |t| t.amount.x),
             Pattern::Spiral2(arms) => spiral2(p, *arms) + classic_scalar(p, env, |t| t.amount.x),
+            Pattern::Tiling(n) => super::tiling::tiling(*n, p),
             Pattern::Waves => super::waves::waves(p, env),
             Pattern::Wood => wood(p, env),
             Pattern::Wrinkles => wrinkles(p, g),
