@@ -15,6 +15,7 @@ use crate::diag::{Diagnostic, Severity, Span};
 use crate::pattern::cellular::Crackle;
 use crate::pattern::fractals::{Fractal, FractalKind, MagnetType};
 use crate::pattern::noise::NoiseGenerator;
+use crate::pattern::tiling::TILING_COUNT;
 use std::rc::Rc;
 use std::sync::Arc;
 
@@ -117,7 +118,6 @@ impl PatternDraft {
 /// Patterns rayscene does not evaluate: a located refusal rather than a wrong image.
 fn unavailable(kw: Kw) -> Option<&'static str> {
     Some(match kw {
-        Kw::Tiling => "`tiling`",
         Kw::Pavement => "`pavement`",
         _ => return None,
     })
@@ -204,6 +204,7 @@ impl Evaluator<'_> {
             Kw::Spiral2 => Pattern::Spiral2(self.setting_float(s)?),
             Kw::Spotted => Pattern::Spotted,
             Kw::Square => Pattern::Square,
+            Kw::Tiling => Pattern::Tiling(self.tiling_number(s)?),
             Kw::Triangular => Pattern::Triangular,
             Kw::Waves => Pattern::Waves,
             Kw::Wood => Pattern::Wood,
@@ -369,6 +370,19 @@ impl Evaluator<'_> {
         }
     }
 
+    /// `tiling N`: POV-Ray truncates N and refuses what is not 1 to 27.
+    fn tiling_number(&mut self, s: &Setting) -> EvalResult<u32> {
+        let n = self.setting_float(s)?.trunc();
+        if !(1.0..=f64::from(TILING_COUNT)).contains(&n) {
+            let span = s.args.first().map_or(s.keyword_span, |e| e.span);
+            return error(format!("the tiling number must be between 1 and {TILING_COUNT}"), span, "out of range")
+                .map_err(|e| {
+                    e.with_help("`tiling 1` is squares, `tiling 2` hexagons, ... `tiling 27` Penrose rhombs")
+                });
+        }
+        Ok(n as u32)
+    }
+
     fn iterations(&mut self, e: &Expr) -> EvalResult<u32> {
         let n = self.eval_float(e)?;
         if !(1.0..=1e9).contains(&n) {
@@ -486,7 +500,7 @@ fn self_arg(s: &Setting) -> EvalResult<&Expr> {
 /// How many of a pattern keyword's values are its own parameters.
 fn own_values(kw: Kw) -> usize {
     match kw {
-        Kw::Gradient | Kw::Spiral1 | Kw::Spiral2 | Kw::Mandel => 1,
+        Kw::Gradient | Kw::Spiral1 | Kw::Spiral2 | Kw::Mandel | Kw::Tiling => 1,
         Kw::Julia => 2,
         Kw::Slope => 3,
         _ => 0,
