@@ -446,6 +446,25 @@ pub fn exact_cases() -> Vec<Case> {
             w2,
         ),
     ]
+    .into_iter()
+    .chain(tiling_cases())
+    .collect()
+}
+
+/// Every tiling over a window of a few tiles (off-centre, so that no row of pixels runs
+/// along a tile edge), and the Penrose tilings also far from their centre, where the
+/// subdivision runs several cycles deep.
+fn tiling_cases() -> Vec<Case> {
+    let near = [-3.1, 4.3, -2.7, 3.9];
+    let far = [41.3, 47.9, -30.2, -23.6];
+    let case = |name: String, n: u32, window| {
+        let name: &'static str = Box::leak(name.into_boxed_str());
+        Case::new(name, &format!("tiling {n}"), spec(Pattern::Tiling(n)), Plane::Xz, window).depth(0.2)
+    };
+    (1..=27)
+        .map(|n| case(format!("tiling_{n}"), n, near))
+        .chain((25..=27).map(|n| case(format!("tiling_{n}_far"), n, far)))
+        .collect()
 }
 
 fn turb(a: f64) -> Option<Turbulence> {
