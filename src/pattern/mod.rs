@@ -2,8 +2,9 @@
 //!
 //! Pure maths, depending only on `glam`: solid noise ([`noise`]), turbulence
 //! ([`turbulence`]), frequency, phase and waves ([`wave`]), warps ([`warp`]), the patterns
-//! themselves ([`patterns`], with [`blocks`], [`cellular`], [`fractals`], [`tiling`] and
-//! [`waves`]), the evaluation pipeline ([`spec`]) and normal perturbation ([`normals`]).
+//! themselves ([`patterns`], with [`blocks`], [`cellular`], [`fractals`], [`pavement`],
+//! [`tiling`] and [`waves`]), the evaluation pipeline ([`spec`]) and normal perturbation
+//! ([`normals`]).
 //!
 //! Every formula was calibrated against POV-Ray 3.7 renders; what matched exactly, what only
 //! statistically (solid noise is our own) and what not at all is listed with the measured
@@ -28,8 +29,8 @@
 //!   pattern with a list of normals picks the entry with `block` and perturbs with that entry.
 //!
 //! Not here: the default colour maps of agate, bozo, mandel, marble, radial and wood (the
-//! evaluator gives a pigment without a map its map); `pavement`; `average` and
-//! `density_file`. Images (`image_map`, `image_pattern`, `bump_map`) are [`image`]. A
+//! evaluator gives a pigment without a map its map); pavements of triangles and hexagons;
+//! `average` and `density_file`. Images (`image_map`, `image_pattern`, `bump_map`) are [`image`]. A
 //! `function` pattern and `pigment_pattern` are [`patterns::Pattern::Function`], a closure
 //! over the compiled function or the flattened pigment; the `object` pattern is
 //! [`patterns::Pattern::Object`], a closure over the object's inside test.
@@ -41,6 +42,7 @@ pub mod image;
 pub mod noise;
 pub mod normals;
 pub mod patterns;
+pub mod pavement;
 pub mod spec;
 pub mod tiling;
 pub mod turbulence;

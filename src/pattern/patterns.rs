@@ -66,6 +66,8 @@ pub enum Pattern {
     Marble,
     /// `onion`: `fract(|p|)`.
     Onion,
+    /// `pavement ...`: one polyomino paving the xz plane.
+    Pavement(super::pavement::Pavement),
     /// `planar`: `1 - min(1, |y|)`.
     Planar,
     /// `quilted [control0 C0] [control1 C1]` (both default 1, any finite values).
@@ -309,6 +311,7 @@ impl Pattern {
             Pattern::Leopard => ((p.x.sin() + p.y.sin() + p.z.sin()) / 3.0).powi(2),
             Pattern::Marble => p.x + classic_scalar(p, env, |t| t.amount.x),
             Pattern::Onion => fract(p.length()),
+            Pattern::Pavement(pavement) => pavement.value(p),
             Pattern::Planar => 1.0 - p.y.abs().min(1.0),
             Pattern::Quilted { control0, control1 } => quilted(p, *control0, *control1),
             Pattern::Radial => radial(p),
