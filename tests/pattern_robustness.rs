@@ -8,6 +8,7 @@ use rayscene::pattern::fractals::{Fractal, FractalKind, MagnetType};
 use rayscene::pattern::noise::NoiseGenerator;
 use rayscene::pattern::normals::perturb;
 use rayscene::pattern::patterns::{Altitude, Facets, Pattern, PatternContext, Slope, SlopeTowards};
+use rayscene::pattern::pavement::Pavement;
 use rayscene::pattern::spec::PatternSpec;
 use rayscene::pattern::turbulence::Turbulence;
 use rayscene::pattern::warp::{BlackHole, Mapping, MappingKind, Repeat, Warp};
@@ -60,6 +61,16 @@ fn patterns(a: f64, v: DVec3) -> Vec<Pattern> {
         Pattern::Leopard,
         Pattern::Marble,
         Pattern::Onion,
+        Pattern::Pavement(Pavement {
+            sides: 4,
+            tiles: a.abs().min(9.0) as u32,
+            pattern: a as u32,
+            form: a as i64,
+            interior: -a as i64,
+            exterior: a as i64,
+        }),
+        Pattern::Pavement(Pavement { sides: 4, tiles: 6, pattern: 35, form: 2, interior: 2, exterior: 2 }),
+        Pattern::Pavement(Pavement::default()),
         Pattern::Planar,
         Pattern::Quilted { control0: a, control1: -a },
         Pattern::Radial,

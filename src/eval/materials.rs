@@ -300,6 +300,7 @@ impl PigmentBody {
 
     /// The pigment with its pattern and entries put together.
     fn finish(mut self, span: Span) -> EvalResult<Pigment> {
+        self.draft.check()?;
         let Some(spec) = self.draft.spec() else { return Ok(self.pigment) };
         let entries = match spec.pattern.block_count() {
             _ if self.image_map => {
@@ -809,6 +810,7 @@ impl NormalBody {
     /// is an error, since it is almost always a pattern left out.
     fn finish(self, span: Span, pov: bool) -> EvalResult<Normal> {
         let base = self.normal;
+        self.draft.check()?;
         let Some(spec) = self.draft.spec() else {
             return match base {
                 Some(mut n) => {
@@ -1174,6 +1176,7 @@ impl TextureBody {
     }
 
     fn finish(mut self, span: Span) -> EvalResult<Texture> {
+        self.draft.check()?;
         let Some(spec) = self.draft.spec() else {
             if self.map.is_some() {
                 return error("this `texture_map` has no pattern to follow", span, "no pattern").map_err(|e| {

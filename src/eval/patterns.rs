@@ -15,6 +15,7 @@ use crate::diag::{Diagnostic, Severity, Span};
 use crate::pattern::cellular::Crackle;
 use crate::pattern::fractals::{Fractal, FractalKind, MagnetType};
 use crate::pattern::noise::NoiseGenerator;
+use crate::pattern::pavement::{self, Pavement};
 use crate::pattern::tiling::TILING_COUNT;
 use std::rc::Rc;
 use std::sync::Arc;
@@ -85,6 +86,46 @@ impl PatternDraft {
         }
     }
 
+    /// The checks that need the whole pattern block: a pavement's pattern number against its
+    /// tile size (POV-Ray reads the three settings in any order), and the pavements rayscene
+    /// does not draw.
+    pub fn check(&self) -> EvalResult<()> {
+        let Some(Pattern::Pavement(p)) = &self.pattern else { return Ok(()) };
+        let at = self.at.unwrap_or_default();
+        let Some(count) = pavement::pattern_count(p.sides, p.tiles) else {
+            return error(
+                format!("a pavement of {}-sided cells has tiles of 1 to 5 cells", p.sides),
+                at,
+                format!("number_of_tiles {}", p.tiles),
+            )
+            .map_err(|e| e.with_help("not every tile of six hexagons paves the plane, and POV-Ray has none"));
+        };
+        if p.pattern > count {
+            return error(
+                format!("pattern {} is out of range: tiles of {} cells have patterns 1 to {count}", p.pattern, p.tiles),
+                at,
+                "this pavement",
+            )
+            .map_err(|e| {
+                e.with_help(
+                    "for 1 to 6 cells: triangles 1, 1, 1, 3, 4, 12 patterns; squares 1, 1, 2, 5, 12, 35; \
+                     hexagons 1, 1, 3, 7, 22",
+                )
+            });
+        }
+        if !pavement::available(p.sides) {
+            return Err(Diagnostic::error(
+                "rayscene::unsupported",
+                format!("a pavement of {}-sided cells is not available in rayscene", p.sides),
+                at,
+            )
+            .with_label("not available")
+            .with_help("rayscene draws square pavements: write `number_of_sides 4`")
+            .into());
+        }
+        Ok(())
+    }
+
     /// Whether the pattern is `average`, whose map holds weights.
     pub fn is_average(&self) -> bool {
         self.pattern == Some(Pattern::Average)
@@ -115,14 +156,6 @@ impl PatternDraft {
     }
 }
 
-/// Patterns rayscene does not evaluate: a located refusal rather than a wrong image.
-fn unavailable(kw: Kw) -> Option<&'static str> {
-    Some(match kw {
-        Kw::Pavement => "`pavement`",
-        _ => return None,
-    })
-}
-
 impl Evaluator<'_> {
     /// Reads `s` into `draft` if it names a pattern or a pattern modifier. Returns the
     /// values written after a pattern keyword that the pattern does not use itself: a
@@ -134,16 +167,6 @@ impl Evaluator<'_> {
         s: &'s Setting,
         used: PatternUse,
     ) -> EvalResult<Option<&'s [Expr]>> {
-        if let Some(name) = unavailable(s.kw) {
-            return Err(Diagnostic::error(
-                "rayscene::unsupported",
-                format!("the {name} pattern is not available in rayscene"),
-                s.keyword_span,
-            )
-            .with_label("not available")
-            .with_help("use another pattern, such as `gradient`, `bozo` or `crackle`, with a `color_map`")
-            .into());
-        }
         if let Some(pattern) = self.pattern_keyword(draft, s, used)? {
             draft.pattern = Some(pattern);
             draft.at = Some(s.keyword_span);
@@ -195,6 +218,7 @@ impl Evaluator<'_> {
             Kw::Leopard => Pattern::Leopard,
             Kw::Marble => Pattern::Marble,
             Kw::Onion => Pattern::Onion,
+            Kw::Pavement => Pattern::Pavement(Pavement::default()),
             Kw::Planar => Pattern::Planar,
             Kw::Quilted => Pattern::Quilted { control0: 1.0, control1: 1.0 },
             Kw::Radial => Pattern::Radial,
@@ -370,6 +394,38 @@ impl Evaluator<'_> {
         }
     }
 
+    /// `number_of_sides`: 3, 4 or 6 (truncated, as POV-Ray reads it).
+    fn pavement_sides(&mut self, s: &Setting) -> EvalResult<u32> {
+        let n = self.setting_float(s)?.trunc();
+        if ![3.0, 4.0, 6.0].contains(&n) {
+            return error("`number_of_sides` must be 3, 4 or 6", self_arg(s)?.span, "not 3, 4 or 6")
+                .map_err(|e| e.with_help("3 paves with triangles, 4 with squares, 6 with hexagons"));
+        }
+        Ok(n as u32)
+    }
+
+    /// `number_of_tiles` or `pattern`: a whole number from 1 to `max` (truncated); how far
+    /// `pattern` may go depends on the other two, checked when the pattern is complete.
+    fn pavement_count(&mut self, s: &Setting, max: u32, what: &str) -> EvalResult<u32> {
+        let n = self.setting_float(s)?.trunc();
+        if !(1.0..=f64::from(max)).contains(&n) {
+            let range = if max == u32::MAX { "1 or more".to_string() } else { format!("between 1 and {max}") };
+            return error(format!("`{what}` must be {range}"), self_arg(s)?.span, "out of range").map_err(|e| {
+                e.with_help("a pavement's tile has 1 to 6 cells (1 to 5 hexagons), its patterns are numbered from 1")
+            });
+        }
+        Ok(n as u32)
+    }
+
+    /// `interior` or `exterior` of a pavement: one number (any, truncated).
+    fn pavement_shape(&mut self, s: &Setting) -> EvalResult<i64> {
+        if s.args.len() != 1 {
+            return error(format!("`{}` of a pavement takes one value", s.kw.text()), s.keyword_span, "one value")
+                .map_err(|e| e.with_help("0 keeps the corner square, 1 cuts it, 2 rounds it"));
+        }
+        Ok(self.setting_float(s)? as i64)
+    }
+
     /// `tiling N`: POV-Ray truncates N and refuses what is not 1 to 27.
     fn tiling_number(&mut self, s: &Setting) -> EvalResult<u32> {
         let n = self.setting_float(s)?.trunc();
@@ -441,6 +497,7 @@ impl Evaluator<'_> {
             Kw::Control0 | Kw::Control1 => "quilted",
             Kw::Metric | Kw::Form | Kw::Offset | Kw::Solid => "crackle",
             Kw::Exponent | Kw::MaxIteration | Kw::Exterior | Kw::Interior => "mandel",
+            Kw::NumberOfSides | Kw::NumberOfTiles | Kw::Pattern => "pavement",
             Kw::Coords | Kw::Size => "facets",
             _ => return Ok(false),
         };
@@ -471,6 +528,12 @@ impl Evaluator<'_> {
                 let pair = (self.eval_float(kind)?.clamp(0.0, 8.0) as u8, self.eval_float(factor)?);
                 if kw == Kw::Exterior { f.exterior = pair } else { f.interior = pair }
             }
+            (Pattern::Pavement(p), Kw::NumberOfSides) => p.sides = self.pavement_sides(s)?,
+            (Pattern::Pavement(p), Kw::NumberOfTiles) => p.tiles = self.pavement_count(s, 6, "number_of_tiles")?,
+            (Pattern::Pavement(p), Kw::Pattern) => p.pattern = self.pavement_count(s, u32::MAX, "pattern")?,
+            (Pattern::Pavement(p), Kw::Form) => p.form = self.setting_float(s)? as i64,
+            (Pattern::Pavement(p), Kw::Interior) => p.interior = self.pavement_shape(s)?,
+            (Pattern::Pavement(p), Kw::Exterior) => p.exterior = self.pavement_shape(s)?,
             (Pattern::Facets(f), Kw::Coords) => *f = Facets::Coords(self.setting_float(s)?),
             (Pattern::Facets(f), Kw::Size) => *f = Facets::Size(self.setting_float(s)?),
             _ => return wrong(),

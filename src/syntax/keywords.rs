@@ -261,7 +261,8 @@ const TEXT: &str = "`text { }`";
 const PATCH: &str = "`bicubic_patch { }`";
 const HF: &str = "`height_field { }`";
 const CRACKLE: &str = "`crackle` or `pavement`";
-const FRACTAL: &str = "`mandel`, `julia` or `magnet` patterns";
+const FRACTAL: &str = "`mandel`, `julia`, `magnet` or `pavement` patterns";
+const PAVEMENT: &str = "`pavement`";
 const CSG: &str = "`union { }`";
 const COLOUR: &str = "a colour, as in `color Red filter 0.5`, or `pigment { }`";
 const TRANSFORM: &str = "an object, a pigment, a texture or `transform { }`";
@@ -432,7 +433,7 @@ kw_table! {
     ExpandThresholds "expand_thresholds" Info::unsupported();
     Exponent "exponent" Info::set(1, 1, "`reflection { }` or a fractal pattern");
     Exr "exr" Info::set(1, 1, IMAGE);
-    Exterior "exterior" Info::set(2, 2, FRACTAL);
+    Exterior "exterior" Info::set(1, 2, FRACTAL);
     Extinction "extinction" Info::unsupported();
     FaceIndices "face_indices" Info::part(MESH);
     Facets "facets" Info::set(0, 1, NORMAL);
@@ -502,7 +503,7 @@ kw_table! {
     Inside "inside" Info::expr();
     InsideVector "inside_vector" Info::set(1, 1, "a `mesh` or `mesh2`");
     Int "int" Info::expr();
-    Interior "interior" Info::part(TEXTURE).and_set(2, 2);
+    Interior "interior" Info::part(TEXTURE).and_set(1, 2);
     InteriorTexture "interior_texture" Info::part(OBJECT);
     Internal "internal" Info::expr();
     Interpolate "interpolate" Info::set(1, 1, IMAGE);
@@ -582,6 +583,8 @@ kw_table! {
     NormalMap "normal_map" Info::part(NORMAL);
     NormalVectors "normal_vectors" Info::part(MESH);
     Now "now" Info::expr();
+    NumberOfSides "number_of_sides" Info::set(1, 1, PAVEMENT);
+    NumberOfTiles "number_of_tiles" Info::set(1, 1, PAVEMENT);
     NumberOfWaves "number_of_waves" Info::set(1, 1, GLOBAL);
     Object "object" Info::object();
     Octaves "octaves" Info::set(1, 1, PATTERN);
@@ -601,7 +604,7 @@ kw_table! {
     Parallel "parallel" Info::set(0, 0, LIGHT);
     Parametric "parametric" Info::object();
     PassThrough "pass_through" Info::unsupported();
-    Pattern "pattern" Info::part("`function { }`");
+    Pattern "pattern" Info::part("`function { }` or `pavement`").and_set(1, 1);
     Pavement "pavement" Info::set(0, 0, PATTERN);
     Perspective "perspective" Info::set(0, 0, CAMERA);
     Pgm "pgm" Info::set(1, 1, IMAGE);
