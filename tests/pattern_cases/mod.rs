@@ -9,6 +9,7 @@ use rayscene::pattern::cellular::Crackle;
 use rayscene::pattern::fractals::{Fractal, FractalKind, MagnetType};
 use rayscene::pattern::noise::NoiseGenerator;
 use rayscene::pattern::patterns::Pattern;
+use rayscene::pattern::pavement::Pavement;
 use rayscene::pattern::spec::PatternSpec;
 use rayscene::pattern::turbulence::Turbulence;
 use rayscene::pattern::warp::{BlackHole, Mapping, MappingKind, Repeat, Warp};
@@ -448,7 +449,36 @@ pub fn exact_cases() -> Vec<Case> {
     ]
     .into_iter()
     .chain(tiling_cases())
+    .chain(pavement_cases())
     .collect()
+}
+
+/// Square pavements of each tile size, with the corner shapes in several combinations.
+fn pavement_cases() -> Vec<Case> {
+    let window = [-5.3, 6.1, -4.9, 6.5];
+    let cases: [(u32, u32, i64, i64, i64); 10] = [
+        (1, 1, 0, 0, 0),
+        (2, 1, 0, 0, 2),
+        (3, 2, 1, 0, 0),
+        (4, 3, 2, 0, 0),
+        (5, 7, 3, 2, 1),
+        (5, 12, 0, 0, 0),
+        (6, 1, 0, 0, 1),
+        (6, 17, 0, 1, 2),
+        (6, 25, 1, 1, 0),
+        (6, 35, 2, 2, 2),
+    ];
+    cases
+        .into_iter()
+        .map(|(tiles, pattern, form, interior, exterior)| {
+            let name: &'static str = Box::leak(format!("pavement_4_{tiles}_{pattern}_{form}{interior}{exterior}").into_boxed_str());
+            let pov = format!(
+                "pavement number_of_sides 4 number_of_tiles {tiles} pattern {pattern} form {form} interior {interior} exterior {exterior}"
+            );
+            let p = Pavement { sides: 4, tiles, pattern, form, interior, exterior };
+            Case::new(name, &pov, spec(Pattern::Pavement(p)), Plane::Xz, window).depth(0.2)
+        })
+        .collect()
 }
 
 /// Every tiling over a window of a few tiles (off-centre, so that no row of pixels runs
