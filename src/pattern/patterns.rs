@@ -66,6 +66,8 @@ pub enum Pattern {
     Marble,
     /// `onion`: `fract(|p|)`.
     Onion,
+    /// `pavement ...`: one polyomino paving the xz plane.
+    Pavement(super::pavement::Pavement),
     /// `planar`: `1 - min(1, |y|)`.
     Planar,
     /// `quilted [control0 C0] [control1 C1]` (both default 1, any finite values).
@@ -87,6 +89,8 @@ pub enum Pattern {
     Slope(Slope),
     /// `square`: block pattern, 4 entries.
     Square,
+    /// `tiling N`: one of the 27 tilings of the xz plane, N in 1..=27 (others read as 1).
+    Tiling(u32),
     /// `triangular`: block pattern, 6 entries.
     Triangular,
     /// `waves`: broader rings about the wave sources.
@@ -312,6 +316,7 @@ impl Pattern {
             Pattern::Leopard => ((p.x.sin() + p.y.sin() + p.z.sin()) / 3.0).powi(2),
             Pattern::Marble => p.x + classic_scalar(p, env, |t| t.amount.x),
             Pattern::Onion => fract(p.length()),
+            Pattern::Pavement(pavement) => pavement.value(p),
             Pattern::Planar => 1.0 - p.y.abs().min(1.0),
             Pattern::Quilted { control0, control1 } => quilted(p, *control0, *control1),
             Pattern::Radial => radial(p),
@@ -319,6 +324,7 @@ impl Pattern {
             Pattern::Spherical => 1.0 - p.length().min(1.0),
             Pattern::Spiral1(arms) => spiral1(p, *arms) + classic_scalar(p, env, |t| t.amount.x),
             Pattern::Spiral2(arms) => spiral2(p, *arms) + classic_scalar(p, env, |t| t.amount.x),
+            Pattern::Tiling(n) => super::tiling::tiling(*n, p),
             Pattern::Waves => super::waves::waves(p, env),
             Pattern::Wood => wood(p, env),
             Pattern::Wrinkles => wrinkles(p, g),
