@@ -680,21 +680,17 @@ impl Evaluator<'_> {
         b: &Block,
         what: &str,
         declared: impl Fn(&MapValue) -> Option<MapOf<T>>,
-        mut entry: impl FnMut(&mut Self, &[Item], Span) -> EvalResult<T>,
+        mut entry: impl FnMut(&mut Evaluator<'_>, &[Item], Span) -> EvalResult<T>,
     ) -> EvalResult<MapOf<T>> {
         let mut given = None;
-        let read = self.map_entries_or_declared(b, &mut given)?;
+        let read = self.map_entries_or_declared(b, &mut given, |ev, e, span| entry(ev, &e.items, span))?;
         if let Some(Value::Map(m)) = given {
             return declared(&m).map_or_else(
                 || error(format!("expected a {what}, found {}", m.name()), b.span, format!("not a {what}")),
                 Ok,
             );
         }
-        let mut out = Vec::with_capacity(read.entries.len());
-        for (v, e, span) in read.entries {
-            out.push((v, entry(self, &e.items, span)?));
-        }
-        Ok(out.into())
+        Ok(read.into())
     }
 
     /// A declared map: `#declare M = color_map { ... }`. Its values are checked where

@@ -665,46 +665,59 @@ impl Sink for WarpBody {
     }
 }
 
-/// A map's entries as read: values with the items of each entry.
-pub(crate) struct MapEntries<'a> {
-    pub entries: Vec<(f64, &'a MapEntry, Span)>,
+/// Reads a map block's entries where they stand, so that the directives among them
+/// (`#local`, `#while`, `#if`, macro calls) run between them as anywhere else.
+struct MapSink<T, F> {
+    kw: Kw,
+    /// The values are an `average`'s weights, of any size and order.
+    weights: bool,
+    entries: Vec<(f64, T)>,
+    entry: F,
+}
+
+impl<T, F> Sink for MapSink<T, F>
+where
+    F: FnMut(&mut Evaluator<'_>, &MapEntry, Span) -> EvalResult<T>,
+{
+    fn accept(&mut self, ev: &mut Evaluator<'_>, item: &Item) -> EvalResult<()> {
+        let ItemKind::MapEntry(e) = &item.kind else {
+            return misplaced(item, &describe(item), &format!("a `{}`", self.kw.text()));
+        };
+        if self.entries.len() == MAX_MAP_ENTRIES {
+            return error(
+                format!("a `{}` holds at most {MAX_MAP_ENTRIES} entries", self.kw.text()),
+                item.span,
+                "one entry too many",
+            );
+        }
+        let v = ev.eval_float(&e.key)?;
+        if !self.weights {
+            ev.check_map_value(v, self.entries.last().map(|l| l.0), e.key.span, false)?;
+        }
+        let read = (self.entry)(ev, e, item.span)?;
+        self.entries.push((v, read));
+        Ok(())
+    }
 }
 
 impl Evaluator<'_> {
-    /// The `[value ...]` entries of a map block, checked: values in 0..1 and in
-    /// increasing order (a `.pov` scene gets a warning instead, as in POV-Ray), and at
-    /// most [`MAX_MAP_ENTRIES`]. Anything else in the block is given to `other`.
-    pub(crate) fn map_entries<'a>(
+    /// The `[value ...]` entries of a map block, each read by `entry` when it is met:
+    /// values checked to be in 0..1 and in increasing order (a `.pov` scene gets a
+    /// warning instead, as in POV-Ray), and at most [`MAX_MAP_ENTRIES`].
+    pub(crate) fn map_entries<T>(
         &mut self,
-        b: &'a Block,
-        mut other: impl FnMut(&mut Evaluator<'_>, &'a Item) -> EvalResult<()>,
-    ) -> EvalResult<MapEntries<'a>> {
-        let mut entries: Vec<(f64, &'a MapEntry, Span)> = Vec::new();
+        b: &Block,
+        entry: impl FnMut(&mut Evaluator<'_>, &MapEntry, Span) -> EvalResult<T>,
+    ) -> EvalResult<Vec<(f64, T)>> {
         // Taken, so that the maps inside the entries are checked as usual.
         let weights = std::mem::take(&mut self.map_weights);
-        for item in &b.items {
-            let ItemKind::MapEntry(e) = &item.kind else {
-                other(self, item)?;
-                continue;
-            };
-            if entries.len() == MAX_MAP_ENTRIES {
-                return error(
-                    format!("a `{}` holds at most {MAX_MAP_ENTRIES} entries", b.kw.text()),
-                    item.span,
-                    "one entry too many",
-                );
-            }
-            let v = self.eval_float(&e.key)?;
-            if !weights {
-                self.check_map_value(v, entries.last().map(|l| l.0), e.key.span, false)?;
-            }
-            entries.push((v, e, item.span));
-        }
-        if entries.is_empty() {
+        let mut sink = MapSink { kw: b.kw, weights, entries: Vec::new(), entry };
+        self.run(&b.items, &mut sink)?;
+        if sink.entries.is_empty() {
             return error(format!("this `{}` has no entries", b.kw.text()), b.span, "empty map")
                 .map_err(|e| e.with_help("write entries as `[0.5 color rgb 1]`"));
         }
-        Ok(MapEntries { entries })
+        Ok(sink.entries)
     }
 
     /// Checks a map entry's value against the one before (`previous`): in 0..1 and not
@@ -759,43 +772,17 @@ impl Evaluator<'_> {
     /// `color_map { [v colour] ... }` (or a declared colour map inside it).
     pub(crate) fn colour_map(&mut self, b: &Block) -> EvalResult<MapOf<Pigment>> {
         let mut declared = None;
-        let read = self.map_entries_or_declared(b, &mut declared)?;
+        let read = self.map_entries_or_declared(b, &mut declared, |ev, e, span| ev.colour_entry(e, span))?;
         if let Some(Value::Map(m)) = declared {
             return match &*m {
                 super::value::MapValue::Pigments(p) => Ok(p.clone()),
                 other => error(format!("expected a colour map, found {}", other.name()), b.span, "not a colour map"),
             };
         }
-        let mut out = Vec::with_capacity(read.entries.len());
-        for (v, e, span) in read.entries {
-            let values: Option<Vec<&Expr>> = e
-                .items
-                .iter()
-                .map(|item| match &item.kind {
-                    ItemKind::Value(x) => Some(x),
-                    _ => None,
-                })
-                .collect();
-            if let Some(c) = self.channels_only(&e.items)? {
-                // `[0.5 blue 0.4]`: channel settings alone, over black, as POV-Ray reads them.
-                out.push((v, Pigment::solid(c)));
-                continue;
-            }
-            match values.as_deref() {
-                Some([c]) => out.push((v, Pigment::solid(self.eval_colour(c)?))),
-                // POV-Ray's older form `[v1, v2 colour1 colour2]`: two entries.
-                Some([v2, c1, c2]) => {
-                    let v2 = self.eval_float(v2)?;
-                    out.push((v, Pigment::solid(self.eval_colour(c1)?)));
-                    out.push((v2, Pigment::solid(self.eval_colour(c2)?)));
-                }
-                _ => {
-                    let bad = e.items.iter().find(|i| !matches!(i.kind, ItemKind::Value(_)));
-                    let (at, label) = bad.map_or((span, "expected `[value colour]`"), |i| (i.span, "not a colour"));
-                    return error("a colour map entry holds one colour", at, label)
-                        .map_err(|e| e.with_help("write it as `[0.5 color rgb <1, 0.5, 0>]`"));
-                }
-            }
+        let mut out = Vec::with_capacity(read.len());
+        for (v, (first, second)) in read {
+            out.push((v, first));
+            out.extend(second);
         }
         if out.len() > MAX_MAP_ENTRIES {
             return error(
@@ -807,12 +794,45 @@ impl Evaluator<'_> {
         Ok(out.into())
     }
 
-    /// The entries of a map block, or a declared map written inside it.
-    pub(crate) fn map_entries_or_declared<'a>(
+    /// One colour map entry's colour; POV-Ray's older form `[v1, v2 colour1 colour2]`
+    /// adds a second entry at `v2`.
+    fn colour_entry(&mut self, e: &MapEntry, span: Span) -> EvalResult<(Pigment, Option<(f64, Pigment)>)> {
+        if let Some(c) = self.channels_only(&e.items)? {
+            // `[0.5 blue 0.4]`: channel settings alone, over black, as POV-Ray reads them.
+            return Ok((Pigment::solid(c), None));
+        }
+        let values: Option<Vec<&Expr>> = e
+            .items
+            .iter()
+            .map(|item| match &item.kind {
+                ItemKind::Value(x) => Some(x),
+                _ => None,
+            })
+            .collect();
+        match values.as_deref() {
+            Some([c]) => Ok((Pigment::solid(self.eval_colour(c)?), None)),
+            Some([v2, c1, c2]) => {
+                let v2 = self.eval_float(v2)?;
+                let first = Pigment::solid(self.eval_colour(c1)?);
+                Ok((first, Some((v2, Pigment::solid(self.eval_colour(c2)?)))))
+            }
+            _ => {
+                let bad = e.items.iter().find(|i| !matches!(i.kind, ItemKind::Value(_)));
+                let (at, label) = bad.map_or((span, "expected `[value colour]`"), |i| (i.span, "not a colour"));
+                error("a colour map entry holds one colour", at, label)
+                    .map_err(|e| e.with_help("write it as `[0.5 color rgb <1, 0.5, 0>]`"))
+            }
+        }
+    }
+
+    /// The entries of a map block, each read by `entry`, or a declared map written inside
+    /// it (then no entries, and the map in `declared`).
+    pub(crate) fn map_entries_or_declared<T>(
         &mut self,
-        b: &'a Block,
+        b: &Block,
         declared: &mut Option<Value>,
-    ) -> EvalResult<MapEntries<'a>> {
+        entry: impl FnMut(&mut Evaluator<'_>, &MapEntry, Span) -> EvalResult<T>,
+    ) -> EvalResult<Vec<(f64, T)>> {
         if let [item] = b.items.as_slice()
             && let ItemKind::Value(e) = &item.kind
         {
@@ -827,34 +847,32 @@ impl Evaluator<'_> {
                     }
                 }
                 *declared = Some(v);
-                return Ok(MapEntries { entries: Vec::new() });
+                return Ok(Vec::new());
             }
             return error(format!("expected a map, found {}", v.type_name()), e.span, "not a map")
                 .map_err(|e| e.with_help("write entries as `[0.5 color rgb 1]`, or a declared map"));
         }
-        self.map_entries(b, |_, item| misplaced(item, &describe(item), &format!("a `{}`", b.kw.text())))
+        self.map_entries(b, entry)
     }
 
     /// `slope_map { [v <height, slope>] ... }`.
     pub(crate) fn slope_map(&mut self, b: &Block) -> EvalResult<SlopeMap> {
         let mut declared = None;
-        let read = self.map_entries_or_declared(b, &mut declared)?;
-        if let Some(Value::Map(m)) = declared {
-            return match &*m {
-                super::value::MapValue::Slopes(s) => Ok(s.clone()),
-                other => error(format!("expected a slope map, found {}", other.name()), b.span, "not a slope map"),
-            };
-        }
-        let mut out = Vec::new();
-        for (v, e, span) in read.entries {
+        let out = self.map_entries_or_declared(b, &mut declared, |ev, e, span| {
             let [item] = e.items.as_slice() else {
                 return error("a slope map entry holds `<height, slope>`", span, "expected `[value <h, s>]`");
             };
             let ItemKind::Value(x) = &item.kind else {
                 return error("a slope map entry holds `<height, slope>`", item.span, "not a vector");
             };
-            let hs = self.eval_vec3(x, "for the height and slope")?;
-            out.push((v, [hs.x, hs.y]));
+            let hs = ev.eval_vec3(x, "for the height and slope")?;
+            Ok([hs.x, hs.y])
+        })?;
+        if let Some(Value::Map(m)) = declared {
+            return match &*m {
+                super::value::MapValue::Slopes(s) => Ok(s.clone()),
+                other => error(format!("expected a slope map, found {}", other.name()), b.span, "not a slope map"),
+            };
         }
         Ok(out.into())
     }
