@@ -172,6 +172,8 @@ impl Evaluator<'_> {
             }
             // `hollow` only matters for media and fog inside objects.
             Kw::Hollow => self.flag(s).map(|_| ()),
+            // Leaves the object out of radiosity's gathering: with no radiosity, of nothing.
+            Kw::NoRadiosity => self.flag(s).map(|_| ()),
             Kw::Inverse => {
                 self.no_args(s)?;
                 if let ObjectKind::Primitive(p) = &node.kind
