@@ -158,7 +158,7 @@ impl Polyomino {
     fn code(&self, i: i64, j: i64) -> u8 {
         let (w, h) = (i64::from(self.width), i64::from(self.height));
         let period = j.div_euclid(h);
-        let row = j - period * h;
+        let row = j.rem_euclid(h);
         let col = i.wrapping_sub(period.wrapping_mul(i64::from(self.shift))).rem_euclid(w);
         // row and col are in range by construction; the table is checked in the tests.
         let k = (row * w + col) as usize;
