@@ -417,38 +417,31 @@ impl<'b> MeshBody<'b> {
 
     /// Turns the mesh2's faces into triangles: normals from `normal_indices`, or from
     /// the vertex indices when there are as many normals as vertices and no indices.
+    /// Whether a list of `count` entries (normals or uv vectors) is indexed by the faces'
+    /// vertex indices, having no `indices` list of its own: then it needs an entry per
+    /// vertex.
+    fn indexed_by_vertex(&self, count: usize, indices: Kw, what: &str) -> EvalResult<bool> {
+        let by_vertex = count > 0 && !self.read.contains(&indices);
+        if by_vertex && count < self.vertices.len() {
+            let list = indices.text();
+            return error(
+                format!("this mesh2 has {count} {what} but {} vertices, and no {list}", self.vertices.len()),
+                self.block.keyword,
+                format!("{what} without indices"),
+            )
+            .map_err(|e| e.with_help(&format!("add `{list} {{ }}`, or give one entry of {what} per vertex")));
+        }
+        Ok(by_vertex)
+    }
+
     fn mesh2_triangles(&mut self, _ev: &mut Evaluator<'_>) -> EvalResult<()> {
         let b = self.block;
         if !self.read.contains(&Kw::FaceIndices) {
             return error("this mesh2 has no `face_indices`", b.keyword, "no faces")
                 .map_err(|e| e.with_help("give it `vertex_vectors { }` and `face_indices { }`"));
         }
-        let by_vertex = !self.normals.is_empty() && !self.read.contains(&Kw::NormalIndices);
-        if by_vertex && self.normals.len() < self.vertices.len() {
-            return error(
-                format!(
-                    "this mesh2 has {} normals but {} vertices, and no normal_indices",
-                    self.normals.len(),
-                    self.vertices.len()
-                ),
-                b.keyword,
-                "normals without indices",
-            )
-            .map_err(|e| e.with_help("add `normal_indices { }`, or give one normal per vertex"));
-        }
-        let uv_by_vertex = !self.uvs.is_empty() && !self.read.contains(&Kw::UvIndices);
-        if uv_by_vertex && self.uvs.len() < self.vertices.len() {
-            return error(
-                format!(
-                    "this mesh2 has {} uv_vectors but {} vertices, and no uv_indices",
-                    self.uvs.len(),
-                    self.vertices.len()
-                ),
-                b.keyword,
-                "uv vectors without indices",
-            )
-            .map_err(|e| e.with_help("add `uv_indices { }`, or give one uv vector per vertex"));
-        }
+        let by_vertex = self.indexed_by_vertex(self.normals.len(), Kw::NormalIndices, "normals")?;
+        self.indexed_by_vertex(self.uvs.len(), Kw::UvIndices, "uv_vectors")?;
         let mut triangles = Vec::with_capacity(self.faces.len());
         let mut uv_corners = Vec::new();
         for f in &self.faces {
