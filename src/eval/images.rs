@@ -177,8 +177,7 @@ impl Evaluator<'_> {
                 e.with_help("after the image, write the textures it picks: `texture { ... } texture { ... }`")
             });
         }
-        let (mut map, _) = body.image.finish(self, b)?;
-        map.value = ImageValue::Index;
+        let (map, _) = body.image.finish(self, b)?;
         Ok((map, body.textures, body.transform))
     }
 
@@ -258,7 +257,8 @@ impl ImageBody {
             map_type: MapType::Planar,
             interpolate: Interpolate::None,
             once: false,
-            value: ImageValue::Grey,
+            // A material map picks by index (see `texels`).
+            value: if kw == Kw::MaterialMap { ImageValue::Index } else { ImageValue::Grey },
             bump_size: None,
             transparency: Vec::new(),
             pending_all: None,
@@ -342,15 +342,17 @@ impl ImageBody {
 
     fn setting(&mut self, ev: &mut Evaluator<'_>, s: &Setting, item: &Item) -> EvalResult<()> {
         let map = self.kw == Kw::ImageMap;
+        // A material map reads indices, not colours: no gamma, no premultiplied alpha.
+        let colours = self.kw != Kw::MaterialMap;
         match s.kw {
-            Kw::Gamma => {
+            Kw::Gamma if colours => {
                 let g = ev.setting_float(s)?;
                 if g <= 0.0 {
                     return error("an image's `gamma` must be above 0", s.args[0].span, "not above 0");
                 }
                 self.gamma = Some(FileGamma::Power(g));
             }
-            Kw::Premultiplied => self.premultiplied = Some(ev.flag(s)?),
+            Kw::Premultiplied if colours => self.premultiplied = Some(ev.flag(s)?),
             Kw::MapType => self.map_type = map_type(ev, s)?,
             Kw::Interpolate => self.interpolate = interpolate(ev, s)?,
             Kw::Once => self.once = ev.flag(s)?,
@@ -366,6 +368,13 @@ impl ImageBody {
             Kw::UseIndex if self.kw == Kw::BumpMap => self.value = ImageValue::Index,
             Kw::UseColor | Kw::UseColour if self.kw == Kw::BumpMap => self.value = ImageValue::Grey,
             Kw::BumpSize if self.kw == Kw::BumpMap => self.bump_size = Some(ev.setting_float(s)?),
+            _ if !colours => {
+                return misplaced(item, &describe(item), &self.context()).map_err(|e| {
+                    e.with_help(
+                        "a material_map takes its image, `map_type`, `once`, `interpolate`, textures and transforms",
+                    )
+                });
+            }
             _ => return misplaced(item, &describe(item), &self.context()),
         }
         Ok(())
@@ -416,15 +425,6 @@ impl Sink for MaterialMapBody {
             ItemKind::Block(b) if b.kw == Kw::Texture => {
                 self.textures.push(Rc::new(ev.texture(b)?));
                 Ok(())
-            }
-            ItemKind::Setting(s)
-                if !matches!(s.kw, Kw::MapType | Kw::Once | Kw::Interpolate) && !is_image_type(s.kw) =>
-            {
-                misplaced(item, &describe(item), "`material_map { }`").map_err(|e| {
-                    e.with_help(
-                        "a material_map takes its image, `map_type`, `once`, `interpolate`, textures and transforms",
-                    )
-                })
             }
             _ => self.image.accept(ev, item),
         }
