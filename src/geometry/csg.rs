@@ -17,7 +17,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::instance::{Hit, crossing_uv, hit_uv, with_scratch};
+use super::instance::{Hit, crossing_uv, hit_again, hit_uv, with_scratch};
 use super::{Aabb, Interval, Ray, Shape, Xform};
 
 /// A CSG object: its nodes, the root last.
@@ -111,8 +111,7 @@ impl CsgTree {
         {
             // The leaf is hit again at the kept distance for its object-space hit.
             let local = l.xform.ray_to_object(ray);
-            let slack = 1e-9 * h.t.abs().max(1.0);
-            h.uv = match l.shape.intersect(&local, Interval::new(h.t - slack, h.t + slack)) {
+            h.uv = match hit_again(&l.shape, &local, h.t) {
                 Some(again) => hit_uv(&l.shape, &local, &again, ray.at(h.t)),
                 None => ray.at(h.t).truncate(),
             };

@@ -184,14 +184,14 @@ pub(crate) fn hit_uv(shape: &Shape, local: &Ray, h: &LocalHit, world: DVec3) -> 
 /// [`hit_uv`] for a crossing, which carries no coordinates: a shape whose coordinates
 /// are its own (a mesh's, a patch's) is hit again at the crossing's distance for them.
 pub(crate) fn crossing_uv(shape: &Shape, local: &Ray, c: &Crossing, world: DVec3) -> DVec2 {
-    let mut h = LocalHit::new(c.t, c.normal);
-    if matches!(shape, Shape::Mesh(_) | Shape::BicubicPatch(_) | Shape::Parametric(_)) {
-        let slack = 1e-9 * c.t.abs().max(1.0);
-        if let Some(again) = shape.intersect(local, Interval::new(c.t - slack, c.t + slack)) {
-            h = again;
-        }
-    }
-    hit_uv(shape, local, &h, world)
+    let own = if shape.carries_uv() { hit_again(shape, local, c.t) } else { None };
+    hit_uv(shape, local, &own.unwrap_or(LocalHit::new(c.t, c.normal)), world)
+}
+
+/// The object-space hit of `local` on `shape` at the distance `t` already found.
+pub(crate) fn hit_again(shape: &Shape, local: &Ray, t: f64) -> Option<LocalHit> {
+    let slack = 1e-9 * t.abs().max(1.0);
+    shape.intersect(local, Interval::new(t - slack, t + slack))
 }
 
 /// The roots of |origin + t dir - centre|^2 = r^2.

@@ -182,6 +182,12 @@ impl Shape {
         })
     }
 
+    /// Whether the shape's coordinates come with its hits ([`LocalHit::uv`]) rather than
+    /// from the hit point.
+    pub fn carries_uv(&self) -> bool {
+        matches!(self, Shape::Mesh(_) | Shape::BicubicPatch(_) | Shape::Parametric(_))
+    }
+
     /// Every crossing of `ray` (in object space) inside `range`, appended to `out` in
     /// ascending order.
     pub fn crossings(&self, ray: &Ray, range: Interval, out: &mut Vec<Crossing>) {
