@@ -419,9 +419,6 @@ struct Materials {
     /// `Rc` keeps its address from being reused.
     last_finish: Option<(Rc<Finish>, u32)>,
     shared: HashMap<(*const Texture, *const Interior), SharedMaterial>,
-    /// How many `uv_mapping`ed pattern nodes have been made, to tell which materials
-    /// have one.
-    uv_nodes: u64,
     /// The materials with a `uv_mapping`ed pattern in them (in a layer, a texture under
     /// them or their interior texture): their objects' hits need surface coordinates.
     uv_materials: HashSet<u32>,
@@ -430,6 +427,18 @@ struct Materials {
 impl Materials {
     fn uses_uv(&self, material: u32) -> bool {
         self.uv_materials.contains(&material)
+    }
+
+    /// How many pigment, normal and texture-map nodes there are so far.
+    fn node_counts(&self) -> [usize; 3] {
+        [self.patterns.len(), self.normals.len(), self.texture_maps.len()]
+    }
+
+    /// Whether a node made since `before` ([`Materials::node_counts`]) is `uv_mapping`ed.
+    fn made_uv_nodes_since(&self, [p, n, t]: [usize; 3]) -> bool {
+        self.patterns[p..].iter().any(|x| x.uv_mapped)
+            || self.normals[n..].iter().any(|x| x.uv_mapped)
+            || self.texture_maps[t..].iter().any(|x| x.uv_mapped)
     }
 
     fn intern(&mut self, o: &FlatLeaf<'_>, memory: &Memory) -> Result<u32, OverBudget> {
@@ -543,20 +552,20 @@ impl Materials {
         uv: bool,
         memory: &Memory,
     ) -> Result<u32, OverBudget> {
+        // Every node made from here on belongs to this texture (its layers' included).
+        let nodes_before = self.node_counts();
         let under = match &t.under {
             Some(u) => self.texture(u, world_from_frame, ior, uv, memory)?,
             None => NONE,
         };
         let world_from_frame = uv_frame(world_from_frame, uv, t.uv_mapped);
         let uv = uv || t.uv_mapped;
-        let nodes_before = self.uv_nodes;
         let material = match &t.mapped {
             Some((mapped, transform)) => {
                 let world_from_pattern = world_from_frame * transform.matrix();
                 let entries =
                     flat_entries(&mapped.entries, |tex| self.texture(tex, world_from_pattern, ior, uv, memory))?;
                 let node = PatternNode { spec: world_spec(&mapped.spec, world_from_pattern), entries, uv_mapped: uv };
-                self.uv_nodes += u64::from(uv);
                 budget::push(&mut self.texture_maps, node, memory)?;
                 let finish = self.default_finish(memory)?;
                 let texture_map = (self.texture_maps.len() - 1) as u32;
@@ -572,9 +581,8 @@ impl Materials {
                 Material { normal, under, ..Material::plain(pigment, finish, ior) }
             }
         };
-        // Every uv-mapped node made for this texture (its layers' included) is counted.
         let id = self.add(material, memory)?;
-        if self.uv_nodes > nodes_before || (under != NONE && self.uses_uv(under)) {
+        if self.made_uv_nodes_since(nodes_before) {
             self.uv_materials.insert(id);
         }
         Ok(id)
@@ -590,7 +598,6 @@ impl Materials {
             }
             None => (&n.spec, None),
         };
-        self.uv_nodes += u64::from(uv);
         let flat = FlatNormal {
             spec: world_spec(spec, world_from_pattern),
             amount: n.amount,
@@ -638,10 +645,7 @@ impl Materials {
         uv: bool,
         memory: &Memory,
     ) -> Result<FlatPigment, OverBudget> {
-        let before = self.patterns.len();
-        let flat = flatten_pigment(p, world_from_frame, uv, &mut self.patterns, memory)?;
-        self.uv_nodes += self.patterns[before..].iter().filter(|n| n.uv_mapped).count() as u64;
-        Ok(flat)
+        flatten_pigment(p, world_from_frame, uv, &mut self.patterns, memory)
     }
 }
 
@@ -649,7 +653,7 @@ impl Materials {
 /// with the object, as POV-Ray has it (measured: an object's `scale` or `translate`
 /// leaves its `uv_mapping`ed pattern where it was on the surface), so where `uv_mapping`
 /// begins only the transforms written inside it count.
-fn uv_frame(world_from_frame: DAffine3, enclosed_in_uv: bool, uv_mapped: bool) -> DAffine3 {
+pub(crate) fn uv_frame(world_from_frame: DAffine3, enclosed_in_uv: bool, uv_mapped: bool) -> DAffine3 {
     if uv_mapped && !enclosed_in_uv { DAffine3::IDENTITY } else { world_from_frame }
 }
 

@@ -391,7 +391,7 @@ impl Frame {
 
     /// The frame inside a part that may be `uv_mapping`ed, then moved by `transform`.
     fn enter(self, uv_mapped: bool, transform: DAffine3) -> Frame {
-        let start = if uv_mapped && !self.uv { DAffine3::IDENTITY } else { self.world_from_frame };
+        let start = super::build::uv_frame(self.world_from_frame, self.uv, uv_mapped);
         Frame { world_from_frame: start * transform, uv: self.uv || uv_mapped }
     }
 
