@@ -229,12 +229,17 @@ impl<'b> MeshBody<'b> {
         if uv.is_none() && self.uv_corners.is_empty() {
             return;
         }
-        while self.uv_corners.len() < self.triangles.len() {
-            let base = self.uvs.len() as u32;
-            let last = self.uv_corners.len() + 1 == self.triangles.len();
-            self.uvs.extend(if last { uv.unwrap_or([DVec2::ZERO; 3]) } else { [DVec2::ZERO; 3] });
-            self.uv_corners.push([base, base + 1, base + 2]);
+        // The triangles before the first with coordinates get zeros, then this one its own.
+        while self.uv_corners.len() + 1 < self.triangles.len() {
+            self.push_uv_corners([DVec2::ZERO; 3]);
         }
+        self.push_uv_corners(uv.unwrap_or([DVec2::ZERO; 3]));
+    }
+
+    fn push_uv_corners(&mut self, corners: [DVec2; 3]) {
+        let base = self.uvs.len() as u32;
+        self.uvs.extend(corners);
+        self.uv_corners.push([base, base + 1, base + 2]);
     }
 
     /// One mesh2 list, evaluated or pre-read.
