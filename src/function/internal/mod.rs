@@ -2,6 +2,9 @@
 //! POV-Ray's documented definitions. Each takes x, y, z and then its own parameters;
 //! the surface is where the value is 0, the inside where it is negative.
 
+mod surfaces_a;
+mod surfaces_b;
+
 use crate::pattern::noise::{NoiseGenerator, noise};
 
 /// How many arguments internal function `id` takes (x, y, z included), or `None` if
@@ -20,6 +23,8 @@ pub fn arity(id: u16) -> Option<usize> {
         61 => 4,
         // f_torus: major and minor radius.
         70 => 5,
+        0..=37 => return surfaces_a::arity(id),
+        38..=75 => return surfaces_b::arity(id),
         _ => return None,
     })
 }
@@ -130,6 +135,8 @@ pub fn call(id: u16, a: &[f64]) -> f64 {
             let ring = (x * x + z * z).sqrt() - a[3];
             (ring * ring + y * y).sqrt() - a[4]
         }
+        0..=37 => surfaces_a::call(id, a),
+        38..=75 => surfaces_b::call(id, a),
         _ => 0.0,
     }
 }
