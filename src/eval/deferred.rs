@@ -89,16 +89,47 @@ impl Evaluator<'_> {
     /// `None` if none was decided.
     fn decide_outer(&mut self, text: &str, dirs: &[Directive], keep_whole: bool) -> EvalResult<Option<Vec<u8>>> {
         let mut out = text.as_bytes().to_vec();
-        let (mut i, mut depth, mut decided) = (0, 0usize, false);
-        while i < dirs.len() {
+        let mut decided = false;
+        let keep = keep_whole.then_some(Reading::Whole);
+        self.decide_range(text, dirs, (0, dirs.len()), keep, &mut out, &mut decided)?;
+        Ok(decided.then_some(out))
+    }
+
+    /// Decides the conditionals of `dirs[range]` outside loops and macros (keeping those
+    /// that read as `keep` says), and then those in each branch taken that cannot be read
+    /// as loose regions.
+    /// A conditional inside another is decided with the variables as they are when the
+    /// region is reached, not when the scene gets to it; that is the price of reading
+    /// text, and only conditionals that could not be read otherwise pay it:
+    /// POV-Ray's token reading lets a branch open a parenthesis or a block that a branch
+    /// of a later conditional closes (`#if (W) #write (F, ... #else list { #end`, then
+    /// `#if (W) ... ) #else } #end`, as in `shapes.inc`), and such pairs only read as text
+    /// once both are decided.
+    fn decide_range(
+        &mut self,
+        text: &str,
+        dirs: &[Directive],
+        (from, to): (usize, usize),
+        keep: Option<Reading>,
+        out: &mut [u8],
+        decided: &mut bool,
+    ) -> EvalResult<()> {
+        let (mut i, mut depth) = (from, 0usize);
+        while i < to {
             match &dirs[i].head {
-                Head::If(_) | Head::Ifdef { .. } if depth == 0 && keep_whole && branches_are_whole(text, dirs, i) => {
+                Head::If(_) | Head::Ifdef { .. }
+                    if depth == 0 && keep.is_some_and(|how| can_stay(text, dirs, i, how)) =>
+                {
                     i = extent(dirs, i).map_or(i + 1, |(_, end)| end + 1);
                     continue;
                 }
                 Head::If(_) | Head::Ifdef { .. } if depth == 0 => {
-                    i = self.decide(dirs, i, &mut out)?;
-                    decided = true;
+                    let (taken, next) = self.decide(dirs, i, out)?;
+                    *decided = true;
+                    if let Some(body) = taken {
+                        self.decide_range(text, dirs, body, Some(Reading::Loose), out, decided)?;
+                    }
+                    i = next;
                     continue;
                 }
                 h if h.opens() => depth += 1,
@@ -107,12 +138,18 @@ impl Evaluator<'_> {
             }
             i += 1;
         }
-        Ok(decided.then_some(out))
+        Ok(())
     }
 
-    /// Decides the conditional starting at `dirs[at]`, blanks all of it but the body of
-    /// the branch taken, and returns the index of the directive after its `#end`.
-    fn decide(&mut self, dirs: &[Directive], at: usize, out: &mut [u8]) -> EvalResult<usize> {
+    /// Decides the conditional starting at `dirs[at]` and blanks all of it but the body
+    /// of the branch taken. Returns the range of directives in that body (if a branch is
+    /// taken) and the index of the directive after the `#end`.
+    fn decide(
+        &mut self,
+        dirs: &[Directive],
+        at: usize,
+        out: &mut [u8],
+    ) -> EvalResult<(Option<(usize, usize)>, usize)> {
         let Some((branches, end)) = extent(dirs, at) else {
             let span = Span::new(self.fragments.last().map_or(crate::diag::FileId(0), |f| f.0.file), 0, 0);
             return error("this conditional has no `#end`", span, "unclosed");
@@ -136,20 +173,16 @@ impl Evaluator<'_> {
                 break;
             }
         }
+        // The branch taken runs from its head to the next branch head (or the #end).
+        let body = taken.map(|b| (b, branches.iter().find(|&&x| x > b).copied().unwrap_or(end)));
         // Blank from the #if to the end of #end, except the body taken.
-        let (keep_from, keep_to) = match taken {
-            Some(b) => {
-                let next = branches.iter().find(|&&x| x > b).copied().unwrap_or(end);
-                (dirs[b].end, dirs[next].start)
-            }
-            None => (0, 0),
-        };
+        let (keep_from, keep_to) = body.map_or((0, 0), |(b, next)| (dirs[b].end, dirs[next].start));
         for (k, byte) in out.iter_mut().enumerate().take(dirs[end].end).skip(dirs[at].start) {
             if !(keep_from..keep_to).contains(&k) && *byte != b'\n' && *byte != b'\r' {
                 *byte = b' ';
             }
         }
-        Ok(end + 1)
+        Ok((body.map(|(b, next)| (b + 1, next)), end + 1))
     }
 
     /// `#macro Name(params) ... #end` whose body is read at each call.
@@ -255,19 +288,46 @@ fn extent(dirs: &[Directive], at: usize) -> Option<(Vec<usize>, usize)> {
     None
 }
 
-/// Whether each branch of the conditional at `dirs[at]` closes every brace it opens.
-fn branches_are_whole(text: &str, dirs: &[Directive], at: usize) -> bool {
+/// Whether the conditional at `dirs[at]` can stay in the text: each of its branches
+/// reads as `how` says, and every conditional inside it can be read as a loose region.
+fn can_stay(text: &str, dirs: &[Directive], at: usize, how: Reading) -> bool {
+    let Some((_, end)) = extent(dirs, at) else { return false };
+    each_branch(text, dirs, at, how)
+        && (at + 1..end)
+            .all(|i| !matches!(dirs[i].head, Head::If(_) | Head::Ifdef { .. }) || each_branch(text, dirs, i, Reading::Loose))
+}
+
+/// What a branch's text must do with braces, parentheses and brackets.
+#[derive(Clone, Copy, PartialEq)]
+enum Reading {
+    /// Close all it opens, and nothing opened before it.
+    Whole,
+    /// As `Whole`, except that it may leave braces open: the block it opens is closed
+    /// after the conditional, which the parser reads as a loose region of its own. A
+    /// branch that leaves a parenthesis open, or closes what it did not open, can only
+    /// be read once its conditional is decided.
+    Loose,
+}
+
+/// Whether every branch of the conditional at `dirs[at]` reads as `how` says.
+fn each_branch(text: &str, dirs: &[Directive], at: usize, how: Reading) -> bool {
     let Some((branches, end)) = extent(dirs, at) else { return false };
     branches.iter().enumerate().all(|(k, &b)| {
         let next = branches.get(k + 1).copied().unwrap_or(end);
-        brace_balance(&text.as_bytes()[dirs[b].end..dirs[next].start]) == Some(0)
+        match bracket_depths(&text.as_bytes()[dirs[b].end..dirs[next].start]) {
+            Some([braces, parens, brackets]) => {
+                parens == 0 && brackets == 0 && (braces == 0 || how == Reading::Loose)
+            }
+            None => false,
+        }
     })
 }
 
-/// Braces opened minus closed in `src`, skipping strings and comments; `None` if a
-/// brace closes one opened before `src`.
-fn brace_balance(src: &[u8]) -> Option<i64> {
-    let (mut depth, mut i) = (0i64, 0);
+/// The braces, parentheses and brackets `src` leaves open, skipping strings and
+/// comments; `None` if it closes one opened before it.
+fn bracket_depths(src: &[u8]) -> Option<[i64; 3]> {
+    let mut depth = [0i64; 3];
+    let mut i = 0;
     while i < src.len() {
         match src[i] {
             b'"' => {
@@ -288,14 +348,16 @@ fn brace_balance(src: &[u8]) -> Option<i64> {
                 }
                 i += 1;
             }
-            b'{' => depth += 1,
-            b'}' => {
-                depth -= 1;
-                if depth < 0 {
-                    return None;
+            c => {
+                if let Some(k) = b"{([".iter().position(|&o| o == c) {
+                    depth[k] += 1;
+                } else if let Some(k) = b"})]".iter().position(|&o| o == c) {
+                    depth[k] -= 1;
+                    if depth[k] < 0 {
+                        return None;
+                    }
                 }
             }
-            _ => {}
         }
         i += 1;
     }
