@@ -24,6 +24,9 @@ pub(super) fn parse_error(err: &pest::error::Error<Rule>, full_text: &str, offse
     }
     let found = Found::at(full_text, pos);
     let span = Span::new(file, pos, pos + found.len);
+    if let Some(d) = unparenthesised_condition(full_text, pos, span, &found) {
+        return d;
+    }
     let expected = match &err.variant {
         ErrorVariant::ParsingError { positives, .. } => phrases(positives),
         ErrorVariant::CustomError { message } => vec![message.clone()],
@@ -42,6 +45,25 @@ pub(super) fn parse_error(err: &pest::error::Error<Rule>, full_text: &str, offse
         d = d.with_help(help);
     }
     d
+}
+
+/// `#if J > 1`: POV-Ray's conditions are parenthesised, and the condition ends at the
+/// `)`; the help puts the rest of the line in parentheses.
+fn unparenthesised_condition(full_text: &str, pos: usize, span: Span, found: &Found<'_>) -> Option<Diagnostic> {
+    let before = full_text[..pos].trim_end();
+    let directive = ["#if", "#elseif", "#while"].into_iter().find(|d| {
+        before.ends_with(d) && !before[..before.len() - d.len()].ends_with(|c: char| c.is_ascii_alphanumeric())
+    })?;
+    if found.text == "(" {
+        return None;
+    }
+    let line = full_text[pos..].lines().next().unwrap_or("").trim_end();
+    let example = if line.is_empty() { format!("{directive} (Condition)") } else { format!("{directive} ({line})") };
+    Some(
+        Diagnostic::error("rayscene::syntax", format!("expected `(`, found {}", found.describe), span)
+            .with_label(format!("the condition of `{directive}` goes in parentheses"))
+            .with_help(format!("write `{example}`; the condition ends at its `)`, as in POV-Ray")),
+    )
 }
 
 /// Whether pest stopped because the item needed more work than `limit_parse_work`
