@@ -18,7 +18,7 @@ use glam::{DAffine3, DVec2, DVec3};
 use super::context::misplaced;
 use super::value::Value;
 use super::{EvalResult, Evaluator, Sink, error};
-use crate::diag::{Diagnostic, Span};
+use crate::diag::{Diagnostic, FileId, Span};
 use crate::geometry::Shape;
 use crate::geometry::height_field::HeightField;
 use crate::geometry::mesh::{FLAT, Mesh, MeshData, MeshTriangle, MeshUvs};
@@ -42,6 +42,17 @@ impl Evaluator<'_> {
     }
 }
 
+/// Marks a triangle's texture key that indexes `MeshBody::corner_sets`.
+const CORNERS: u32 = 1 << 31;
+
+/// Whether `t` reads surface coordinates anywhere.
+fn uses_uv(t: &Texture) -> bool {
+    t.uv_mapped
+        || t.pigment.uv_mapped
+        || t.normal.as_ref().is_some_and(|n| n.uv_mapped)
+        || t.under.as_deref().is_some_and(uses_uv)
+}
+
 /// What a mesh or mesh2 body has read so far.
 struct MeshBody<'b> {
     block: &'b Block,
@@ -50,6 +61,9 @@ struct MeshBody<'b> {
     triangles: Vec<MeshTriangle>,
     /// Per-triangle textures (a mesh's) or the texture list (a mesh2's).
     textures: Vec<Rc<Texture>>,
+    /// mesh2: the texture indices of faces that blend three, one entry per distinct
+    /// three (see [`CORNERS`]).
+    corner_sets: Vec<[u32; 3]>,
     inside_vector: Option<DVec3>,
     /// mesh2: which lists have been read, in order, and their sizes.
     read: Vec<Kw>,
@@ -84,6 +98,7 @@ impl<'b> MeshBody<'b> {
             normals: Vec::new(),
             triangles: Vec::new(),
             textures: Vec::new(),
+            corner_sets: Vec::new(),
             inside_vector: None,
             read: Vec::new(),
             uvs: Vec::new(),
@@ -154,13 +169,23 @@ impl<'b> MeshBody<'b> {
         }
         // One part per texture; the part without one takes the mesh's.
         let mut children = Vec::with_capacity(used.len());
-        for tex in used.iter().rev().copied().collect::<Vec<_>>().into_iter().rev() {
+        for tex in used {
             let tris: Vec<u32> =
                 (0..data.triangles.len() as u32).filter(|&i| data.triangles[i as usize].texture == tex).collect();
-            let mut child = ObjectNode::new(prim(Mesh::part(data.clone(), tris)), b.span);
-            if tex != FLAT {
+            let child = if tex == FLAT {
+                ObjectNode::new(prim(Mesh::part(data.clone(), tris)), b.span)
+            } else if tex & CORNERS != 0 {
+                // The blend is the material's; the part's hits carry the weights.
+                let mut child = ObjectNode::new(prim(Mesh::corner_blended_part(data.clone(), tris)), b.span);
+                let set = self.corner_sets[(tex & !CORNERS) as usize];
+                let extra = child.extra.get_or_insert_with(Default::default);
+                extra.part_textures = set.iter().map(|&t| Some(self.textures[t as usize].clone())).collect();
+                child
+            } else {
+                let mut child = ObjectNode::new(prim(Mesh::part(data.clone(), tris)), b.span);
                 ev.attach_texture(&mut child, (*self.textures[tex as usize]).clone());
-            }
+                child
+            };
             children.push(child);
         }
         Ok(ObjectNode::new(ObjectKind::Union(children.into()), b.span))
@@ -375,34 +400,22 @@ impl<'b> MeshBody<'b> {
             k += 1;
             // Then one texture index, or three (one per corner).
             let scalars = entries[k..].iter().take(3).take_while(|e| e.len == 0).count();
-            let texture = match scalars {
-                0 => FLAT,
-                1 | 3 => {
-                    let t = &entries[k];
-                    let n = self.textures.len();
-                    let idx = t.v[0];
-                    if idx.fract() != 0.0 || idx < 0.0 || idx >= n as f64 {
-                        let list = if n == 0 {
-                            "there is no texture_list".to_string()
-                        } else {
-                            format!("texture_list has {n} (0 to {})", n - 1)
-                        };
-                        return error(
-                            format!("face {i} of this mesh2 has texture index {idx}, out of range: {list}"),
-                            elem_span(file, t),
-                            "texture index out of range",
-                        );
-                    }
-                    idx as u32
+            if scalars == 2 {
+                return error(
+                    format!("face {i} of this mesh2 has 2 texture indices; a face has one or three"),
+                    elem_span(file, &entries[k]),
+                    "expected one or three",
+                );
+            }
+            let mut corner_textures = [FLAT; 3];
+            for (c, t) in entries[k..k + scalars].iter().enumerate() {
+                let idx = self.texture_index(i, t, file)?;
+                corner_textures[c] = idx;
+                if scalars == 1 {
+                    corner_textures = [idx; 3];
                 }
-                _ => {
-                    return error(
-                        format!("face {i} of this mesh2 has 2 texture indices; a face has one or three"),
-                        elem_span(file, &entries[k]),
-                        "expected one or three",
-                    );
-                }
-            };
+            }
+            let texture = self.face_texture(corner_textures, i, entries.get(k), file)?;
             let end = if scalars > 0 { entries[k + scalars - 1].end } else { e.end };
             let span = Span::new(file, e.start as usize, end as usize);
             k += scalars;
@@ -437,6 +450,62 @@ impl<'b> MeshBody<'b> {
             .map_err(|e| e.with_help(&format!("add `{list} {{ }}`, or give one entry of {what} per vertex")));
         }
         Ok(by_vertex)
+    }
+
+    /// A face's texture index `t`, checked against the texture list.
+    fn texture_index(&self, face: usize, t: &ListElem, file: FileId) -> EvalResult<u32> {
+        let n = self.textures.len();
+        let idx = t.v[0];
+        if idx.fract() != 0.0 || idx < 0.0 || idx >= n as f64 {
+            let list = if n == 0 {
+                "there is no texture_list".to_string()
+            } else {
+                format!("texture_list has {n} (0 to {})", n - 1)
+            };
+            return error(
+                format!("face {face} of this mesh2 has texture index {idx}, out of range: {list}"),
+                elem_span(file, t),
+                "texture index out of range",
+            );
+        }
+        Ok(idx as u32)
+    }
+
+    /// The texture key of a face with textures `corners` (all `FLAT` for none, all one
+    /// for one): a texture index, or [`CORNERS`] and an index into `corner_sets` for a
+    /// face that blends three.
+    fn face_texture(
+        &mut self,
+        corners: [u32; 3],
+        face: usize,
+        first: Option<&ListElem>,
+        file: FileId,
+    ) -> EvalResult<u32> {
+        if corners[0] == corners[1] && corners[1] == corners[2] {
+            return Ok(corners[0]);
+        }
+        if let Some(&c) = corners.iter().find(|&&c| uses_uv(&self.textures[c as usize])) {
+            let span = first.map_or(self.block.keyword, |t| elem_span(file, t));
+            return error(
+                format!("face {face} of this mesh2 blends three textures, and texture {c} is uv-mapped"),
+                span,
+                "uv-mapped texture in a blend",
+            )
+            .map_err(|e| {
+                e.with_help(
+                    "a face that blends a texture per corner reads its surface coordinates as the \
+                     corners' weights; give it one texture index, or textures without `uv_mapping`",
+                )
+            });
+        }
+        let set = match self.corner_sets.iter().position(|s| *s == corners) {
+            Some(i) => i,
+            None => {
+                self.corner_sets.push(corners);
+                self.corner_sets.len() - 1
+            }
+        };
+        Ok(CORNERS | set as u32)
     }
 
     fn mesh2_triangles(&mut self, _ev: &mut Evaluator<'_>) -> EvalResult<()> {

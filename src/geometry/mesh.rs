@@ -224,6 +224,10 @@ struct Part {
     tris: Vec<u32>,
     bvh: Bvh,
     bounds: Aabb,
+    /// The part's triangles blend three textures, one per corner (a mesh2 face with
+    /// three texture indices): a hit's surface coordinates are then its barycentric
+    /// weights of the second and third corners, which the material blends by.
+    corner_weights: bool,
 }
 
 /// A mesh, or the part of one that has one texture (see the module docs).
@@ -261,6 +265,17 @@ impl Mesh {
 
     /// The triangles of `data` at the positions `tris`.
     pub fn part(data: Arc<MeshData>, tris: Vec<u32>) -> Mesh {
+        Self::new_part(data, tris, false)
+    }
+
+    /// [`Mesh::part`] for triangles that blend a texture per corner: a hit's surface
+    /// coordinates are the barycentric weights `(w1, w2)` of its second and third
+    /// corners (the first's is `1 - w1 - w2`).
+    pub fn corner_blended_part(data: Arc<MeshData>, tris: Vec<u32>) -> Mesh {
+        Self::new_part(data, tris, true)
+    }
+
+    fn new_part(data: Arc<MeshData>, tris: Vec<u32>, corner_weights: bool) -> Mesh {
         let boxes: Vec<Box32> =
             tris.iter().map(|&i| Box32::from_aabb(&tri_bounds(&data.vertices, &data.triangles[i as usize]))).collect();
         let mut tris = tris;
@@ -268,7 +283,7 @@ impl Mesh {
         bvh.permute_into_leaf_order(&mut tris);
         let bounds =
             tris.iter().fold(Aabb::EMPTY, |b, &i| b.union(tri_bounds(&data.vertices, &data.triangles[i as usize])));
-        Mesh { data, part: Some(Arc::new(Part { tris, bvh, bounds })) }
+        Mesh { data, part: Some(Arc::new(Part { tris, bvh, bounds, corner_weights })) }
     }
 
     /// The triangles this shape draws.
@@ -298,7 +313,11 @@ impl Mesh {
         best.map(|(t, position, w)| LocalHit {
             t,
             normal: self.data.normal(&self.data.triangles[position], w),
-            uv: self.data.uv(position, w),
+            uv: if self.part.as_ref().is_some_and(|p| p.corner_weights) {
+                DVec2::new(w.y, w.z)
+            } else {
+                self.data.uv(position, w)
+            },
         })
     }
 

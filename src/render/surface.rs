@@ -13,7 +13,7 @@ use crate::pattern::normals;
 use crate::pattern::patterns::PatternContext;
 use crate::scene::Scene;
 use crate::scene::flat::{
-    Blend, Finish, FlatEntries, FlatNormal, FlatPigment, Inside, Material, Mix, NONE, PatternNode,
+    Blend, BlendWeights, Finish, FlatEntries, FlatNormal, FlatPigment, Inside, Material, Mix, NONE, PatternNode,
 };
 use crate::scene::graph::Fade;
 
@@ -150,8 +150,8 @@ impl Materials {
         sum
     }
 
-    /// The layers of a blob's component textures at `at.point`, each weighted by its
-    /// component's share of the absolute field there.
+    /// The layers of a blend's textures at `at`, each weighted by its share there: a
+    /// blob component's of the absolute field, a mesh2 corner's barycentric weight.
     fn collect_blend<'a>(
         &'a self,
         blend: &'a Blend,
@@ -160,13 +160,24 @@ impl Materials {
         weight: DVec3,
         depth: u32,
     ) -> DVec3 {
-        let p = blend.blob_from_world.transform_point3(at.point);
-        let total: f64 = blend.blob.contributions(p).sum();
+        let (blob, blob_from_world) = match &blend.weights {
+            BlendWeights::Blob { blob, blob_from_world } => (blob, blob_from_world),
+            BlendWeights::Corners => {
+                // The corners' textures see the surface's own coordinates, which carry
+                // the weights here; the mesh refused uv-mapped ones.
+                let (u, v) = (at.uv.x, at.uv.y);
+                let shares = [1.0 - u - v, u, v];
+                let entries = shares.into_iter().zip(blend.entries.iter().copied());
+                return self.collect_weighted(entries, at, out, weight, depth);
+            }
+        };
+        let p = blob_from_world.transform_point3(at.point);
+        let total: f64 = blob.contributions(p).sum();
         if total <= 0.0 {
             // Off every component's reach (only by rounding): the first texture.
             return self.collect_weighted([(1.0, blend.entries[0])], at, out, weight, depth);
         }
-        let shares = blend.blob.contributions(p).map(|c| c / total);
+        let shares = blob.contributions(p).map(|c| c / total);
         self.collect_weighted(shares.zip(blend.entries.iter().copied()), at, out, weight, depth)
     }
 

@@ -14,7 +14,7 @@ use glam::{DAffine3, DVec3};
 use super::blocks::BlockBuilder;
 use super::camera;
 use super::flat::{
-    BLEND, Blend, Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE, PatternNode, Scene,
+    BLEND, Blend, BlendWeights, Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE, PatternNode, Scene,
 };
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
 use super::graph::{
@@ -480,6 +480,7 @@ impl Materials {
         };
         let id = match &*o.shape {
             Shape::Blob(blob) if !o.part_textures.is_empty() => self.blend(o, blob, own, ior, memory)?,
+            Shape::Mesh(_) if !o.part_textures.is_empty() => self.corner_blend(o, own, ior, memory)?,
             _ => own,
         };
         if let Some((back, frame)) = o.interior_texture {
@@ -523,8 +524,25 @@ impl Materials {
                 None => own,
             });
         }
+        let weights = BlendWeights::Blob { blob: blob.clone(), blob_from_world: o.object_from_world };
         let uv_mapped = entries.iter().any(|&e| self.uses_uv(e));
-        let blend = Blend { blob: blob.clone(), blob_from_world: o.object_from_world, entries };
+        self.add_blend(Blend { weights, entries }, uv_mapped, ior, memory)
+    }
+
+    /// The material of a mesh2 part whose faces blend three textures, one per corner:
+    /// its hits carry the corners' weights as surface coordinates.
+    fn corner_blend(&mut self, o: &FlatLeaf<'_>, own: u32, ior: f32, memory: &Memory) -> Result<u32, OverBudget> {
+        let mut entries = Vec::with_capacity(3);
+        for part in o.part_textures {
+            entries.push(match part {
+                Some(t) => self.texture(t, o.world_from_local, ior, false, memory)?,
+                None => own,
+            });
+        }
+        self.add_blend(Blend { weights: BlendWeights::Corners, entries }, true, ior, memory)
+    }
+
+    fn add_blend(&mut self, blend: Blend, uv_mapped: bool, ior: f32, memory: &Memory) -> Result<u32, OverBudget> {
         budget::push(&mut self.blends, blend, memory)?;
         let finish = self.default_finish(memory)?;
         let texture_map = BLEND | (self.blends.len() - 1) as u32;

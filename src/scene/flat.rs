@@ -87,7 +87,8 @@ pub enum Mix {
     Plain,
     /// A texture map: an index into `Scene::texture_maps`.
     Map(u32),
-    /// A blob's component textures: an index into `Scene::blends`.
+    /// Textures blended by the shape's weights (a blob's components, a mesh2 face's
+    /// corners): an index into `Scene::blends`.
     Blend(u32),
 }
 
@@ -106,15 +107,28 @@ impl Material {
     }
 }
 
-/// The textures of a blob's components, blended at a surface point by how much each
-/// component adds to the field there (its absolute density, normalised to sum to 1).
+/// Textures blended at a surface point by weights the shape gives there.
 #[derive(Clone, Debug)]
 pub struct Blend {
-    pub blob: std::sync::Arc<crate::geometry::blob::Blob>,
-    /// From the world to the blob's own space, where its fields are evaluated.
-    pub blob_from_world: glam::DAffine3,
-    /// One material per component, in order (the blob's own for those without).
+    pub weights: BlendWeights,
+    /// One material per weight, in order.
     pub entries: Vec<u32>,
+}
+
+/// Where a [`Blend`]'s weights come from.
+#[derive(Clone, Debug)]
+pub enum BlendWeights {
+    /// A blob's components, by how much each adds to the field at the point (its
+    /// absolute density, normalised to sum to 1); the entries are the components'
+    /// textures, the blob's own for those without.
+    Blob {
+        blob: std::sync::Arc<crate::geometry::blob::Blob>,
+        /// From the world to the blob's own space, where its fields are evaluated.
+        blob_from_world: glam::DAffine3,
+    },
+    /// A mesh2 face's three corners, by the hit's barycentric weights, which its
+    /// surface coordinates carry (see `geometry::mesh::Mesh::corner_blended_part`).
+    Corners,
 }
 
 /// An interior's effects on light other than its index of refraction.
