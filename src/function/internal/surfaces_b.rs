@@ -991,4 +991,118 @@ mod tests {
         let algebraic: Vec<u16> = (38..=75).filter(|id| arity(*id).is_some() && ![58, 59].contains(id)).collect();
         assert_eq!(ids.into_iter().collect::<Vec<_>>(), algebraic, "every non-noise function has POV-Ray values");
     }
+
+    /// Mean and standard deviation over the 20 x 20 x 10 grid the POV-Ray statistics below
+    /// were taken on (x from -7.1 by 0.731, y from -5.3 by 0.617, z from -4.9 by 1.173),
+    /// with the minimum and maximum.
+    fn grid_statistics(id: u16, params: &[f64]) -> [f64; 4] {
+        let (mut sum, mut sum2, mut low, mut high, mut n) = (0.0, 0.0, f64::MAX, f64::MIN, 0.0);
+        for i in 0..20 {
+            for j in 0..20 {
+                for k in 0..10 {
+                    let mut args = vec![i as f64 * 0.731 - 7.1, j as f64 * 0.617 - 5.3, k as f64 * 1.173 - 4.9];
+                    args.extend_from_slice(params);
+                    let v = call(id, &args);
+                    (sum, sum2, low, high, n) = (sum + v, sum2 + v * v, low.min(v), high.max(v), n + 1.0);
+                }
+            }
+        }
+        let mean = sum / n;
+        [mean, (sum2 / n - mean * mean).sqrt(), low, high]
+    }
+
+    /// Our noise is not POV-Ray's, so the noise fractals are held to POV-Ray's statistics on
+    /// the same grid: (id, parameters, POV-Ray's mean, standard deviation, min, max).
+    #[rustfmt::skip]
+    const POV_NOISE_STATISTICS: &[(u16, &[f64], [f64; 4])] = &[
+        (58, &[2.0, 3.0, 0.5, 0.5, 0.5, 2.0], [-0.5990, 0.1928, -0.9731, 0.1728]),
+        (58, &[2.0, 1.0, 0.5, 0.2, 0.5, 2.0], [0.0001, 0.1835, -0.2499, 0.7086]),
+        (58, &[2.5, 4.5, 0.6, 0.3, 0.3, 1.0], [0.0810, 0.1987, -0.3736, 0.9155]),
+        (58, &[2.0, 3.0, 0.5, 0.5, 0.5, 3.0], [-0.5236, 0.2188, -0.9819, 0.4711]),
+        (59, &[0.5, 2.0, 3.0, 1.0, 2.0, 2.0], [1.3919, 0.3734, 0.1314, 2.1495]),
+        (59, &[0.9, 2.2, 5.0, 1.1, 2.5, 2.0], [1.5739, 0.2991, 0.3911, 2.2170]),
+        (59, &[0.5, 2.0, 3.0, 1.0, 2.0, 1.0], [0.7471, 0.5205, 0.0000, 2.1217]),
+        (59, &[0.3, 1.8, 1.0, 0.8, 2.0, 3.0], [0.3432, 0.1715, 0.0002, 0.6398]),
+        (59, &[0.5, 2.0, 4.5, 1.0, 1.5, 2.0], [1.5827, 0.5099, 0.1259, 2.6605]),
+    ];
+
+    #[test]
+    fn noise_fractals_have_pov_ray_statistics() {
+        for &(id, params, [mean, sd, low, high]) in POV_NOISE_STATISTICS {
+            let [m, s, lo, hi] = grid_statistics(id, params);
+            let what = format!("{id} {params:?}: mean {m:.4} ({mean}) sd {s:.4} ({sd}) min {lo:.4} ({low}) max {hi:.4} ({high})");
+            assert!((m - mean).abs() < 0.03 + 0.1 * sd, "{what}");
+            assert!((s - sd).abs() < 0.1 * sd, "{what}");
+            assert!((lo - low).abs() < 0.1 + 0.1 * (high - low) && (hi - high).abs() < 0.1 + 0.2 * (high - low), "{what}");
+        }
+    }
+
+    /// f_ridge stays in -1..1 (its sum is normalised by the largest octave and the weights);
+    /// f_ridged_mf is a sum of weighted squares, never negative and at most the first octave's
+    /// largest square times the sum of the frequency weights.
+    #[test]
+    fn noise_fractals_stay_in_range() {
+        for i in 0..4000 {
+            let t = i as f64;
+            let q = [(t * 0.37).sin() * 9.0, (t * 0.11).cos() * 7.0 + t * 0.003, t * 0.0071 - 14.0];
+            for params in [[2.0, 3.0, 0.5, 0.5, 0.5, 2.0], [3.0, 5.5, 0.7, 0.1, 0.8, 1.0], [1.7, 2.0, 0.4, 0.9, 0.2, 3.0]] {
+                let v = call(58, &[q[0], q[1], q[2], params[0], params[1], params[2], params[3], params[4], params[5]]);
+                assert!((-1.0..=1.0).contains(&v), "f_ridge {q:?} {params:?}: {v}");
+            }
+            let v = call(59, &[q[0], q[1], q[2], 0.5, 2.0, 4.0, 1.0, 2.0, 2.0]);
+            let ceiling = 1.0 + 2f64.powf(-0.5) + 2f64.powf(-1.0) + 2f64.powf(-1.5);
+            assert!((0.0..=ceiling).contains(&v), "f_ridged_mf {q:?}: {v}");
+        }
+    }
+
+    /// As in POV-Ray, the generator parameter's low two bits pick the noise, 0 acting as 1,
+    /// and a fractional octave count blends in part of the next octave.
+    #[test]
+    fn noise_fractal_parameters() {
+        let at = |id: u16, params: [f64; 6]| {
+            let [a, b, c, d, e, f] = params;
+            call(id, &[0.37, -1.21, 2.63, a, b, c, d, e, f])
+        };
+        for id in [58, 59] {
+            let base = if id == 58 { [2.0, 3.0, 0.5, 0.5, 0.5, 0.0] } else { [0.5, 2.0, 3.0, 1.0, 2.0, 0.0] };
+            let with_gen = |g: f64| at(id, [base[0], base[1], base[2], base[3], base[4], g]);
+            assert_eq!(with_gen(0.0), with_gen(1.0), "{id}");
+            assert_eq!(with_gen(4.0), with_gen(0.0), "{id}");
+            assert_eq!(with_gen(6.9), with_gen(2.0), "{id}");
+            assert_ne!(with_gen(1.0), with_gen(2.0), "{id}");
+            assert_ne!(with_gen(2.0), with_gen(3.0), "{id}");
+        }
+        let ridge_octaves = |n: f64| at(58, [2.0, n, 0.5, 0.5, 0.5, 2.0]);
+        assert!((ridge_octaves(3.0 + 1e-9) - ridge_octaves(3.0)).abs() < 1e-6);
+        assert_ne!(ridge_octaves(3.5), ridge_octaves(3.0));
+        // One octave of f_ridged_mf is the bare ridged noise whatever H, lacunarity and gain.
+        assert_eq!(at(59, [0.5, 2.0, 1.0, 1.0, 2.0, 2.0]), at(59, [0.9, 3.0, 1.0, 1.0, 0.5, 2.0]));
+    }
+
+    /// POV-Ray reads a field that is not a number as 10, outside (f_lemniscate_of_gerono at
+    /// x = 1e200 prints 10 with strength 1 and with strength 0).
+    #[test]
+    fn fields_that_are_not_numbers_read_as_outside() {
+        assert_eq!(call(38, &[1e200, -0.2, 0.7, 1.0]), 10.0);
+        assert_eq!(call(38, &[1e200, -0.2, 0.7, 0.0]), 10.0);
+    }
+
+    /// Every function returns for non-finite and extreme arguments, and in bounded time for
+    /// huge counts of tubes or octaves.
+    #[test]
+    fn any_input_gives_a_value() {
+        let specials = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0, -0.0, 1e308, -1e308, 1e-310, 3.0];
+        for id in 38..=75 {
+            let Some(n) = arity(id) else { continue };
+            for (k, &s) in specials.iter().enumerate() {
+                let args: Vec<f64> = (0..n).map(|i| if (i + k) % 3 == 0 { s } else { 0.5 + i as f64 * 0.1 }).collect();
+                let _ = call(id, &args);
+                let _ = call(id, &vec![s; n]);
+            }
+        }
+        let huge = 1e300;
+        let _ = call(52, &[0.1, 0.2, 0.3, huge, 1.0, 0.0, 0.0, 0.0, 0.0]);
+        let _ = call(58, &[0.1, 0.2, 0.3, 2.0, huge, 0.5, 0.5, 0.5, 2.0]);
+        let _ = call(59, &[0.1, 0.2, 0.3, 0.5, 2.0, huge, 1.0, 2.0, 2.0]);
+    }
 }
