@@ -2,7 +2,15 @@
 // superellipsoid, a spiral, a woven mesh, bowed tubes, a pillow, a 2-D spike field and a
 // swept lemniscate (negated where POV-Ray's sign puts the inside outside).
 #version 3.7;
-#include "functions.inc"
+// The declarations functions.inc makes, here so that the scene needs no include path.
+#declare f_lemniscate_of_gerono_2d = function { internal(39) }
+#declare f_mesh1 = function { internal(40) }
+#declare f_pillow = function { internal(48) }
+#declare f_polytubes = function { internal(52) }
+#declare f_spikes_2d = function { internal(63) }
+#declare f_spiral = function { internal(64) }
+#declare f_superellipsoid = function { internal(68) }
+#declare f_torus2 = function { internal(71) }
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 0, -9> look_at <0, 0, 0> angle 50 right x*image_width/image_height }
 background { color rgb <0.2, 0.25, 0.35> }
