@@ -40,13 +40,13 @@ pub(super) fn call(id: u16, a: &[f64]) -> f64 {
         8 => boy_surface(x, y, z, k),
         9 => comma(x, y, z, k[0]),
         10 => ellipsoid_trio(x, y, z, k, Trio::Largest),
-        11 => field(k[0], x * x * z * z - y),
-        12 => field(k[0], -(x * x * x - y * y * y - z)),
+        11 => crossed_trough(x, y, z, k[0]),
+        12 => cubic_saddle(x, y, z, k[0]),
         13 => cushion(x, y, z, k[0]),
         14 => devils_curve(x, y, z, k[0]),
         15 => devils_curve_2d(x, y, z, k),
         16 => dupin_cyclid(x, y, z, k),
-        17 => (x * x * k[0] * k[0] + y * y * k[1] * k[1] + z * z * k[2] * k[2]).sqrt(),
+        17 => ellipsoid(x, y, z, k),
         18 => enneper(x, y, z, k[0]),
         19 => ellipsoid_trio(x, y, z, k, Trio::Sum),
         20 => folium_surface(x, y, z, k),
@@ -215,6 +215,16 @@ fn ellipsoid_trio(x: f64, y: f64, z: f64, k: &[f64], trio: Trio) -> f64 {
     k[3] - combined * k[2]
 }
 
+/// f_crossed_trough: the quartic y = x²z², two troughs crossing; k0 = strength.
+fn crossed_trough(x: f64, y: f64, z: f64, strength: f64) -> f64 {
+    field(strength, x * x * z * z - y)
+}
+
+/// f_cubic_saddle: the monkey-saddle-like z = x³ - y³; k0 = strength.
+fn cubic_saddle(x: f64, y: f64, z: f64, strength: f64) -> f64 {
+    field(strength, -(x * x * x - y * y * y - z))
+}
+
 /// f_cushion: a quartic cushion; k0 = strength.
 fn cushion(x: f64, y: f64, z: f64, strength: f64) -> f64 {
     let (x2, y2, z2) = (x * x, y * y, z * z);
@@ -256,6 +266,12 @@ fn dupin_cyclid(x: f64, y: f64, z: f64, k: &[f64]) -> f64 {
     let shift = 4.0 * s2 * s2 * (dx * x + dy * y) * (-s2 + dy * y + dx * x);
     let lift = 4.0 * s2 * s2 * (major * major) * y2;
     field(k[0], -(squares + cross_terms + cubic + shift + lift + s2 * s2 * s2 * s2))
+}
+
+/// f_ellipsoid: the length of the point scaled by k = (x, y, z) inverse radii; the
+/// ellipsoid is where it is 1 (there is no offset, so use threshold 1).
+fn ellipsoid(x: f64, y: f64, z: f64, k: &[f64]) -> f64 {
+    (x * x * k[0] * k[0] + y * y * k[1] * k[1] + z * z * k[2] * k[2]).sqrt()
 }
 
 /// f_enneper: POV-Ray 3.7's version of Enneper's minimal surface as a sextic; k0 = strength.
@@ -473,7 +489,7 @@ fn kampyle_of_eudoxus_2d(x: f64, y: f64, z: f64, k: &[f64]) -> f64 {
     field(k[0], -(y * y - c2 * x2 * x2 + c2 * k[1] * k[2] * x2))
 }
 
-/// f_klein_bottle: the figure-eight Klein bottle as an implicit quartic; k0 = strength.
+/// f_klein_bottle: an immersed Klein bottle as an implicit sextic; k0 = strength.
 fn klein_bottle(x: f64, y: f64, z: f64, strength: f64) -> f64 {
     let rho2 = x * x + y * y + z * z;
     let (up, down) = (rho2 + 2.0 * y - 1.0, rho2 - 2.0 * y - 1.0);
