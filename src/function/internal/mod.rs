@@ -115,8 +115,7 @@ pub fn name(id: u16) -> Option<&'static str> {
 }
 
 /// The internal functions rayscene has, for help lines.
-pub const AVAILABLE: &str = "internal(47) f_ph, internal(57) f_r, internal(60) f_rounded_box, internal(61) \
-     f_sphere, internal(69) f_th, internal(70) f_torus, internal(76) f_noise3d and internal(78) f_noise_generator";
+pub const AVAILABLE: &str = "every function `functions.inc` names: `internal(0)` to `internal(76)` and `internal(78)`";
 
 /// Evaluates internal function `id`; `a` has `arity(id)` values.
 pub fn call(id: u16, a: &[f64]) -> f64 {
@@ -128,7 +127,7 @@ pub fn call(id: u16, a: &[f64]) -> f64 {
         // The angle about y from +z towards +x (f_th(1, 0, 0) is pi/2).
         69 => x.atan2(z),
         76 => noise(glam::DVec3::new(x, y, z), NoiseGenerator::default()),
-        78 => noise(glam::DVec3::new(x, y, z), NoiseGenerator::from_number(a[3].round() as i64)),
+        78 => noise(glam::DVec3::new(x, y, z), surfaces_b::generator(a[3])),
         60 => rounded_box(x, y, z, a[3], a[4], a[5], a[6]),
         61 => (x * x + y * y + z * z).sqrt() - a[3],
         70 => {

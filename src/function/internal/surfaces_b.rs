@@ -250,7 +250,7 @@ const MAX_OCTAVES: i64 = 64;
 
 /// POV-Ray's generator number as these functions read it: the low two bits of its whole part
 /// (0 behaves as 1, the original noise).
-fn generator(n: f64) -> NoiseGenerator {
+pub(super) fn generator(n: f64) -> NoiseGenerator {
     NoiseGenerator::from_number(n as i64 & 3)
 }
 
