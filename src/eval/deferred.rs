@@ -144,12 +144,7 @@ impl Evaluator<'_> {
     /// Decides the conditional starting at `dirs[at]` and blanks all of it but the body
     /// of the branch taken. Returns the range of directives in that body (if a branch is
     /// taken) and the index of the directive after the `#end`.
-    fn decide(
-        &mut self,
-        dirs: &[Directive],
-        at: usize,
-        out: &mut [u8],
-    ) -> EvalResult<(Option<(usize, usize)>, usize)> {
+    fn decide(&mut self, dirs: &[Directive], at: usize, out: &mut [u8]) -> EvalResult<(Option<(usize, usize)>, usize)> {
         let Some((branches, end)) = extent(dirs, at) else {
             let span = Span::new(self.fragments.last().map_or(crate::diag::FileId(0), |f| f.0.file), 0, 0);
             return error("this conditional has no `#end`", span, "unclosed");
@@ -293,8 +288,9 @@ fn extent(dirs: &[Directive], at: usize) -> Option<(Vec<usize>, usize)> {
 fn can_stay(text: &str, dirs: &[Directive], at: usize, how: Reading) -> bool {
     let Some((_, end)) = extent(dirs, at) else { return false };
     each_branch(text, dirs, at, how)
-        && (at + 1..end)
-            .all(|i| !matches!(dirs[i].head, Head::If(_) | Head::Ifdef { .. }) || each_branch(text, dirs, i, Reading::Loose))
+        && (at + 1..end).all(|i| {
+            !matches!(dirs[i].head, Head::If(_) | Head::Ifdef { .. }) || each_branch(text, dirs, i, Reading::Loose)
+        })
 }
 
 /// What a branch's text must do with braces, parentheses and brackets.
@@ -315,9 +311,7 @@ fn each_branch(text: &str, dirs: &[Directive], at: usize, how: Reading) -> bool 
     branches.iter().enumerate().all(|(k, &b)| {
         let next = branches.get(k + 1).copied().unwrap_or(end);
         match bracket_depths(&text.as_bytes()[dirs[b].end..dirs[next].start]) {
-            Some([braces, parens, brackets]) => {
-                parens == 0 && brackets == 0 && (braces == 0 || how == Reading::Loose)
-            }
+            Some([braces, parens, brackets]) => parens == 0 && brackets == 0 && (braces == 0 || how == Reading::Loose),
             None => false,
         }
     })

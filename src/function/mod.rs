@@ -131,6 +131,12 @@ pub enum Op {
     /// Calls `natives[i]` at the point made of the top three values, keeping channel `c`
     /// (0 to 4: red, green, blue, filter, transmit; [`GREY`]: their grey).
     Native(u32, u8),
+    /// `Arg(i)` then `Bin(op)`, fused by [`fuse`]: the top value `op` argument `i`.
+    BinArg(BinOp, u8),
+    /// `Const(c)` then `Bin(op)`, fused by [`fuse`].
+    BinConst(BinOp, f64),
+    /// `Local(i)` then `Bin(op)`, fused by [`fuse`].
+    BinLocal(BinOp, u8),
 }
 
 /// The channel of [`Op::Native`] that is the grey of the colour's red, green and blue.
@@ -161,6 +167,7 @@ impl Builder {
             Op::Call(i) => 1 - self.callees[i as usize].arity as isize,
             Op::Internal(_, argc) => 1 - isize::from(argc),
             Op::Native(..) => -2,
+            Op::BinArg(..) | Op::BinConst(..) | Op::BinLocal(..) => 0,
         };
         self.depth = (self.depth as isize + effect).max(0) as usize;
         self.max_stack = self.max_stack.max(self.depth);
@@ -208,7 +215,7 @@ impl Builder {
     pub fn finish(self, arity: usize) -> Function {
         Function {
             arity,
-            code: self.code,
+            code: fuse(self.code),
             callees: self.callees,
             natives: self.natives,
             max_stack: self.max_stack,
@@ -216,6 +223,50 @@ impl Builder {
             returns: Returns::Float,
         }
     }
+}
+
+/// `code` with each push of an argument, constant or local followed by a binary
+/// operator made one op, so that the interpreter dispatches about a third fewer ops on
+/// typical expressions. A pair whose operator is a jump target stays apart; jumps are
+/// renumbered.
+fn fuse(code: Vec<Op>) -> Vec<Op> {
+    let mut target = vec![false; code.len() + 1];
+    for op in &code {
+        if let Op::Jump(t) | Op::JumpIfZero(t) = *op {
+            target[t as usize] = true;
+        }
+    }
+    // new_index[i]: where old op i (or the fused op it ends) lands.
+    let mut new_index = vec![0u32; code.len() + 1];
+    let mut out = Vec::with_capacity(code.len());
+    let mut i = 0;
+    while i < code.len() {
+        new_index[i] = out.len() as u32;
+        let fused = match (code[i], code.get(i + 1)) {
+            (Op::Arg(a), Some(&Op::Bin(op))) if !target[i + 1] => Some(Op::BinArg(op, a)),
+            (Op::Const(c), Some(&Op::Bin(op))) if !target[i + 1] => Some(Op::BinConst(op, c)),
+            (Op::Local(l), Some(&Op::Bin(op))) if !target[i + 1] => Some(Op::BinLocal(op, l)),
+            _ => None,
+        };
+        match fused {
+            Some(op) => {
+                new_index[i + 1] = out.len() as u32;
+                out.push(op);
+                i += 2;
+            }
+            None => {
+                out.push(code[i]);
+                i += 1;
+            }
+        }
+    }
+    new_index[code.len()] = out.len() as u32;
+    for op in &mut out {
+        if let Op::Jump(t) | Op::JumpIfZero(t) = op {
+            *t = new_index[*t as usize];
+        }
+    }
+    out
 }
 
 /// Stack space kept on the Rust stack; deeper functions use the heap.
@@ -280,6 +331,12 @@ impl Function {
                     sp -= 1;
                     stack[sp - 1] = binary(op, stack[sp - 1], stack[sp]);
                 }
+                Op::BinArg(op, i) => {
+                    let y = args.get(i as usize).copied().unwrap_or(0.0);
+                    stack[sp - 1] = binary(op, stack[sp - 1], y);
+                }
+                Op::BinConst(op, c) => stack[sp - 1] = binary(op, stack[sp - 1], c),
+                Op::BinLocal(op, i) => stack[sp - 1] = binary(op, stack[sp - 1], locals[i as usize]),
                 Op::F1(f) => stack[sp - 1] = f1(f, stack[sp - 1]),
                 Op::F2(f) => {
                     sp -= 1;

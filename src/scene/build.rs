@@ -14,7 +14,8 @@ use glam::{DAffine3, DVec3};
 use super::blocks::BlockBuilder;
 use super::camera;
 use super::flat::{
-    BLEND, Blend, BlendWeights, Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE, PatternNode, Scene,
+    BLEND, Blend, BlendWeights, Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE,
+    PatternNode, Scene,
 };
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
 use super::graph::{
