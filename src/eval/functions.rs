@@ -47,7 +47,16 @@ impl Evaluator<'_> {
         let mut c =
             Compiler { params, named: def.params.is_some(), b: Builder::default(), locals: HashMap::new(), depth: 0 };
         c.expr(self, &def.body)?;
-        Ok(Value::Function(Arc::new(c.b.finish(arity))))
+        let f = c.b.finish(arity);
+        if f.stack_depth() > crate::function::MAX_STACK {
+            return error(
+                format!("this function holds more than {} values at once", crate::function::MAX_STACK),
+                span,
+                "too large to evaluate",
+            )
+            .map_err(|e| e.with_help("split it into smaller functions"));
+        }
+        Ok(Value::Function(Arc::new(f)))
     }
 
     /// `function { internal(N) }`: the arguments are the internal function's own.

@@ -269,21 +269,38 @@ fn fuse(code: Vec<Op>) -> Vec<Op> {
     out
 }
 
-/// Stack space kept on the Rust stack; deeper functions use the heap.
+/// Stack space kept on the Rust stack; deeper functions use the heap. Both sizes are
+/// powers of two: the interpreter masks its indices with them, which keeps them in
+/// bounds without a check per access (the builder's depth count keeps them right).
 const INLINE_STACK: usize = 32;
+const INLINE_LOCALS: usize = 8;
+/// The deepest stack a function may need; the compiler refuses deeper ones.
+pub const MAX_STACK: usize = 1 << 16;
+/// Locals are numbered by a byte.
+const MAX_LOCALS: usize = 256;
 
 impl Function {
     /// Calls the function. `args` has exactly `arity` values.
     pub fn eval(&self, args: &[f64]) -> f64 {
-        if self.max_stack <= INLINE_STACK && self.locals <= 8 {
+        if self.max_stack <= INLINE_STACK && self.locals <= INLINE_LOCALS {
             let mut stack = [0.0; INLINE_STACK];
-            let mut locals = [0.0; 8];
+            let mut locals = [0.0; INLINE_LOCALS];
+            self.run(args, &mut stack, &mut locals)
+        } else if self.max_stack <= 4 * INLINE_STACK && self.locals <= 4 * INLINE_LOCALS {
+            let mut stack = [0.0; 4 * INLINE_STACK];
+            let mut locals = [0.0; 4 * INLINE_LOCALS];
             self.run(args, &mut stack, &mut locals)
         } else {
-            let mut stack = vec![0.0; self.max_stack.max(1)];
-            let mut locals = vec![0.0; self.locals];
-            self.run(args, &mut stack, &mut locals)
+            let mut stack = vec![0.0; MAX_STACK].into_boxed_slice();
+            let mut locals = [0.0; MAX_LOCALS];
+            let stack: &mut [f64; MAX_STACK] = (&mut *stack).try_into().expect("MAX_STACK values");
+            self.run(args, stack, &mut locals)
         }
+    }
+
+    /// The most values the function holds at once on its stack.
+    pub fn stack_depth(&self) -> usize {
+        self.max_stack
     }
 
     /// A function of its `arity` (1 to 3) arguments that evaluates `native` at the point
@@ -313,34 +330,36 @@ impl Function {
         Some(native(glam::DVec3::new(p(0), p(1), p(2))))
     }
 
-    fn run(&self, args: &[f64], stack: &mut [f64], locals: &mut [f64]) -> f64 {
+    fn run<const S: usize, const L: usize>(&self, args: &[f64], stack: &mut [f64; S], locals: &mut [f64; L]) -> f64 {
+        let at = |i: usize| i & (S - 1);
+        let local = |i: u8| i as usize & (L - 1);
         let mut sp = 0usize;
         let mut pc = 0usize;
         while pc < self.code.len() {
             match self.code[pc] {
                 Op::Const(c) => push(stack, &mut sp, c),
                 Op::Arg(i) => push(stack, &mut sp, args.get(i as usize).copied().unwrap_or(0.0)),
-                Op::Local(i) => push(stack, &mut sp, locals[i as usize]),
+                Op::Local(i) => push(stack, &mut sp, locals[local(i)]),
                 Op::SetLocal(i) => {
                     sp -= 1;
-                    locals[i as usize] = stack[sp];
+                    locals[local(i)] = stack[at(sp)];
                 }
-                Op::Neg => stack[sp - 1] = -stack[sp - 1],
-                Op::Not => stack[sp - 1] = truth(stack[sp - 1].abs() <= EQUALITY),
+                Op::Neg => stack[at(sp - 1)] = -stack[at(sp - 1)],
+                Op::Not => stack[at(sp - 1)] = truth(stack[at(sp - 1)].abs() <= EQUALITY),
                 Op::Bin(op) => {
                     sp -= 1;
-                    stack[sp - 1] = binary(op, stack[sp - 1], stack[sp]);
+                    stack[at(sp - 1)] = binary(op, stack[at(sp - 1)], stack[at(sp)]);
                 }
                 Op::BinArg(op, i) => {
                     let y = args.get(i as usize).copied().unwrap_or(0.0);
-                    stack[sp - 1] = binary(op, stack[sp - 1], y);
+                    stack[at(sp - 1)] = binary(op, stack[at(sp - 1)], y);
                 }
-                Op::BinConst(op, c) => stack[sp - 1] = binary(op, stack[sp - 1], c),
-                Op::BinLocal(op, i) => stack[sp - 1] = binary(op, stack[sp - 1], locals[i as usize]),
-                Op::F1(f) => stack[sp - 1] = f1(f, stack[sp - 1]),
+                Op::BinConst(op, c) => stack[at(sp - 1)] = binary(op, stack[at(sp - 1)], c),
+                Op::BinLocal(op, i) => stack[at(sp - 1)] = binary(op, stack[at(sp - 1)], locals[local(i)]),
+                Op::F1(f) => stack[at(sp - 1)] = f1(f, stack[at(sp - 1)]),
                 Op::F2(f) => {
                     sp -= 1;
-                    stack[sp - 1] = f2(f, stack[sp - 1], stack[sp]);
+                    stack[at(sp - 1)] = f2(f, stack[at(sp - 1)], stack[at(sp)]);
                 }
                 Op::Min(n) | Op::Max(n) => {
                     let n = n as usize;
@@ -355,13 +374,13 @@ impl Function {
                 }
                 Op::Select3 => {
                     sp -= 2;
-                    let (a, b, c) = (stack[sp - 1], stack[sp], stack[sp + 1]);
-                    stack[sp - 1] = if a < 0.0 { b } else { c };
+                    let (a, b, c) = (stack[at(sp - 1)], stack[at(sp)], stack[at(sp + 1)]);
+                    stack[at(sp - 1)] = if a < 0.0 { b } else { c };
                 }
                 Op::Select4 => {
                     sp -= 3;
-                    let (a, b, c, d) = (stack[sp - 1], stack[sp], stack[sp + 1], stack[sp + 2]);
-                    stack[sp - 1] = if a < 0.0 {
+                    let (a, b, c, d) = (stack[at(sp - 1)], stack[at(sp)], stack[at(sp + 1)], stack[at(sp + 2)]);
+                    stack[at(sp - 1)] = if a < 0.0 {
                         b
                     } else if a == 0.0 {
                         c
@@ -371,7 +390,7 @@ impl Function {
                 }
                 Op::JumpIfZero(t) => {
                     sp -= 1;
-                    if stack[sp].abs() <= EQUALITY {
+                    if stack[at(sp)].abs() <= EQUALITY {
                         pc = t as usize;
                         continue;
                     }
@@ -395,7 +414,7 @@ impl Function {
                 }
                 Op::Native(i, channel) => {
                     sp -= 3;
-                    let p = glam::DVec3::new(stack[sp], stack[sp + 1], stack[sp + 2]);
+                    let p = glam::DVec3::new(stack[at(sp)], stack[at(sp + 1)], stack[at(sp + 2)]);
                     let c = (self.natives[i as usize])(p);
                     let v = if channel == GREY {
                         crate::colour::grey(glam::DVec3::new(c[0], c[1], c[2]))
@@ -407,13 +426,13 @@ impl Function {
             }
             pc += 1;
         }
-        if sp == 0 { 0.0 } else { stack[sp - 1] }
+        if sp == 0 { 0.0 } else { stack[at(sp - 1)] }
     }
 }
 
 #[inline(always)]
-fn push(stack: &mut [f64], sp: &mut usize, v: f64) {
-    stack[*sp] = v;
+fn push<const S: usize>(stack: &mut [f64; S], sp: &mut usize, v: f64) {
+    stack[*sp & (S - 1)] = v;
     *sp += 1;
 }
 
@@ -534,5 +553,51 @@ mod tests {
         assert_eq!(f1(F1::Log, 1000.0), 3.0);
         assert_eq!(f1(F1::Int, -2.5), -2.0);
         assert_eq!(f2(F2::Div, -7.0, 2.0), -3.0);
+    }
+
+    /// 1 + 2 + ... + n, with every value pushed before the first addition, so the stack
+    /// holds n values at once.
+    fn deep_sum(n: usize) -> Function {
+        let mut b = Builder::default();
+        for k in 1..=n {
+            b.push(Op::Const(k as f64));
+        }
+        for _ in 1..n {
+            b.push(Op::Bin(BinOp::Add));
+        }
+        b.finish(0)
+    }
+
+    #[test]
+    fn every_stack_size_evaluates() {
+        for n in [1, 31, 32, 33, 128, 129, 5000] {
+            let f = deep_sum(n);
+            assert_eq!(f.stack_depth(), n);
+            assert_eq!(f.eval(&[]), (n * (n + 1) / 2) as f64, "{n} values");
+        }
+    }
+
+    #[test]
+    fn fusing_keeps_jumps_on_their_ops() {
+        // Both arms of the sample's `?:` fuse a push with its operator, and its jumps
+        // land after the fused ops: the values are as before fusing.
+        let f = sample();
+        assert!(f.code.iter().any(|op| matches!(op, Op::BinArg(BinOp::Mul, 0))));
+        assert!(f.code.len() < 13, "{:?}", f.code);
+        assert_eq!(f.eval(&[-2.0, 0.5]), 5.0);
+        // A jump to an operator keeps it apart from the push before it.
+        let mut b = Builder::default();
+        b.push(Op::Arg(0));
+        b.push(Op::Arg(0));
+        b.push(Op::Arg(1));
+        let j = b.push(Op::JumpIfZero(0));
+        b.push(Op::Const(3.0));
+        let target = b.here();
+        b.push(Op::Bin(BinOp::Add));
+        b.patch(j, target);
+        let g = b.finish(2);
+        assert!(matches!(g.code[4], Op::Const(3.0)) && matches!(g.code[5], Op::Bin(BinOp::Add)));
+        assert_eq!(g.eval(&[1.0, 1.0]), 4.0, "a + 3");
+        assert_eq!(g.eval(&[1.0, 0.0]), 2.0, "jumped to the addition: a + a");
     }
 }
