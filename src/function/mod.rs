@@ -47,8 +47,8 @@ impl std::fmt::Debug for Function {
 /// point. It returns five channels (a pattern's value is in the first).
 pub type Native = Arc<dyn Fn(glam::DVec3) -> [f64; 5] + Send + Sync>;
 
-/// One-argument maths functions.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// One-argument maths functions, all pure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum F1 {
     Abs,
     Sin,
@@ -137,6 +137,8 @@ pub enum Op {
     BinConst(BinOp, f64),
     /// `Local(i)` then `Bin(op)`, fused by [`fuse`].
     BinLocal(BinOp, u8),
+    /// Stores the top value in local `i`, keeping it (see [`share_repeated_calls`]).
+    Tee(u8),
 }
 
 /// The channel of [`Op::Native`] that is the grey of the colour's red, green and blue.
@@ -167,7 +169,7 @@ impl Builder {
             Op::Call(i) => 1 - self.callees[i as usize].arity as isize,
             Op::Internal(_, argc) => 1 - isize::from(argc),
             Op::Native(..) => -2,
-            Op::BinArg(..) | Op::BinConst(..) | Op::BinLocal(..) => 0,
+            Op::BinArg(..) | Op::BinConst(..) | Op::BinLocal(..) | Op::Tee(_) => 0,
         };
         self.depth = (self.depth as isize + effect).max(0) as usize;
         self.max_stack = self.max_stack.max(self.depth);
@@ -213,16 +215,66 @@ impl Builder {
     }
 
     pub fn finish(self, arity: usize) -> Function {
+        let (code, locals) = share_repeated_calls(self.code, self.locals);
         Function {
             arity,
-            code: fuse(self.code),
+            code: fuse(code),
             callees: self.callees,
             natives: self.natives,
             max_stack: self.max_stack,
-            locals: self.locals,
+            locals,
             returns: Returns::Float,
         }
     }
+}
+
+/// `code` with a maths function of an argument that is written more than once
+/// (`x * cos(a) - z * sin(a)` and `x * sin(a) + z * cos(a)`, as in a twist) computed
+/// once: the first time it is kept in a new local, later times read the local. Only for
+/// code without jumps, where the first time always runs before the others. Returns the
+/// code and the new count of locals.
+fn share_repeated_calls(code: Vec<Op>, locals: usize) -> (Vec<Op>, usize) {
+    if code.iter().any(|op| matches!(op, Op::Jump(_) | Op::JumpIfZero(_))) {
+        return (code, locals);
+    }
+    let call_of_arg = |w: &[Op]| match w {
+        [Op::Arg(a), Op::F1(f), ..] => Some((*a, *f)),
+        _ => None,
+    };
+    let mut seen: std::collections::HashMap<(u8, F1), (usize, Option<u8>)> = std::collections::HashMap::new();
+    for w in code.windows(2) {
+        if let Some(k) = call_of_arg(w) {
+            seen.entry(k).or_insert((0, None)).0 += 1;
+        }
+    }
+    let repeated = seen.values().filter(|(n, _)| *n > 1).count();
+    if repeated == 0 || locals + repeated > usize::from(u8::MAX) {
+        return (code, locals);
+    }
+    let mut next = locals;
+    let mut out = Vec::with_capacity(code.len() + repeated);
+    let mut i = 0;
+    while i < code.len() {
+        let Some(k) = call_of_arg(&code[i..]) else {
+            out.push(code[i]);
+            i += 1;
+            continue;
+        };
+        match seen.get_mut(&k) {
+            Some((n, slot)) if *n > 1 => match *slot {
+                Some(l) => out.push(Op::Local(l)),
+                None => {
+                    let l = next as u8;
+                    next += 1;
+                    *slot = Some(l);
+                    out.extend([code[i], code[i + 1], Op::Tee(l)]);
+                }
+            },
+            _ => out.extend([code[i], code[i + 1]]),
+        }
+        i += 2;
+    }
+    (out, next)
 }
 
 /// `code` with each push of an argument, constant or local followed by a binary
@@ -340,6 +392,7 @@ impl Function {
                 Op::Const(c) => push(stack, &mut sp, c),
                 Op::Arg(i) => push(stack, &mut sp, args.get(i as usize).copied().unwrap_or(0.0)),
                 Op::Local(i) => push(stack, &mut sp, locals[local(i)]),
+                Op::Tee(i) => locals[local(i)] = stack[at(sp - 1)],
                 Op::SetLocal(i) => {
                     sp -= 1;
                     locals[local(i)] = stack[at(sp)];
@@ -599,5 +652,25 @@ mod tests {
         assert!(matches!(g.code[4], Op::Const(3.0)) && matches!(g.code[5], Op::Bin(BinOp::Add)));
         assert_eq!(g.eval(&[1.0, 1.0]), 4.0, "a + 3");
         assert_eq!(g.eval(&[1.0, 0.0]), 2.0, "jumped to the addition: a + a");
+    }
+
+    #[test]
+    fn a_repeated_call_of_an_argument_is_computed_once() {
+        // cos(a) * x + cos(a) + sin(a)
+        let mut b = Builder::default();
+        for op in [Op::Arg(1), Op::F1(F1::Cos), Op::Arg(0), Op::Bin(BinOp::Mul)] {
+            b.push(op);
+        }
+        for op in [Op::Arg(1), Op::F1(F1::Cos), Op::Bin(BinOp::Add), Op::Arg(1), Op::F1(F1::Sin), Op::Bin(BinOp::Add)] {
+            b.push(op);
+        }
+        let f = b.finish(2);
+        let cosines = f.code.iter().filter(|op| matches!(op, Op::F1(F1::Cos))).count();
+        assert_eq!(cosines, 1, "{:?}", f.code);
+        assert!(f.code.iter().any(|op| matches!(op, Op::Tee(_))));
+        let (x, a) = (1.5_f64, 0.7_f64);
+        assert_eq!(f.eval(&[x, a]), a.cos() * x + a.cos() + a.sin());
+        // With a jump in the code, nothing is shared.
+        assert_eq!(sample().code.iter().filter(|op| matches!(op, Op::Tee(_))).count(), 0);
     }
 }
