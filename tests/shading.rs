@@ -385,3 +385,15 @@ fn a_camera_normal_tilts_the_rays() {
     let tilted = common::centre_pixel(&camera("normal { gradient y 0.5 scale 4 }"), ramp);
     assert!((tilted[0] - flat[0]).abs() > 0.01, "the ray was not tilted: {tilted:?} against {flat:?}");
 }
+
+#[test]
+fn double_illuminate_lights_the_surface_from_behind_by_the_cosines_size() {
+    // The light is behind the wall, 45 degrees off its back's normal; nothing else is
+    // in the way (the wall does not shadow its own surface point).
+    let behind = "light_source { <10, 0, 10>, rgb 1 }";
+    assert_grey(centre(&format!("{WHITE_WALL} {behind}")), 0.0);
+    let wall = "plane { -z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } double_illuminate }";
+    assert_grey(centre(&format!("{wall} {behind}")), std::f64::consts::FRAC_1_SQRT_2);
+    // In front, nothing changes.
+    assert_grey(centre(&format!("{wall} {LIGHT_AT_45}")), std::f64::consts::FRAC_1_SQRT_2);
+}

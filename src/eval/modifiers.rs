@@ -166,6 +166,10 @@ impl Evaluator<'_> {
                 node.no_image = self.flag(s)?;
                 Ok(())
             }
+            Kw::DoubleIlluminate => {
+                node.double_illuminate = self.flag(s)?;
+                Ok(())
+            }
             Kw::NoReflection => {
                 node.no_reflection = self.flag(s)?;
                 Ok(())

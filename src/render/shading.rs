@@ -30,6 +30,9 @@ pub struct Surface<'a> {
     pub normal: DVec3,
     pub pigment: Sample,
     pub finish: &'a Finish,
+    /// The object's `double_illuminate`: a light behind the surface lights it as one in
+    /// front would, by the cosine's size, highlights included (POV-Ray's rule).
+    pub double_illuminate: bool,
 }
 
 /// Ambient, emission, and the diffuse and highlight terms of every light.
@@ -89,7 +92,7 @@ fn lit_by(
     let n_dot_l = s.normal.dot(l);
     // The side facing away from a light gets none of it (unless the finish has a
     // backside diffuse value), not even highlights.
-    let back = n_dot_l < 1e-10;
+    let back = n_dot_l < 1e-10 && !s.double_illuminate;
     if back && f.diffuse_back == 0.0 {
         return DVec3::ZERO;
     }
@@ -100,7 +103,7 @@ fn lit_by(
     if lc == DVec3::ZERO {
         return DVec3::ZERO;
     }
-    let (k, cos) = if back { (f.diffuse_back, -n_dot_l) } else { (f.diffuse, n_dot_l) };
+    let (k, cos) = if back { (f.diffuse_back, -n_dot_l) } else { (f.diffuse, n_dot_l.abs()) };
     let shaded = if f.brilliance == 1.0 { cos } else { power(cos, f.brilliance) };
     let film = if f.irid.amount != 0.0 { iridescence(s, settings, cos) } else { DVec3::ONE };
     let mut colour = opacity * k * shaded * c * lc * film;

@@ -506,8 +506,9 @@ impl Tracer {
         counts: &mut RayCounts,
     ) -> (DVec3, Option<Onward>) {
         let (p, d) = (at.p, at.ray.dir);
+        let double_illuminate = self.materials.list[at.hit.material as usize].double_illuminate;
         let surface = |l: &Layer<'l>| -> Surface<'l> {
-            Surface { point: p, dir: d, normal: l.normal, pigment: l.pigment, finish: l.finish }
+            Surface { point: p, dir: d, normal: l.normal, pigment: l.pigment, finish: l.finish, double_illuminate }
         };
         let mut colour = DVec3::ZERO;
         for l in layers {

@@ -450,6 +450,7 @@ impl Materials {
         // A texture used by one object only needs no lookup; this keeps a scene of a
         // million individually coloured spheres free of a million-entry map.
         let shareable = uniform
+            && !o.double_illuminate
             && o.interior_texture.is_none()
             && (o.texture_inherited
                 || o.texture.is_none_or(|t| Rc::strong_count(t) > 1)
@@ -479,11 +480,20 @@ impl Materials {
                 self.add(Material::plain(FlatPigment::Solid([0.0; 5]), finish, ior), memory)?
             }
         };
-        let id = match &*o.shape {
+        let mut id = match &*o.shape {
             Shape::Blob(blob) if !o.part_textures.is_empty() => self.blend(o, blob, own, ior, memory)?,
             Shape::Mesh(_) if !o.part_textures.is_empty() => self.corner_blend(o, own, ior, memory)?,
             _ => own,
         };
+        if o.double_illuminate {
+            // A copy marked for this object: the tables it points into stay shared.
+            let m = self.list[id as usize];
+            let copy = self.add(Material { double_illuminate: true, ..m }, memory)?;
+            if self.uses_uv(id) {
+                self.uv_materials.insert(copy);
+            }
+            id = copy;
+        }
         if let Some((back, frame)) = o.interior_texture {
             let back = self.texture(back, frame, ior, false, memory)?;
             budget::push(&mut self.backs, (id, back), memory)?;

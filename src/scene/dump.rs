@@ -355,7 +355,13 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
         let _ = writeln!(out, "{indent}interior_texture");
         write_texture(out, t, Frame::world(frame), &format!("{indent}  "));
     }
-    for (set, word) in [(o.no_shadow, "no_shadow"), (o.no_image, "no_image"), (o.no_reflection, "no_reflection")] {
+    let flags = [
+        (o.no_shadow, "no_shadow"),
+        (o.no_image, "no_image"),
+        (o.no_reflection, "no_reflection"),
+        (o.double_illuminate, "double_illuminate"),
+    ];
+    for (set, word) in flags {
         if set {
             let _ = writeln!(out, "{indent}{word}");
         }

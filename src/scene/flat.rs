@@ -75,6 +75,8 @@ pub struct Material {
     /// Index into `Scene::insides`, or [`NONE`]: how light fades inside the object and
     /// its faked caustics.
     pub inside: u32,
+    /// The object's `double_illuminate`: lights behind the surface light it too.
+    pub double_illuminate: bool,
 }
 
 /// Marks a [`Material::texture_map`] that indexes `Scene::blends`.
@@ -103,7 +105,16 @@ impl Material {
 
     /// A plain material of one texture layer.
     pub fn plain(pigment: FlatPigment, finish: u32, ior: f32) -> Material {
-        Material { pigment, finish, ior, normal: NONE, under: NONE, texture_map: NONE, inside: NONE }
+        Material {
+            pigment,
+            finish,
+            ior,
+            normal: NONE,
+            under: NONE,
+            texture_map: NONE,
+            inside: NONE,
+            double_illuminate: false,
+        }
     }
 }
 

@@ -50,6 +50,9 @@ pub struct FlatLeaf<'a> {
     pub no_shadow: bool,
     pub no_image: bool,
     pub no_reflection: bool,
+    /// See [`super::graph::ObjectNode::double_illuminate`]; children of a group or CSG
+    /// with it have it.
+    pub double_illuminate: bool,
     /// Inside a CSG tree: inside and outside swap.
     pub inverted: bool,
     pub span: Span,
@@ -135,6 +138,7 @@ struct Inherited<'a> {
     no_shadow: bool,
     no_image: bool,
     no_reflection: bool,
+    double_illuminate: bool,
 }
 
 /// Flattens one top-level object into `sink`.
@@ -161,6 +165,7 @@ impl<'a> Inherited<'a> {
             no_shadow: self.no_shadow || node.no_shadow,
             no_image: self.no_image || node.no_image,
             no_reflection: self.no_reflection || node.no_reflection,
+            double_illuminate: self.double_illuminate || node.double_illuminate,
         }
     }
 
@@ -231,6 +236,7 @@ fn leaf<'a>(
         no_shadow: here.no_shadow,
         no_image: here.no_image,
         no_reflection: here.no_reflection,
+        double_illuminate: here.double_illuminate,
         inverted,
         span,
     })
@@ -362,6 +368,7 @@ fn root_with(world_from_parent: DAffine3) -> Inherited<'static> {
         no_shadow: false,
         no_image: false,
         no_reflection: false,
+        double_illuminate: false,
     }
 }
 

@@ -495,6 +495,9 @@ pub struct ObjectNode {
     /// `no_image`: camera rays pass through the object; it still casts shadows and shows
     /// in reflections.
     pub no_image: bool,
+    /// `double_illuminate`: lights behind the surface light it too (diffuse by the
+    /// cosine's size, highlights as usual), as in POV-Ray.
+    pub double_illuminate: bool,
     /// `no_reflection`: reflected rays pass through the object.
     pub no_reflection: bool,
     /// `inverse`: inside and outside swap (for CSG).
@@ -571,6 +574,7 @@ impl ObjectNode {
             interior: None,
             no_shadow: false,
             no_image: false,
+            double_illuminate: false,
             no_reflection: false,
             inverse: false,
             extra: None,

@@ -421,7 +421,7 @@ kw_table! {
     DistExp "dist_exp" Info::set(1, 1, WARP);
     Distance "distance" Info::set(1, 1, "`fog { }` or `rainbow { }`");
     Div "div" Info::expr();
-    DoubleIlluminate "double_illuminate" Info::set(0, 0, OBJECT);
+    DoubleIlluminate "double_illuminate" Info::set(0, 1, OBJECT);
     Eccentricity "eccentricity" Info::unsupported();
     Else "else" Info::directive();
     Elseif "elseif" Info::directive();
