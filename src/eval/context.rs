@@ -91,7 +91,8 @@ pub(crate) fn misplaced<T>(item: &Item, what: &str, context: &str) -> EvalResult
     }
     let mut d = Diagnostic::error("rayscene::misplaced", format!("{what} cannot appear in {context}"), item.span)
         .with_label("not allowed here");
-    if let Some(home) = home_of(item) {
+    // A help naming the very context it was refused in would contradict the error.
+    if let Some(home) = home_of(item).filter(|&home| home != context) {
         d = d.with_help(format!("{what} belongs inside {home}"));
     }
     Err(d.into())
