@@ -333,14 +333,19 @@ impl Julia {
     }
 }
 
-/// The escape radius, squared: `1 + |c|` for quaternions, 4 for hypercomplex numbers.
-/// Beyond `1 + |c|` a quaternion orbit only grows (`|h^2 + c| >= |h|^2 - |c| > |h|`,
-/// likewise for the cube), so it has escaped for good there.
+/// The escape radius, squared: `1 + |c|` but at most 2 for quaternions (POV-Ray's cap),
+/// 4 for hypercomplex numbers. Beyond `1 + |c|` a quaternion orbit only grows
+/// (`|h^2 + c| >= |h|^2 - |c| > |h|`, likewise for the cube), so it has escaped for good
+/// there; with `|c| > 1` the cap also counts as escaped some orbits that would return.
 fn bailout(p: &JuliaParams) -> f64 {
     match p.algebra {
-        Algebra::Quaternion => (1.0 + p.c.length()).powi(2),
+        Algebra::Quaternion => quaternion_radius(p).powi(2),
         Algebra::Hypercomplex => BAILOUT,
     }
+}
+
+fn quaternion_radius(p: &JuliaParams) -> f64 {
+    (1.0 + p.c.length()).min(2.0)
 }
 
 /// A sphere about the origin that holds the whole fractal. A quaternion point farther

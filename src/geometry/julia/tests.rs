@@ -291,3 +291,13 @@ fn hypercomplex_hits_lie_where_the_orbit_leaves_radius_four() {
     let n = hits[0].normal.normalize();
     assert!(n.dot(DVec3::new(0.666, 0.515, -0.540).normalize()) > 0.9995, "{n:?}");
 }
+
+#[test]
+fn the_quaternion_escape_radius_is_capped_at_two() {
+    // As in POV-Ray: 1 + |c| up to 2, then 2, for the bounds as for the escape test.
+    let big = julia(DVec4::new(-1.1, 0.25, 0.1, 0.0), Algebra::Quaternion, JuliaFn::Sqr, 6);
+    assert_eq!(big.bounds().unwrap().max, DVec3::splat(2.0));
+    assert!(!big.inside(DVec3::new(2.0001, 0.0, 0.0)));
+    let small = julia(DVec4::new(0.3, 0.0, 0.0, 0.0), Algebra::Quaternion, JuliaFn::Sqr, 6);
+    assert!((small.bounds().unwrap().max.x - 1.3).abs() < 1e-15);
+}
