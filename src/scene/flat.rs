@@ -282,6 +282,8 @@ mod tests {
     #[test]
     fn instances_stay_small() {
         assert!(std::mem::size_of::<Instance>() <= 56, "{}", std::mem::size_of::<Instance>());
-        assert_eq!(std::mem::size_of::<Material>(), 48);
+        // Materials are interned: one record per distinct texture, which in a scene of
+        // a million differently coloured spheres is still one per sphere.
+        assert_eq!(std::mem::size_of::<Material>(), 52);
     }
 }
