@@ -8,6 +8,7 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use glam::{DAffine3, DQuat, DVec3};
 use rayscene::eval::{Define, Options};
 use rayscene::geometry::bvh::{Box32, Bvh};
+use rayscene::geometry::cuboid::Cuboid;
 use rayscene::geometry::{Aabb, Interval, Ray, Shape};
 
 fn grid_boxes(n: usize) -> Vec<Box32> {
@@ -41,7 +42,7 @@ fn primitives(c: &mut Criterion) {
     for shape in [
         Shape::Sphere,
         Shape::Plane,
-        Shape::Cube,
+        Shape::Cuboid(std::sync::Arc::new(Cuboid { lo: DVec3::splat(-1.0), hi: DVec3::ONE })),
         Shape::Cylinder { open: false },
         Shape::Cone { open: false, cut: 0.3 },
     ] {

@@ -5,7 +5,7 @@ mod common;
 
 use glam::{DAffine3, DVec3};
 use rayscene::eval::Options;
-use rayscene::geometry::{Geom, Instance};
+use rayscene::geometry::{Geom, Instance, Shape};
 use rayscene::scene::Scene;
 
 fn load(text: &str) -> Scene {
@@ -75,10 +75,13 @@ fn declared_objects_and_transforms_compose_when_reused() {
 
 #[test]
 fn parameter_forms_become_canonical_shapes_with_matrices() {
-    let s = load("sphere { <1, 2, 3>, 2 }  box { <1, 1, 1>, <-1, 3, 2> }  plane { <0, 2, 0>, 1 }");
+    let s = load("sphere { <1, 2, 3>, 2 }  box { <1, 1, 1>, <-1, 3, 2> } plane { <0, 2, 0>, 1 }");
     let c = centres(&s);
     assert_near(c[0], DVec3::new(1.0, 2.0, 3.0));
-    assert_near(c[1], DVec3::new(0.0, 2.0, 1.5));
+    // A box keeps its corners, sorted, and no matrix of its own.
+    let Geom::Shape { shape: Shape::Cuboid(b), .. } = &s.objects[1].geom else { panic!("not a box") };
+    assert_eq!((b.lo, b.hi), (DVec3::new(-1.0, 1.0, 1.0), DVec3::new(1.0, 3.0, 2.0)));
+    assert_near(c[1], DVec3::ZERO);
     // plane { <0,2,0>, 1 } is y = 1: the canonical origin maps onto it.
     let plane = world_from_object(&s, &s.unbounded[0]);
     assert_near(plane.transform_point3(DVec3::ZERO), DVec3::new(0.0, 1.0, 0.0));

@@ -8,7 +8,10 @@
 //!   perpendicular to the world-space surface tangents, and it holds as well through the
 //!   compact single-precision instance matrices the tracer uses.
 
+use std::sync::Arc;
+
 use glam::{DAffine3, DQuat, DVec3};
+use rayscene::geometry::cuboid::Cuboid;
 use rayscene::geometry::{Interval, Ray, Shape, Xform};
 
 struct Rng(u64);
@@ -42,16 +45,23 @@ impl Rng {
     }
 }
 
-const SHAPES: &[Shape] = &[
-    Shape::Sphere,
-    Shape::Plane,
-    Shape::Cube,
-    Shape::Cylinder { open: false },
-    Shape::Cylinder { open: true },
-    Shape::Cone { open: false, cut: 0.0 },
-    Shape::Cone { open: false, cut: 0.4 },
-    Shape::Cone { open: true, cut: 0.25 },
-];
+fn unit_cube() -> Shape {
+    Shape::Cuboid(Arc::new(Cuboid { lo: DVec3::splat(-1.0), hi: DVec3::ONE }))
+}
+
+fn shapes() -> [Shape; 9] {
+    [
+        Shape::Sphere,
+        Shape::Plane,
+        unit_cube(),
+        Shape::Cuboid(Arc::new(Cuboid { lo: DVec3::new(-1.0, -0.5, -2.0), hi: DVec3::new(1.5, 1.0, 0.5) })),
+        Shape::Cylinder { open: false },
+        Shape::Cylinder { open: true },
+        Shape::Cone { open: false, cut: 0.0 },
+        Shape::Cone { open: false, cut: 0.4 },
+        Shape::Cone { open: true, cut: 0.25 },
+    ]
+}
 
 /// How far an object-space point is from the canonical surface.
 fn residual(shape: &Shape, q: DVec3) -> f64 {
@@ -59,7 +69,8 @@ fn residual(shape: &Shape, q: DVec3) -> f64 {
     match shape {
         Shape::Sphere => (q.length() - 1.0).abs(),
         Shape::Plane => q.y.abs(),
-        Shape::Cube => (q.abs().max_element() - 1.0).abs(),
+        // On the surface, the largest signed distance beyond a face is zero.
+        Shape::Cuboid(b) => (b.lo - q).max(q - b.hi).max_element().abs(),
         &Shape::Cylinder { open } => {
             let side = (radial - 1.0).abs() + outside(q.y, 0.0, 1.0);
             let caps = (q.y.abs().min((q.y - 1.0).abs())) + (radial - 1.0).max(0.0);
@@ -129,7 +140,7 @@ fn tangents(n: DVec3) -> (DVec3, DVec3) {
 #[test]
 fn hits_are_on_the_surface_and_reproducible() {
     let mut rng = Rng(0x5eed_1234_abcd_0001);
-    for shape in SHAPES {
+    for shape in &shapes() {
         let (mut hits, mut onward_checked) = (0, 0);
         for _ in 0..400 {
             let world_from_object = rng.transform();
@@ -177,7 +188,7 @@ fn hits_are_on_the_surface_and_reproducible() {
 #[test]
 fn normals_are_perpendicular_to_the_surface_under_any_transform() {
     let mut rng = Rng(0x0dd_ba11_5eed_0002);
-    for shape in SHAPES {
+    for shape in &shapes() {
         for _ in 0..400 {
             let world_from_object = rng.transform();
             let object_from_world = world_from_object.inverse();
@@ -211,7 +222,7 @@ fn normals_are_perpendicular_to_the_surface_under_any_transform() {
 #[test]
 fn crossings_agree_with_the_nearest_hit() {
     let mut rng = Rng(0xc0ff_ee00_5eed_0003);
-    for shape in SHAPES {
+    for shape in &shapes() {
         for _ in 0..200 {
             let world_from_object = rng.transform();
             let object_from_world = world_from_object.inverse();
@@ -236,7 +247,7 @@ fn known_distances() {
     let ray = Ray::new(DVec3::new(0.0, 0.5, -5.0), DVec3::Z);
     let t = |s: Shape| s.intersect(&ray, Interval::RAY).map(|h| h.t);
     assert_eq!(t(Shape::Sphere), Some(5.0 - 0.75f64.sqrt()));
-    assert_eq!(t(Shape::Cube), Some(4.0));
+    assert_eq!(t(unit_cube()), Some(4.0));
     assert_eq!(t(Shape::Cylinder { open: false }), Some(4.0));
     // The cone's radius at y = 0.5 is 0.5.
     assert_eq!(t(Shape::Cone { open: false, cut: 0.0 }), Some(4.5));
@@ -255,7 +266,7 @@ fn known_distances() {
 #[test]
 fn inside_agrees_with_crossings_and_normals_point_out() {
     let mut rng = Rng(0x1bad_b002_5eed_0004);
-    for shape in SHAPES {
+    for shape in &shapes() {
         for _ in 0..300 {
             let aim = target(shape, &mut rng);
             let origin = aim + rng.unit() * 20.0;

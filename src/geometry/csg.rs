@@ -310,7 +310,15 @@ mod tests {
     #[test]
     fn inverted_leaves_flip_the_normal_and_the_inside() {
         let tree = CsgTree::new(vec![
-            leaf(Shape::Cube, DAffine3::IDENTITY, false, 0),
+            leaf(
+                Shape::Cuboid(std::sync::Arc::new(crate::geometry::cuboid::Cuboid {
+                    lo: DVec3::splat(-1.0),
+                    hi: DVec3::ONE,
+                })),
+                DAffine3::IDENTITY,
+                false,
+                0,
+            ),
             leaf(Shape::Sphere, DAffine3::from_scale(DVec3::splat(0.5)), true, 7),
             CsgNode { kind: NodeKind::Intersection(vec![0, 1]), bounds: None, clip: Vec::new() },
         ]);

@@ -19,7 +19,7 @@ pub mod bvh;
 mod cone;
 pub mod crossing;
 pub mod csg;
-mod cube;
+pub mod cuboid;
 mod cylinder;
 pub mod disc;
 pub mod height_field;

@@ -9,6 +9,7 @@ use glam::{DVec2, DVec3};
 
 use super::bicubic::BicubicPatch;
 use super::blob::Blob;
+use super::cuboid::Cuboid;
 use super::disc::Disc;
 use super::height_field::HeightField;
 use super::isosurface::Isosurface;
@@ -27,7 +28,7 @@ use super::sphere_sweep::SphereSweep;
 use super::superellipsoid::Superellipsoid;
 use super::torus::Torus;
 use super::triangle::Triangle;
-use super::{Aabb, Crossing, Interval, LocalHit, Ray, cone, cube, cylinder, plane, sphere};
+use super::{Aabb, Crossing, Interval, LocalHit, Ray, cone, cylinder, plane, sphere};
 
 /// The canonical primitives. Sizes are fixed where they can be; everything else is in
 /// the object's matrix.
@@ -37,8 +38,8 @@ pub enum Shape {
     Sphere,
     /// The plane y = 0, normal +y; its inside is y < 0.
     Plane,
-    /// The cube [-1, 1]^3.
-    Cube,
+    /// The axis-aligned box between two corners.
+    Cuboid(Arc<Cuboid>),
     /// Radius 1 around the y axis, y in [0, 1]; `open` drops the end caps.
     Cylinder {
         open: bool,
@@ -87,7 +88,7 @@ impl Shape {
         match self {
             Shape::Sphere => "sphere",
             Shape::Plane => "plane",
-            Shape::Cube => "box",
+            Shape::Cuboid(_) => "box",
             Shape::Cylinder { .. } => "cylinder",
             Shape::Cone { .. } => "cone",
             Shape::Torus(_) => "torus",
@@ -117,7 +118,8 @@ impl Shape {
     pub fn local_bounds(&self) -> Option<Aabb> {
         match self {
             Shape::Plane => None,
-            Shape::Sphere | Shape::Cube => Some(Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0))),
+            Shape::Sphere => Some(Aabb::new(DVec3::splat(-1.0), DVec3::splat(1.0))),
+            Shape::Cuboid(s) => s.bounds(),
             Shape::Cylinder { .. } => Some(Aabb::new(DVec3::new(-1.0, 0.0, -1.0), DVec3::ONE)),
             Shape::Cone { cut, .. } => Some(Aabb::new(DVec3::new(-1.0, *cut, -1.0), DVec3::ONE)),
             Shape::Torus(s) => s.bounds(),
@@ -148,7 +150,7 @@ impl Shape {
         match *self {
             Shape::Sphere => sphere::intersect(ray, range),
             Shape::Plane => plane::intersect(ray, range),
-            Shape::Cube => cube::intersect(ray, range),
+            Shape::Cuboid(ref s) => s.intersect(ray, range),
             Shape::Cylinder { open } => cylinder::intersect(ray, range, open),
             Shape::Cone { open, cut } => cone::intersect(ray, range, open, cut),
             Shape::Mesh(ref s) => s.intersect(ray, range),
@@ -170,7 +172,7 @@ impl Shape {
         let p = ray.at(h.t);
         Some(match self {
             Shape::Sphere => sphere::uv(p),
-            Shape::Cube => cube::uv(p, h.normal),
+            Shape::Cuboid(s) => s.uv(p, h.normal),
             Shape::Torus(s) => s.uv(p),
             Shape::Lathe(s) => s.uv(p),
             Shape::Sor(s) => s.uv(p, h.normal),
@@ -194,7 +196,7 @@ impl Shape {
         match self {
             Shape::Sphere => sphere::crossings(ray, range, out),
             Shape::Plane => plane::crossings(ray, range, out),
-            Shape::Cube => cube::crossings(ray, range, out),
+            Shape::Cuboid(s) => s.crossings(ray, range, out),
             &Shape::Cylinder { open } => cylinder::crossings(ray, range, open, out),
             &Shape::Cone { open, cut } => cone::crossings(ray, range, open, cut, out),
             Shape::Torus(s) => s.crossings(ray, range, out),
@@ -225,7 +227,7 @@ impl Shape {
         match self {
             Shape::Sphere => sphere::inside(p),
             Shape::Plane => plane::inside(p),
-            Shape::Cube => cube::inside(p),
+            Shape::Cuboid(s) => s.inside(p),
             Shape::Cylinder { .. } => cylinder::inside(p),
             &Shape::Cone { cut, .. } => cone::inside(p, cut),
             Shape::Torus(s) => s.inside(p),
@@ -305,7 +307,7 @@ mod uv_tests {
 
     #[test]
     fn box_faces_unfold_into_a_cross_of_quarters_and_thirds() {
-        let c = Shape::Cube;
+        let c = Shape::Cuboid(Arc::new(super::Cuboid { lo: DVec3::splat(-1.0), hi: DVec3::ONE }));
         // Face centres: -x at u 1/8, +x at 5/8, -z (front) at 7/8, +z at 3/8, all at v 1/2;
         // -y and +y at u 3/8, v 1/6 and 5/6.
         let cases = [

@@ -278,6 +278,7 @@ fn fog_text(f: &Fog) -> String {
 fn shape_text(shape: &Shape) -> String {
     let detail = match shape {
         Shape::Cylinder { open: true } => " open".to_string(),
+        Shape::Cuboid(b) => format!(" {} {}", vec3(b.lo), vec3(b.hi)),
         Shape::Cone { open, cut } => format!(" cut {}{}", num(*cut), if *open { " open" } else { "" }),
         Shape::BicubicPatch(p) => {
             let flatness = if p.flatness > 0.0 { format!(" flatness {}", num(p.flatness)) } else { String::new() };

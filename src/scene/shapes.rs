@@ -5,10 +5,13 @@
 //! [`crate::geometry::Shape`] and the matrix that stretches it into place. Errors are
 //! span-less here; the evaluator knows which parameter to point at.
 
+use std::sync::Arc;
+
 use glam::{DAffine3, DMat3, DVec3};
 
 use super::graph::Primitive;
 use crate::geometry::Shape;
+use crate::geometry::cuboid::Cuboid;
 
 /// Why a primitive's parameters describe nothing renderable.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,11 +33,10 @@ pub fn sphere(centre: DVec3, radius: f64) -> Result<Primitive, ShapeError> {
 
 pub fn cuboid(a: DVec3, b: DVec3) -> Result<Primitive, ShapeError> {
     let (lo, hi) = (a.min(b), a.max(b));
-    let half = (hi - lo) * 0.5;
-    if let Some(axis) = (0..3).find(|&i| half[i] == 0.0) {
+    if let Some(axis) = (0..3).find(|&i| lo[i] == hi[i]) {
         return Err(ShapeError::FlatBox(axis));
     }
-    Ok(Primitive { shape: Shape::Cube, base: DAffine3::from_scale(half).with_translation((lo + hi) * 0.5) })
+    Ok(Primitive { shape: Shape::Cuboid(Arc::new(Cuboid { lo, hi })), base: DAffine3::IDENTITY })
 }
 
 pub fn cylinder(base: DVec3, cap: DVec3, radius: f64, open: bool) -> Result<Primitive, ShapeError> {
@@ -180,8 +182,9 @@ mod tests {
     #[test]
     fn box_corners_are_sorted() {
         let p = cuboid(DVec3::new(1.0, 1.0, 1.0), DVec3::new(-1.0, 0.0, 3.0)).unwrap();
-        assert!(p.base.transform_point3(DVec3::splat(-1.0)).abs_diff_eq(DVec3::new(-1.0, 0.0, 1.0), 1e-12));
-        assert!(p.base.transform_point3(DVec3::splat(1.0)).abs_diff_eq(DVec3::new(1.0, 1.0, 3.0), 1e-12));
+        let expected = Cuboid { lo: DVec3::new(-1.0, 0.0, 1.0), hi: DVec3::new(1.0, 1.0, 3.0) };
+        assert_eq!(p.shape, Shape::Cuboid(Arc::new(expected)));
+        assert_eq!(p.base, DAffine3::IDENTITY);
         assert_eq!(cuboid(DVec3::ZERO, DVec3::new(1.0, 0.0, 1.0)), Err(ShapeError::FlatBox(1)));
     }
 }
