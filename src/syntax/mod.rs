@@ -10,6 +10,7 @@ pub mod ast;
 mod balance;
 pub mod deferred;
 mod errors;
+mod fast;
 pub mod intern;
 pub mod keywords;
 mod lower;

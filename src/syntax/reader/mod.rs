@@ -21,7 +21,7 @@ use pest::Parser as _;
 use super::ast::{Item, ItemKind};
 use super::balance::{self, Structure, block_comment_end};
 use super::intern::Interner;
-use super::{MAX_ERRORS, Rule, SceneParser, errors, lower};
+use super::{MAX_ERRORS, Rule, SceneParser, errors, fast, lower};
 use crate::diag::{Diagnostic, FileId, Span};
 
 mod parallel;
@@ -248,6 +248,18 @@ impl<'t> Stretch<'t> {
     /// to where reading can resume.
     fn parse_one(&mut self, interner: &mut Interner) -> Option<Item> {
         let pos = self.pos;
+        let mut lowerer =
+            lower::Lowerer { file: self.file, offset: self.base + pos, interner, errors: &mut self.errors, depth: 0 };
+        if let Some((item, len)) = fast::top_level_block(&self.text[pos..], &mut lowerer) {
+            self.pos = pos + len;
+            return Some(item);
+        }
+        self.parse_one_with_grammar(interner)
+    }
+
+    /// [`Stretch::parse_one`] by the grammar alone.
+    fn parse_one_with_grammar(&mut self, interner: &mut Interner) -> Option<Item> {
+        let pos = self.pos;
         match SceneParser::parse(Rule::scene_step, &self.text[pos..]) {
             Ok(mut pairs) => {
                 let step = pairs.next().expect("scene_step matched");
@@ -363,6 +375,68 @@ mod tests {
                 out.push(path);
             }
         }
+    }
+
+    /// Reads `text` item by item with the grammar, and at each top-level item also with
+    /// the hand-written fast path: wherever the fast path takes an item, it must build the
+    /// very same item (spans included), end where the grammar ends, and the grammar must
+    /// find no error there. Returns how many items there were and how many it took.
+    fn compare_fast_path(name: &str, text: &str) -> (usize, usize) {
+        let Ok(structure) = balance::check(text, FileId(0)) else { return (0, 0) };
+        let mut stretch = Stretch::new(text, FileId(0), &structure, 0, usize::MAX);
+        let (mut items, mut taken) = (0, 0);
+        let mut names = Interner::default();
+        loop {
+            stretch.pos = skip_trivia(text, stretch.pos);
+            if stretch.pos >= text.len() || stretch.errors.len() >= MAX_ERRORS {
+                break;
+            }
+            if stretch.loose_region().is_some() {
+                continue;
+            }
+            let pos = stretch.pos;
+            let (mut fast_names, mut fast_errors) = (Interner::default(), Vec::new());
+            let mut lowerer = lower::Lowerer {
+                file: FileId(0),
+                offset: pos,
+                interner: &mut fast_names,
+                errors: &mut fast_errors,
+                depth: 0,
+            };
+            let fast = fast::top_level_block(&text[pos..], &mut lowerer);
+            let errors_before = stretch.errors.len();
+            let slow = stretch.parse_one_with_grammar(&mut names);
+            items += 1;
+            let Some((fast_item, len)) = fast else { continue };
+            taken += 1;
+            let at = &text[pos..(pos + 60).min(text.len())];
+            assert!(fast_errors.is_empty(), "{name} at {pos} ({at:?}): the fast path reported errors");
+            assert_eq!(stretch.errors.len(), errors_before, "{name} at {pos} ({at:?}): the grammar finds an error");
+            assert_eq!(format!("{:?}", Some(fast_item)), format!("{slow:?}"), "{name} at {pos} ({at:?})");
+            assert_eq!(pos + len, stretch.pos, "{name} at {pos} ({at:?}): the item ends elsewhere");
+        }
+        (items, taken)
+    }
+
+    #[test]
+    fn the_fast_path_builds_what_the_grammar_builds() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let mut files = Vec::new();
+        for dir in ["scenes", "tests", "bench"] {
+            scene_files(&root.join(dir), &mut files);
+        }
+        let (mut items, mut taken) = (0, 0);
+        for path in &files {
+            let Ok(text) = std::fs::read_to_string(path) else { continue };
+            let (i, t) = compare_fast_path(&path.display().to_string(), &text);
+            items += i;
+            taken += t;
+        }
+        // The subset fixture is written to lie inside the fast path's subset throughout.
+        let subset = std::fs::read_to_string(root.join("tests/fixtures/parse/ok/plain_blocks.scn")).unwrap();
+        let (i, t) = compare_fast_path("plain_blocks.scn", &subset);
+        assert!(i >= 10 && t == i, "plain_blocks.scn: {t} of {i} items taken");
+        assert!(taken * 10 > items, "only {taken} of {items} items were taken by the fast path");
     }
 
     #[test]
