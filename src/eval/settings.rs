@@ -57,7 +57,7 @@ impl Evaluator<'_> {
             projected_through: None,
             span,
         };
-        ObjectNode::new(ObjectKind::Light(spec), span)
+        ObjectNode::new(ObjectKind::Light(Box::new(spec)), span)
     }
 
     pub(crate) fn background(&mut self, b: &Block) -> EvalResult<()> {

@@ -535,7 +535,7 @@ pub enum ObjectKind {
     /// A CSG object whose children stay together as one tree.
     Csg(CsgOp, Rc<[ObjectNode]>),
     /// A light source; inside a union it moves with the union.
-    Light(LightSpec),
+    Light(Box<LightSpec>),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
