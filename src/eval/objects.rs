@@ -247,7 +247,7 @@ fn takes_sturm(kw: Kw) -> bool {
 /// The empty group an object block of `kw` starts as, if it is a group.
 fn group_kind(kw: Kw) -> Option<ObjectKind> {
     Some(match kw {
-        Kw::Union => ObjectKind::Union(Rc::from([])),
+        Kw::Union | Kw::LightGroup => ObjectKind::Union(Rc::from([])),
         Kw::Merge => ObjectKind::Csg(CsgOp::Merge, Rc::from([])),
         Kw::Intersection => ObjectKind::Csg(CsgOp::Intersection, Rc::from([])),
         Kw::Difference => ObjectKind::Csg(CsgOp::Difference, Rc::from([])),
@@ -296,6 +296,8 @@ pub(crate) struct ObjectBody {
     open: Option<Span>,
     /// `split_union off`: a union that stays one object.
     merged_union: bool,
+    /// A `light_group`'s `global_lights`.
+    global_lights: bool,
     /// The spline and sweep keywords written before a swept shape's values.
     curve: super::kernels::CurveOptions,
 }
@@ -310,6 +312,7 @@ impl ObjectBody {
             children: Vec::new(),
             open: None,
             merged_union: false,
+            global_lights: false,
             curve: Default::default(),
         }
     }
@@ -337,7 +340,11 @@ impl ObjectBody {
         let children = std::mem::take(&mut self.children);
         let merged_union = self.merged_union;
         let keyword = self.head.keyword;
+        let global_lights = self.global_lights;
         let node = self.node(ev)?;
+        if kw == Kw::LightGroup {
+            node.extra.get_or_insert_with(Default::default).light_group = Some(global_lights);
+        }
         if group_kind(kw).is_some() {
             check_group(ev, kw, keyword, children.len())?;
             let op = match &node.kind {
@@ -448,6 +455,23 @@ impl Sink for ObjectBody {
                 self.merged_union = !ev.flag(s)?;
                 Ok(())
             }
+            ItemKind::Setting(s) if s.kw == Kw::GlobalLights && self.head.kw == Kw::LightGroup => {
+                self.global_lights = ev.flag(s)?;
+                Ok(())
+            }
+            // A light group takes declared objects and lights by name, without `object { }`.
+            ItemKind::Value(e) if self.head.kw == Kw::LightGroup => match ev.eval(e)? {
+                Value::Object(o) => {
+                    self.children.push((*o).clone());
+                    Ok(())
+                }
+                other => error(
+                    format!("a `light_group` holds objects and lights, not {}", other.type_name()),
+                    e.span,
+                    "not an object or a light",
+                )
+                .map_err(|e| e.with_help("write objects, `light_source { }` and `global_lights on|off` here")),
+            },
             ItemKind::Setting(s) if s.kw == Kw::Open => {
                 ev.no_args(s)?;
                 self.node(ev)?;
@@ -512,7 +536,7 @@ fn check_group(ev: &mut Evaluator<'_>, kw: Kw, keyword: Span, children: usize) -
         return error("this `difference` has no objects", keyword, "empty")
             .map_err(|e| e.with_help("a difference cuts the objects after the first out of the first one"));
     }
-    if children < 2 && kw != Kw::Union {
+    if children < 2 && !matches!(kw, Kw::Union | Kw::LightGroup) {
         ev.warn(
             Diagnostic::warning(
                 "rayscene::csg_children",
@@ -523,7 +547,11 @@ fn check_group(ev: &mut Evaluator<'_>, kw: Kw, keyword: Span, children: usize) -
             .with_help("with one object the result is that object"),
         );
     } else if children == 0 {
-        ev.warn(Diagnostic::warning("rayscene::empty_union", "this union has no objects", keyword).with_label("empty"));
+        let what = kw.text();
+        ev.warn(
+            Diagnostic::warning("rayscene::empty_union", format!("this {what} has no objects"), keyword)
+                .with_label("empty"),
+        );
     }
     Ok(())
 }

@@ -296,6 +296,7 @@ mod tests {
             tightness,
             area: None,
             projected_through: None,
+            group: crate::scene::flat::NONE,
         }
     }
 

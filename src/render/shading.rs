@@ -19,8 +19,8 @@ use glam::DVec3;
 use super::lights::{self, Incidence, power};
 use super::pigment::Sample;
 use crate::pattern::turbulence::Turbulence;
-use crate::scene::flat::Light;
 use crate::scene::flat::{Finish, GlobalSettings, Reflection};
+use crate::scene::flat::{Light, LightGroup, lights_group};
 
 /// A surface point ready to be lit: `dir` is the unit incoming ray direction and
 /// `normal` the unit normal turned to face it.
@@ -35,20 +35,34 @@ pub struct Surface<'a> {
     pub double_illuminate: bool,
 }
 
-/// Ambient, emission, and the diffuse and highlight terms of every light.
+/// The scene's lights, and the `light_group` of the surface being lit, which decides
+/// which of them light it.
+pub struct Lights<'a> {
+    pub all: &'a [Light],
+    pub groups: &'a [LightGroup],
+    /// [`crate::scene::flat::NONE`] for a surface in no group.
+    pub group: u32,
+}
+
+/// Ambient, emission, and the diffuse and highlight terms of every light that lights
+/// the surface.
 /// `visible(i, incidence)` returns the fraction of light `i` that reaches the point
 /// (its shadow, sampled over the light's area when `incidence.area` says so).
 pub fn local_light(
     s: &Surface<'_>,
     settings: &GlobalSettings,
-    lights: &[Light],
+    lights: &Lights<'_>,
     mut visible: impl FnMut(usize, &Incidence) -> DVec3,
 ) -> DVec3 {
     let f = s.finish;
     let c = s.pigment.rgb;
     let opacity = 1.0 - s.pigment.filter - s.pigment.transmit;
     let mut colour = opacity * c * (f.ambient * settings.ambient_light) + opacity * c * f.emission;
-    for (i, light) in lights.iter().enumerate() {
+    let grouped = !lights.groups.is_empty();
+    for (i, light) in lights.all.iter().enumerate() {
+        if grouped && !lights_group(light, lights.group, lights.groups) {
+            continue;
+        }
         match light.area {
             Some(area) if area.illumination => {
                 let Some((l, dist)) = lights::direction(light, light.location, s.point) else { continue };

@@ -20,7 +20,7 @@ use crate::geometry::{Geom, Hit, Instance, Interval, Ray, Shape, ShapeStore};
 use crate::pattern::patterns::PatternContext;
 use crate::scene::Scene;
 use crate::scene::flat::NONE;
-use crate::scene::flat::{Camera, FlatPigment, GlobalSettings, Light};
+use crate::scene::flat::{Camera, FlatPigment, GlobalSettings, Light, LightGroup};
 use crate::scene::graph::{Fog, Rainbow};
 
 /// Straight passes through ior-1 surfaces allowed for one ray, a guard against rays
@@ -61,6 +61,7 @@ pub struct Tracer {
     store: ShapeStore,
     materials: Materials,
     pub lights: Vec<Light>,
+    pub light_groups: Vec<LightGroup>,
     pub background: DVec3,
     fogs: Vec<Fog>,
     rainbows: Vec<Rainbow>,
@@ -249,6 +250,7 @@ impl Tracer {
             store: scene.store,
             materials,
             lights: std::mem::take(&mut scene.lights),
+            light_groups: std::mem::take(&mut scene.light_groups),
             background: scene.background,
             fogs: std::mem::take(&mut scene.fogs),
             rainbows: std::mem::take(&mut scene.rainbows),
@@ -506,15 +508,16 @@ impl Tracer {
         counts: &mut RayCounts,
     ) -> (DVec3, Option<Onward>) {
         let (p, d) = (at.p, at.ray.dir);
-        let double_illuminate = self.materials.list[at.hit.material as usize].double_illuminate;
+        let material = &self.materials.list[at.hit.material as usize];
+        let (double_illuminate, light_group) = (material.double_illuminate, material.light_group);
         let surface = |l: &Layer<'l>| -> Surface<'l> {
             Surface { point: p, dir: d, normal: l.normal, pigment: l.pigment, finish: l.finish, double_illuminate }
         };
         let mut colour = DVec3::ZERO;
+        let lights = shading::Lights { all: &self.lights, groups: &self.light_groups, group: light_group };
         for l in layers {
-            let lit = shading::local_light(&surface(l), &self.settings, &self.lights, |i, inc| {
-                self.visibility(i, p, inc, counts)
-            });
+            let lit =
+                shading::local_light(&surface(l), &self.settings, &lights, |i, inc| self.visibility(i, p, inc, counts));
             let grain = if l.finish.crand > 0.0 { l.finish.crand * lights::jitter(p, usize::MAX, 0, 0).0 } else { 0.0 };
             colour += l.weight * (lit - DVec3::splat(grain));
         }

@@ -14,8 +14,8 @@ use glam::{DAffine3, DVec3};
 use super::blocks::BlockBuilder;
 use super::camera;
 use super::flat::{
-    BLEND, Blend, BlendWeights, Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, Material, NONE,
-    PatternNode, Scene,
+    BLEND, Blend, BlendWeights, Camera, FlatEntries, FlatNormal, FlatPigment, Inside, Light, LightGroup, Material,
+    NONE, PatternNode, Scene,
 };
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, SetOp, flatten};
 use super::graph::{
@@ -63,6 +63,7 @@ pub struct SceneBuilder {
     projectors: Vec<Vec<Instance>>,
     projecting: Option<usize>,
     lights: Vec<Light>,
+    light_groups: Vec<LightGroup>,
     materials: Materials,
     pending: Vec<ObjectNode>,
     memory: Memory,
@@ -107,6 +108,7 @@ impl SceneBuilder {
             projectors: Vec::new(),
             projecting: None,
             lights: Vec::new(),
+            light_groups: Vec::new(),
             materials: Materials::default(),
             pending: Vec::new(),
             memory,
@@ -185,6 +187,7 @@ impl SceneBuilder {
         let scene = Scene {
             camera,
             lights: self.lights,
+            light_groups: self.light_groups,
             // POV-Ray premultiplies a background's transmit at parse time.
             background: background.rgb * (1.0 - background.transmit),
             settings,
@@ -227,6 +230,11 @@ impl FlatSink for SceneBuilder {
 
     fn end_projector(&mut self) {
         self.projecting = None;
+    }
+
+    fn light_group(&mut self, parent: u32, global_lights: bool) -> u32 {
+        self.light_groups.push(LightGroup { parent, global_lights });
+        (self.light_groups.len() - 1) as u32
     }
 
     fn count(&self) -> usize {
@@ -451,6 +459,7 @@ impl Materials {
         // million individually coloured spheres free of a million-entry map.
         let shareable = uniform
             && !o.double_illuminate
+            && o.light_group == NONE
             && o.interior_texture.is_none()
             && (o.texture_inherited
                 || o.texture.is_none_or(|t| Rc::strong_count(t) > 1)
@@ -485,10 +494,11 @@ impl Materials {
             Shape::Mesh(_) if !o.part_textures.is_empty() => self.corner_blend(o, own, ior, memory)?,
             _ => own,
         };
-        if o.double_illuminate {
+        if o.double_illuminate || o.light_group != NONE {
             // A copy marked for this object: the tables it points into stay shared.
             let m = self.list[id as usize];
-            let copy = self.add(Material { double_illuminate: true, ..m }, memory)?;
+            let marked = Material { double_illuminate: o.double_illuminate, light_group: o.light_group, ..m };
+            let copy = self.add(marked, memory)?;
             if self.uses_uv(id) {
                 self.uv_materials.insert(copy);
             }

@@ -8,7 +8,7 @@ use glam::{DAffine3, DVec3};
 
 use super::build::GraphSink;
 use super::camera;
-use super::flat::{Light, LightKind};
+use super::flat::{Light, LightKind, NONE};
 use super::flatten::{FlatLeaf, FlatNode, FlatObject, FlatSink, flatten};
 use super::graph::{
     Atmosphere, CameraSpec, Colour, Entries, Finish, Fog, GlobalSettings, ObjectNode, Pattern, Pigment, Rainbow,
@@ -28,6 +28,7 @@ pub struct SceneDump {
     object_count: usize,
     light_count: usize,
     projector_count: u32,
+    light_group_count: u32,
     memory: Memory,
 }
 
@@ -49,6 +50,7 @@ impl SceneDump {
             object_count: 0,
             light_count: 0,
             projector_count: 0,
+            light_group_count: 0,
             memory,
         }
     }
@@ -103,6 +105,17 @@ impl FlatSink for SceneDump {
         let _ = writeln!(self.objects, "end of projected_through");
     }
 
+    fn light_group(&mut self, parent: u32, global_lights: bool) -> u32 {
+        let n = self.light_group_count;
+        self.light_group_count += 1;
+        let _ = write!(self.objects, "light_group {n}");
+        if parent != NONE {
+            let _ = write!(self.objects, " in light_group {parent}");
+        }
+        let _ = writeln!(self.objects, "{}", if global_lights { " global_lights on" } else { "" });
+        n
+    }
+
     fn count(&self) -> usize {
         self.object_count
     }
@@ -134,6 +147,9 @@ impl FlatSink for SceneDump {
         }
         if let Some(p) = l.projected_through {
             let _ = write!(self.lights, " projected_through {p}");
+        }
+        if l.group != NONE {
+            let _ = write!(self.lights, " in light_group {}", l.group);
         }
         self.lights.push('\n');
         self.count_text().map_err(|e| super::build::over_budget(e, span))
@@ -366,6 +382,9 @@ fn write_leaf(out: &mut String, o: &FlatLeaf<'_>, indent: &str) {
         if set {
             let _ = writeln!(out, "{indent}{word}");
         }
+    }
+    if o.light_group != NONE {
+        let _ = writeln!(out, "{indent}in light_group {}", o.light_group);
     }
 }
 

@@ -77,6 +77,8 @@ pub struct Material {
     pub inside: u32,
     /// The object's `double_illuminate`: lights behind the surface light it too.
     pub double_illuminate: bool,
+    /// The `light_group` of the object (an index into `Scene::light_groups`), or [`NONE`].
+    pub light_group: u32,
 }
 
 /// Marks a [`Material::texture_map`] that indexes `Scene::blends`.
@@ -114,6 +116,7 @@ impl Material {
             texture_map: NONE,
             inside: NONE,
             double_illuminate: false,
+            light_group: NONE,
         }
     }
 }
@@ -210,9 +213,39 @@ pub struct Light {
     pub area: Option<AreaLight>,
     /// `projected_through`: the index of the object the light must pass through.
     pub projected_through: Option<u32>,
+    /// The `light_group` the light is in (an index into `Scene::light_groups`), or
+    /// [`NONE`]: it lights every object not in a group, and those of groups with
+    /// `global_lights on`.
+    pub group: u32,
 }
 
 pub use super::graph::LightKind;
+
+/// A `light_group`: the group it is in, and whether its objects see the lights outside
+/// every group.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LightGroup {
+    /// The enclosing group's number, or [`NONE`].
+    pub parent: u32,
+    pub global_lights: bool,
+}
+
+/// Whether `light` lights the objects of group `group` ([`NONE`]: in no group): a light in
+/// no group lights objects in no group and those of groups with `global_lights on`; a
+/// group's light lights the objects of its group and of the groups inside it.
+pub fn lights_group(light: &Light, group: u32, groups: &[LightGroup]) -> bool {
+    if light.group == NONE {
+        return group == NONE || groups[group as usize].global_lights;
+    }
+    let mut g = group;
+    while g != NONE {
+        if g == light.group {
+            return true;
+        }
+        g = groups[g as usize].parent;
+    }
+    false
+}
 
 /// An area light's grid: `size1` x `size2` points spread over `axis1` and `axis2`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -233,6 +266,8 @@ pub struct AreaLight {
 pub struct Scene {
     pub camera: Camera,
     pub lights: Vec<Light>,
+    /// The `light_group`s, by number (see [`Light::group`] and [`Material::light_group`]).
+    pub light_groups: Vec<LightGroup>,
     /// The colour of rays that hit nothing, already composited over black.
     pub background: DVec3,
     pub settings: GlobalSettings,
@@ -278,12 +313,44 @@ impl Scene {
 mod tests {
     use super::*;
 
+    /// Groups 0 (`global_lights on`) and 1 inside it (off), and group 2 apart (off).
+    #[test]
+    fn a_light_lights_its_group_the_groups_inside_and_global_lights_where_asked() {
+        let groups = [
+            LightGroup { parent: NONE, global_lights: true },
+            LightGroup { parent: 0, global_lights: false },
+            LightGroup { parent: NONE, global_lights: false },
+        ];
+        let light = |group| Light {
+            location: glam::DVec3::ZERO,
+            colour: glam::DVec3::ONE,
+            shadowless: false,
+            fade_distance: 0.0,
+            fade_power: 0.0,
+            kind: LightKind::Point,
+            axis: glam::DVec3::NEG_Y,
+            parallel: false,
+            radius: 1.0,
+            falloff: 1.0,
+            tightness: 0.0,
+            area: None,
+            projected_through: None,
+            group,
+        };
+        let lit = |l: u32| [NONE, 0, 1, 2].map(|object| lights_group(&light(l), object, &groups));
+        // Objects in no group, in 0, in 1 and in 2.
+        assert_eq!(lit(NONE), [true, true, false, false]);
+        assert_eq!(lit(0), [false, true, true, false]);
+        assert_eq!(lit(1), [false, false, true, false]);
+        assert_eq!(lit(2), [false, false, false, true]);
+    }
+
     /// A million spheres must stay cheap: no matrix, and a small record.
     #[test]
     fn instances_stay_small() {
         assert!(std::mem::size_of::<Instance>() <= 56, "{}", std::mem::size_of::<Instance>());
         // Materials are interned: one record per distinct texture, which in a scene of
         // a million differently coloured spheres is still one per sphere.
-        assert_eq!(std::mem::size_of::<Material>(), 52);
+        assert_eq!(std::mem::size_of::<Material>(), 56);
     }
 }

@@ -19,7 +19,7 @@ use std::sync::Arc;
 
 use glam::{DAffine3, DMat3, DVec3};
 
-use super::flat::{AreaLight, Light};
+use super::flat::{AreaLight, Light, NONE};
 use super::graph::{
     AttachedTexture, CsgOp, Interior, LightKind, LightSpec, Nested, ObjectKind, ObjectNode, Primitive, Texture,
 };
@@ -53,6 +53,9 @@ pub struct FlatLeaf<'a> {
     /// See [`super::graph::ObjectNode::double_illuminate`]; children of a group or CSG
     /// with it have it.
     pub double_illuminate: bool,
+    /// The innermost `light_group` the object is in (see [`FlatSink::light_group`]), or
+    /// [`NONE`]: the scene's lights outside every group light it.
+    pub light_group: u32,
     /// Inside a CSG tree: inside and outside swap.
     pub inverted: bool,
     pub span: Span,
@@ -114,6 +117,11 @@ pub trait FlatSink {
     /// The objects flattened until [`FlatSink::end_projector`] shape a light's
     /// `projected_through` instead of being drawn; returns the projector's index.
     fn begin_projector(&mut self) -> u32;
+    /// A `light_group` inside the group `parent` (or [`NONE`]); returns its number, which
+    /// its objects and lights then carry. Its objects see the lights of its own group
+    /// and of the groups around it, and, with `global_lights`, the lights outside every
+    /// group.
+    fn light_group(&mut self, parent: u32, global_lights: bool) -> u32;
     fn end_projector(&mut self);
     /// How many primitives have been received so far.
     fn count(&self) -> usize;
@@ -139,6 +147,8 @@ struct Inherited<'a> {
     no_image: bool,
     no_reflection: bool,
     double_illuminate: bool,
+    /// The innermost light group, or [`NONE`].
+    light_group: u32,
 }
 
 /// Flattens one top-level object into `sink`.
@@ -166,6 +176,16 @@ impl<'a> Inherited<'a> {
             no_image: self.no_image || node.no_image,
             no_reflection: self.no_reflection || node.no_reflection,
             double_illuminate: self.double_illuminate || node.double_illuminate,
+            light_group: self.light_group,
+        }
+    }
+
+    /// [`Inherited::below`], opening the node's light group if it is one.
+    fn below_with_group(self, node: &'a ObjectNode, sink: &mut impl FlatSink) -> Inherited<'a> {
+        let here = self.below(node);
+        match node.light_group() {
+            Some(global_lights) => Inherited { light_group: sink.light_group(self.light_group, global_lights), ..here },
+            None => here,
         }
     }
 
@@ -177,7 +197,7 @@ impl<'a> Inherited<'a> {
 }
 
 fn flatten_node<'a>(node: &'a ObjectNode, parent: Inherited<'a>, sink: &mut impl FlatSink) -> Result<(), Diagnostic> {
-    let here = parent.below(node);
+    let here = parent.below_with_group(node, sink);
     let grouped = node.inverse || !node.clipped_by().is_empty();
     match &node.kind {
         ObjectKind::Primitive(p) if !grouped => {
@@ -190,10 +210,10 @@ fn flatten_node<'a>(node: &'a ObjectNode, parent: Inherited<'a>, sink: &mut impl
             }
             Ok(())
         }
-        ObjectKind::Light(spec) => light(spec, &here.world_from_parent, node.span, sink),
+        ObjectKind::Light(spec) => light(spec, &here, node.span, sink),
         _ => {
             let mut tree = Tree { nodes: Vec::new() };
-            tree.node(node, parent, false, sink)?;
+            tree.node_below(node, here, false, sink)?;
             sink.object(&FlatObject::Csg { nodes: tree.nodes, interior: here.interior, span: node.span })
         }
     }
@@ -237,6 +257,7 @@ fn leaf<'a>(
         no_image: here.no_image,
         no_reflection: here.no_reflection,
         double_illuminate: here.double_illuminate,
+        light_group: here.light_group,
         inverted,
         span,
     })
@@ -267,7 +288,18 @@ impl<'a> Tree<'a> {
         invert: bool,
         sink: &mut impl FlatSink,
     ) -> Result<u32, Diagnostic> {
-        let here = parent.below(node);
+        let here = parent.below_with_group(node, sink);
+        self.node_below(node, here, invert, sink)
+    }
+
+    /// [`Tree::node`] with what `node` passes on already worked out.
+    fn node_below(
+        &mut self,
+        node: &'a ObjectNode,
+        here: Inherited<'a>,
+        invert: bool,
+        sink: &mut impl FlatSink,
+    ) -> Result<u32, Diagnostic> {
         let invert = invert != node.inverse;
         let id = match &node.kind {
             ObjectKind::Primitive(p) => {
@@ -279,9 +311,12 @@ impl<'a> Tree<'a> {
             ObjectKind::Union(children) => self.op(CsgOp::Union, children, here, invert, sink)?,
             ObjectKind::Csg(op, children) => self.op(*op, children, here, invert, sink)?,
             ObjectKind::Light(spec) => {
-                light(spec, &here.world_from_parent, node.span, sink)?;
-                // A light adds no surface: an empty union.
-                self.push(FlatNode::Op { op: SetOp::Union, children: Vec::new(), clip: Vec::new() })
+                light(spec, &here, node.span, sink)?;
+                // A light adds no surface and no volume: an empty union, or inverted the
+                // whole of space (an empty intersection), so that cutting away a union of
+                // an object and a light cuts away the object alone.
+                let op = if invert { SetOp::Intersection } else { SetOp::Union };
+                self.push(FlatNode::Op { op, children: Vec::new(), clip: Vec::new() })
             }
         };
         let clips = node.clipped_by();
@@ -336,13 +371,10 @@ fn texture_frame(world_from_local: DAffine3, t: &AttachedTexture) -> DAffine3 {
 
 /// A light source, with its `looks_like` object drawn at it and its
 /// `projected_through` object.
-fn light(
-    spec: &LightSpec,
-    world_from_local: &DAffine3,
-    span: Span,
-    sink: &mut impl FlatSink,
-) -> Result<(), Diagnostic> {
+fn light(spec: &LightSpec, here: &Inherited<'_>, span: Span, sink: &mut impl FlatSink) -> Result<(), Diagnostic> {
+    let world_from_local = &here.world_from_parent;
     let mut light = place_light(spec, world_from_local);
+    light.group = here.light_group;
     if let Some(p) = &spec.projected_through {
         let id = sink.begin_projector();
         let result = flatten_node(p, root_with(*world_from_local), sink);
@@ -353,7 +385,7 @@ fn light(
     if let Some(o) = &spec.looks_like {
         // The object stands at the light, moves with it, and casts no shadow.
         let at = *world_from_local * DAffine3::from_translation(spec.location);
-        flatten_node(o, Inherited { no_shadow: true, ..root_with(at) }, sink)?;
+        flatten_node(o, Inherited { no_shadow: true, light_group: here.light_group, ..root_with(at) }, sink)?;
     }
     sink.light(light, span)
 }
@@ -369,6 +401,7 @@ fn root_with(world_from_parent: DAffine3) -> Inherited<'static> {
         no_image: false,
         no_reflection: false,
         double_illuminate: false,
+        light_group: NONE,
     }
 }
 
@@ -414,6 +447,7 @@ pub fn place_light(spec: &LightSpec, world_from_local: &DAffine3) -> Light {
         tightness,
         area,
         projected_through: None,
+        group: NONE,
     }
 }
 

@@ -524,6 +524,10 @@ pub struct ObjectExtra {
     /// blob's frame; empty when no component has one. A component without one shows
     /// the blob's texture.
     pub part_textures: Vec<Option<Rc<Texture>>>,
+    /// `light_group { }`: its objects are lit by its own lights (and those of the groups
+    /// around it), and by the scene's other lights only with `global_lights on`, the
+    /// value kept here; its lights light nothing outside it.
+    pub light_group: Option<bool>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -604,6 +608,11 @@ impl ObjectNode {
 
     pub fn interior_texture(&self) -> Option<&AttachedTexture> {
         self.extra.as_ref().and_then(|e| e.interior_texture.as_ref())
+    }
+
+    /// For a `light_group`, whether its objects see the scene's other lights too.
+    pub fn light_group(&self) -> Option<bool> {
+        self.extra.as_ref().and_then(|e| e.light_group)
     }
 }
 

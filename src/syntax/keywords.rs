@@ -471,7 +471,7 @@ kw_table! {
     Gather "gather" Info::unsupported();
     Gif "gif" Info::set(1, 1, IMAGE);
     Global "global" Info::unsupported();
-    GlobalLights "global_lights" Info::unsupported();
+    GlobalLights "global_lights" Info::set(0, 1, "`light_group { }`");
     GlobalSettings "global_settings" Info::scene();
     Gradient "gradient" Info::set(1, 1, PATTERN);
     Granite "granite" Info::set(0, 0, PATTERN);
@@ -522,7 +522,7 @@ kw_table! {
     Lambda "lambda" Info::set(1, 1, PATTERN);
     Lathe "lathe" Info::shape(&LATHE);
     Leopard "leopard" Info::set(0, 0, PATTERN);
-    LightGroup "light_group" Info::unsupported();
+    LightGroup "light_group" Info::object();
     LightSource "light_source" Info::shape(&LIGHT_SOURCE);
     LinearSpline "linear_spline" Info::set(0, 0, SPLINE);
     LinearSweep "linear_sweep" Info::set(0, 0, "`prism { }`");
