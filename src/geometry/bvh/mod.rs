@@ -109,9 +109,12 @@ impl Bvh {
             return;
         }
         let r = RayBoxes::new(ray);
-        // Deep enough for any balanced tree; a degenerate one spills to the heap.
-        let mut stack = [0u32; 32];
-        let mut spill: Vec<u32> = Vec::new();
+        // Deep enough for any balanced tree; a degenerate one spills to the heap. Each
+        // entry keeps the distance at which the ray enters the node's box, so that a
+        // node the shrinking range no longer reaches is dropped without testing its box
+        // again: it is reached exactly when that distance is within the range.
+        let mut stack = [(0u32, 0f32); 32];
+        let mut spill: Vec<(u32, f32)> = Vec::new();
         let mut top = 0usize;
         let root = &self.nodes[0];
         if r.enter(root, t_min as f32, *t_max as f32).is_none() {
@@ -128,8 +131,11 @@ impl Bvh {
                 let tmax = *t_max as f32;
                 match (r.enter(a, t_min as f32, tmax), r.enter(b, t_min as f32, tmax)) {
                     (Some(ta), Some(tb)) => {
-                        let (near, far) =
-                            if ta <= tb { (node.first, node.first + 1) } else { (node.first + 1, node.first) };
+                        let (near, far) = if ta <= tb {
+                            (node.first, (node.first + 1, tb))
+                        } else {
+                            (node.first + 1, (node.first, ta))
+                        };
                         if top < stack.len() {
                             stack[top] = far;
                             top += 1;
@@ -152,7 +158,7 @@ impl Bvh {
             }
             // Pop, skipping nodes the shrunken range no longer reaches.
             loop {
-                let next = match spill.pop() {
+                let (next, entry) = match spill.pop() {
                     Some(n) => n,
                     None if top == 0 => return,
                     None => {
@@ -160,9 +166,8 @@ impl Bvh {
                         stack[top]
                     }
                 };
-                let n = &self.nodes[next as usize];
-                if r.enter(n, t_min as f32, *t_max as f32).is_some() {
-                    node = n;
+                if entry <= *t_max as f32 {
+                    node = &self.nodes[next as usize];
                     break;
                 }
             }
