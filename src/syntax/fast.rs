@@ -9,9 +9,10 @@
 //! (a test compares the two on every fixture), handing each block's items to the same
 //! [`Lowerer::push_item`] that gives settings their values.
 //!
-//! It covers a subset only, and gives up (returns `None`, having changed nothing) at the
-//! first thing outside it: a name, an operator, a comment, a directive, a string, a
-//! keyword used as what it is not, or anything that would be an error. The grammar then
+//! It covers a subset only (names of declared values included), and gives up (returns
+//! `None`, having changed nothing but the names it interned) at the first thing outside
+//! it: a macro call, an operator, a comment, a directive, a string, a keyword used as
+//! what it is not, or anything that would be an error. The grammar then
 //! reads the item, so it stays the only source of syntax errors.
 
 use super::ast::*;
@@ -130,7 +131,7 @@ impl Reader<'_, '_, '_> {
             let span = value.span;
             return Some(Item { kind: ItemKind::Value(value), span });
         }
-        if is_colour_word(self.word_here()) {
+        if is_colour_word(self.word_here()) || Kw::from_text(self.word_here()).is_none() {
             let value = self.value()?;
             let span = value.span;
             return Some(Item { kind: ItemKind::Value(value), span });
@@ -191,7 +192,8 @@ impl Reader<'_, '_, '_> {
         if c == b'}' || c == 0 {
             return Some(None);
         }
-        if !c.is_ascii_lowercase() || is_colour_word(self.word_here()) {
+        let word = self.word_here();
+        if !c.is_ascii_lowercase() || is_colour_word(word) || Kw::from_text(word).is_none() {
             return self.value().map(Some);
         }
         let start = self.pos;
@@ -247,9 +249,27 @@ impl Reader<'_, '_, '_> {
         match self.peek() {
             b'0'..=b'9' | b'.' => self.number(),
             b'<' => self.vector(),
+            b'a'..=b'z' if Kw::from_text(self.word_here()).is_none() => self.name(),
             b'a'..=b'z' => self.colour(),
+            b'A'..=b'Z' | b'_' => self.name(),
             _ => None,
         }
+    }
+
+    /// A declared name used as a value; `None` before a `(` (a macro call) or a `{` (an
+    /// unknown block, an error).
+    fn name(&mut self) -> Option<Expr> {
+        let start = self.pos;
+        let len = self.bytes[start..].iter().position(|&b| !(b.is_ascii_alphanumeric() || b == b'_'));
+        let end = start + len.unwrap_or(self.bytes.len() - start);
+        self.pos = end;
+        self.blanks()?;
+        if matches!(self.peek(), b'(' | b'{') {
+            return None;
+        }
+        self.pos = end;
+        let sym = self.lowerer.interner.intern(&self.text[start..end]);
+        Some(Expr { kind: ExprKind::Ident(sym), span: self.span(start, end) })
     }
 
     /// A number as the grammar's `number` rule reads it; `None` before a second decimal

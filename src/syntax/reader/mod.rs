@@ -395,11 +395,12 @@ mod tests {
                 continue;
             }
             let pos = stretch.pos;
-            let (mut fast_names, mut fast_errors) = (Interner::default(), Vec::new());
+            // One names table for both paths, so that both number a name alike.
+            let mut fast_errors = Vec::new();
             let mut lowerer = lower::Lowerer {
                 file: FileId(0),
                 offset: pos,
-                interner: &mut fast_names,
+                interner: &mut names,
                 errors: &mut fast_errors,
                 depth: 0,
             };
