@@ -561,6 +561,7 @@ kw_table! {
     Merge "merge" Info::object();
     Mesh "mesh" Info::object();
     Mesh2 "mesh2" Info::object();
+    MeshCamera "mesh_camera" Info::unsupported();
     Metallic "metallic" Info::set(0, 1, "`finish { }` or `reflection { }`");
     Method "method" Info::set(1, 1, ISO);
     Metric "metric" Info::set(1, 1, CRACKLE);
