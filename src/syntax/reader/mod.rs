@@ -440,6 +440,43 @@ mod tests {
         assert!(taken * 10 > items, "only {taken} of {items} items were taken by the fast path");
     }
 
+    /// The subset fixture with random edits (characters dropped, doubled or swapped for
+    /// ones that matter to the grammar): wherever the fast path still takes an item, it
+    /// must agree with the grammar, and it must never panic.
+    #[test]
+    fn the_fast_path_agrees_with_the_grammar_on_edited_text() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(root.join("tests/fixtures/parse/ok/plain_blocks.scn")).unwrap();
+        let bytes = text.as_bytes();
+        const SPICE: &[u8] = b"{}<>,.-+*/()#\"; 1e9xX_ aZ";
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |n: usize| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state % n as u64) as usize
+        };
+        let (mut items, mut taken) = (0, 0);
+        for round in 0..400 {
+            let mut edited = bytes.to_vec();
+            for _ in 0..1 + round % 4 {
+                let at = next(edited.len());
+                match next(3) {
+                    0 => {
+                        edited.remove(at);
+                    }
+                    1 => edited.insert(at, edited[at]),
+                    _ => edited[at] = SPICE[next(SPICE.len())],
+                }
+            }
+            let edited = String::from_utf8(edited).expect("ASCII stays ASCII");
+            let (i, t) = compare_fast_path(&format!("edit {round}"), &edited);
+            items += i;
+            taken += t;
+        }
+        assert!(taken * 2 > items, "only {taken} of {items} edited items were taken by the fast path");
+    }
+
     #[test]
     fn every_project_scene_reads_the_same_on_several_threads() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR"));
