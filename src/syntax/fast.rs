@@ -126,12 +126,8 @@ impl Reader<'_, '_, '_> {
     /// One item of a block: a block, a setting or a value.
     fn item(&mut self) -> Option<Item> {
         let start = self.pos;
-        if !self.peek().is_ascii_lowercase() {
-            let value = self.value()?;
-            let span = value.span;
-            return Some(Item { kind: ItemKind::Value(value), span });
-        }
-        if is_colour_word(self.word_here()) || Kw::from_text(self.word_here()).is_none() {
+        let word = self.word_here();
+        if !self.peek().is_ascii_lowercase() || is_colour_word(word) || Kw::from_text(word).is_none() {
             let value = self.value()?;
             let span = value.span;
             return Some(Item { kind: ItemKind::Value(value), span });
