@@ -125,26 +125,37 @@ impl Reader<'_, '_, '_> {
 
     /// One item of a block: a block, a setting or a value.
     fn item(&mut self) -> Option<Item> {
-        let start = self.pos;
         let word = self.word_here();
         if !self.peek().is_ascii_lowercase() || is_colour_word(word) || Kw::from_text(word).is_none() {
             let value = self.value()?;
             let span = value.span;
             return Some(Item { kind: ItemKind::Value(value), span });
         }
-        let kw = self.keyword()?;
-        let keyword = self.span(start, self.pos);
-        self.blanks()?;
-        if self.peek() == b'{' {
-            let block = self.block(kw, keyword, start)?;
-            let span = block.span;
-            return Some(Item { kind: ItemKind::Block(block), span });
-        }
+        let (kw, keyword) = match self.keyword_or_block()? {
+            Ok(block) => {
+                let span = block.span;
+                return Some(Item { kind: ItemKind::Block(block), span });
+            }
+            Err(word) => word,
+        };
         if kw.info().expr || kw.info().setting.is_none() {
             return None;
         }
         let setting = self.setting(kw, keyword)?;
         Some(Item { kind: ItemKind::Setting(setting), span: keyword })
+    }
+
+    /// A keyword and, when a `{` follows it, its block (`Ok`); otherwise the keyword and
+    /// where it is written (`Err`), the position past the blanks after it.
+    fn keyword_or_block(&mut self) -> Option<Result<Block, (Kw, Span)>> {
+        let start = self.pos;
+        let kw = self.keyword()?;
+        let keyword = self.span(start, self.pos);
+        self.blanks()?;
+        if self.peek() == b'{' {
+            return self.block(kw, keyword, start).map(Ok);
+        }
+        Some(Err((kw, keyword)))
     }
 
     /// The values after a setting's keyword: as many as are written, comma-separated;
@@ -193,14 +204,13 @@ impl Reader<'_, '_, '_> {
             return self.value().map(Some);
         }
         let start = self.pos;
-        let kw = self.keyword()?;
-        let keyword = self.span(start, self.pos);
-        self.blanks()?;
-        if self.peek() == b'{' {
-            let block = self.block(kw, keyword, start)?;
-            let span = block.span;
-            return Some(Some(Expr { kind: ExprKind::Block(Box::new(block)), span }));
-        }
+        let kw = match self.keyword_or_block()? {
+            Ok(block) => {
+                let span = block.span;
+                return Some(Some(Expr { kind: ExprKind::Block(Box::new(block)), span }));
+            }
+            Err((kw, _)) => kw,
+        };
         if kw.info().expr {
             return None;
         }
