@@ -394,6 +394,17 @@ impl Sink for ObjectBody {
             && let ItemKind::Value(e) = &item.kind
         {
             let v = ev.eval(e)?;
+            // `light_source { Lamp ... }`: a declared light, edited by what follows.
+            if let Value::Object(o) = &v
+                && self.head.kw == Kw::LightSource
+                && self.params.is_empty()
+                && matches!(o.kind, ObjectKind::Light(_))
+            {
+                let mut node = (**o).clone();
+                node.span = self.head.span;
+                self.node = Some(node);
+                return Ok(());
+            }
             self.params.push((v, e.span));
             return Ok(());
         }
