@@ -31,14 +31,8 @@ pub fn resolve(spec: &CameraSpec, (width, height): (u32, u32), dialect: Dialect)
     let mut up = spec.up.unwrap_or(DVec3::Y);
     let sky = spec.sky.unwrap_or(DVec3::Y);
     let location = spec.location.unwrap_or(DVec3::ZERO);
-    if spec.kind == CameraKind::Orthographic
-        && let Some(a) = angle
-    {
-        // The view is as wide as the angle makes it at the look_at point (POV-Ray's
-        // default look_at is one unit ahead), keeping the shape of the image.
-        let target = spec.look_at.map_or(DVec3::Z, |(t, _)| t);
-        let width = 2.0 * (a.to_radians() / 2.0).tan() * (target - location).length();
-        let k = width / right.length();
+    if spec.kind == CameraKind::Orthographic {
+        let k = orthographic_scale(spec, angle, location, right, direction);
         right *= k;
         up *= k;
     }
@@ -68,6 +62,22 @@ pub fn resolve(spec: &CameraSpec, (width, height): (u32, u32), dialect: Dialect)
     }
     check(&camera, spec)?;
     Ok(camera)
+}
+
+/// How much an orthographic camera's right and up grow, as in POV-Ray: with an angle,
+/// to the width the angle spans at the look_at point; without one, and with neither
+/// `right` nor `up` written, to the area a perspective camera sees there (its direction's
+/// length against the distance). POV-Ray's default look_at is one unit ahead.
+fn orthographic_scale(spec: &CameraSpec, angle: Option<f64>, location: DVec3, right: DVec3, direction: DVec3) -> f64 {
+    let target = spec.look_at.map_or(DVec3::Z, |(t, _)| t);
+    let distance = (target - location).length();
+    match angle {
+        Some(a) => 2.0 * (a.to_radians() / 2.0).tan() * distance / right.length(),
+        None if spec.right.is_none() && spec.up.is_none() && distance > 1e-10 && direction.length() > 1e-10 => {
+            distance / direction.length()
+        }
+        None => 1.0,
+    }
 }
 
 /// `look_at`: the direction turns to the target and right and up follow, with their
