@@ -16,6 +16,11 @@ impl Interval {
     /// The range for every traced ray: from the epsilon out to the maximum distance.
     pub const RAY: Interval = Interval { min: Self::EPSILON, max: Self::MAX_DISTANCE };
 
+    /// The range for a ray leaving the camera, which starts on no surface: only the
+    /// shapes' own depth tolerance (POV-Ray's 1e-6), so that an object around the eye
+    /// (a tiny sphere used as a lens) is met.
+    pub const FROM_CAMERA: Interval = Interval { min: 1e-6, max: Self::MAX_DISTANCE };
+
     pub const fn new(min: f64, max: f64) -> Interval {
         Interval { min, max }
     }

@@ -428,7 +428,9 @@ impl Tracer {
                 return total;
             }
             counts.pixel_rays += 1;
-            let hit = self.nearest(&ray, Interval::RAY, state.sight);
+            let leaves_camera = state.sight == Sight::Camera && state.level == 1 && state.straight_passes == 0;
+            let range = if leaves_camera { Interval::FROM_CAMERA } else { Interval::RAY };
+            let hit = self.nearest(&ray, range, state.sight);
             if !self.fogs.is_empty() || !self.rainbows.is_empty() {
                 let (kept, added) = self.atmosphere(&ray, hit.map_or(f64::INFINITY, |h| h.t));
                 total += through * added;
