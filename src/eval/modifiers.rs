@@ -79,7 +79,13 @@ impl Evaluator<'_> {
                 Ok(())
             }
             Kw::Normal => {
-                let base = node.texture.as_ref().and_then(|t| t.texture.normal.clone());
+                // A normal block edits the object's normal, or the default texture's for
+                // an object without a texture yet, as in POV-Ray (`#default { normal {
+                // bumps } }` then `normal { scale 2 }` scales the bumps).
+                let base = match &node.texture {
+                    Some(t) => t.texture.normal.clone(),
+                    None => self.default_texture.normal.clone(),
+                };
                 let base = base.map(|n| {
                     let mut n = (*n).clone();
                     if let Some(att) = &node.texture {
