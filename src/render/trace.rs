@@ -374,12 +374,17 @@ impl Tracer {
     fn ray_to_light(&self, light: &Light, p: DVec3, dir: DVec3, dist: f64, counts: &mut RayCounts) -> DVec3 {
         counts.shadow += 1;
         counts.pixel_rays = counts.pixel_rays.saturating_add(1);
+        let mut dist = dist;
         if let Some(k) = light.projected_through {
             let ray = Ray::new(p, dir);
             let range = Interval::new(Interval::EPSILON, dist - Interval::EPSILON);
-            if !self.projectors[k as usize].iter().any(|inst| self.store.nearest(inst, &ray, range).is_some()) {
-                return DVec3::ZERO;
-            }
+            let entry = self.projectors[k as usize]
+                .iter()
+                .filter_map(|inst| self.store.nearest(inst, &ray, range))
+                .map(|h| h.t)
+                .reduce(f64::min);
+            let Some(entry) = entry else { return DVec3::ZERO };
+            dist = entry;
         }
         self.shadow(p, dir, dist)
     }
