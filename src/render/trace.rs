@@ -331,9 +331,23 @@ impl Tracer {
         let crossings = &mut passed.crossings;
         crossings.clear();
         self.store.crossings(inst, ray, range, crossings);
+        // Where the ray entered the object's fading interior: at its start until a
+        // crossing says otherwise (a point inside the object).
+        let mut entered = Some(range.min);
         for h in crossings.iter().filter(|h| !h.no_shadow) {
             if self.materials.is_opaque(h.material) {
                 return true;
+            }
+            // Light fades over the length it travels inside the object, as a view ray's
+            // does, except with `fade_power 0`, which dims only what is seen through the
+            // object (measured in POV-Ray).
+            let entering = h.normal.dot(ray.dir) < 0.0;
+            if entering {
+                entered = Some(h.t);
+            } else if let (Some(from), Some(fade)) = (entered.take(), self.materials.fade(h.material))
+                && fade.power > 0.0
+            {
+                passed.filter *= fade.keep(h.t - from);
             }
             let point = ray.at(h.t);
             let n = h.normal.normalize();

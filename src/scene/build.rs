@@ -513,7 +513,7 @@ impl Materials {
             }
         }
         if let Some(interior) = o.interior {
-            let fade = interior.fade.filter(|f| f.distance > 0.0 && f.power > 0.0);
+            let fade = interior.fade.filter(|f| f.distance > 0.0);
             if fade.is_some() || interior.caustics != 0.0 || interior.dispersion != 1.0 {
                 let inside = Inside {
                     fade,
