@@ -24,14 +24,8 @@ use crate::diag::Span;
 /// if it lies wholly inside the subset this reader handles.
 pub(super) fn top_level_block(text: &str, lowerer: &mut Lowerer<'_>) -> Option<(Item, usize)> {
     let mut r = Reader { text, bytes: text.as_bytes(), pos: 0, lowerer };
-    let start = r.pos;
-    let kw = r.keyword()?;
-    let keyword = r.span(start, r.pos);
-    r.blanks()?;
-    if r.peek() != b'{' {
-        return None;
-    }
-    let block = r.block(kw, keyword, start)?;
+    let kw = r.keyword_here()?;
+    let block = r.keyword_or_block(kw)?.ok()?;
     let span = block.span;
     Some((Item { kind: ItemKind::Block(block), span }, r.pos))
 }
@@ -63,21 +57,32 @@ impl Reader<'_, '_, '_> {
         }
     }
 
+    /// Where the run of word characters starting here ends.
+    fn word_end(&self) -> usize {
+        let len = self.bytes[self.pos..].iter().position(|&b| !(b.is_ascii_alphanumeric() || b == b'_'));
+        self.pos + len.unwrap_or(self.bytes.len() - self.pos)
+    }
+
     /// A lowercase word, without moving: the text of the word starting here, if any.
     fn word_here(&self) -> &str {
         if !self.peek().is_ascii_lowercase() {
             return "";
         }
-        let len = self.bytes[self.pos..].iter().position(|&b| !(b.is_ascii_alphanumeric() || b == b'_'));
-        &self.text[self.pos..self.pos + len.unwrap_or(self.bytes.len() - self.pos)]
+        &self.text[self.pos..self.word_end()]
     }
 
-    /// A keyword this reader can take as a block or a setting: not a name, not a mesh2
-    /// list (the grammar reads those by hand itself), and none of the words the grammar
-    /// treats specially (`default { }`, `function { }`, `pwr(`).
-    fn keyword(&mut self) -> Option<Kw> {
+    /// The keyword starting here, unless it starts a colour: `None` where a value starts
+    /// (a number, a vector, a colour, a name).
+    fn keyword_here(&self) -> Option<Kw> {
         let word = self.word_here();
-        let kw = Kw::from_text(word)?;
+        if word.is_empty() || is_colour_word(word) { None } else { Kw::from_text(word) }
+    }
+
+    /// The keyword `kw` (the one here) and, when a `{` follows it, its block (`Ok`);
+    /// otherwise the keyword and where it is written (`Err`), the position past the
+    /// blanks after it. `None` for the words the grammar reads itself: a mesh2 list (read
+    /// by hand there), `default { }`, `function { }` and `pwr(`.
+    fn keyword_or_block(&mut self, kw: Kw) -> Option<Result<Block, (Kw, Span)>> {
         let special = matches!(
             kw,
             Kw::VertexVectors
@@ -93,8 +98,14 @@ impl Reader<'_, '_, '_> {
         if special {
             return None;
         }
-        self.pos += word.len();
-        Some(kw)
+        let start = self.pos;
+        self.pos += kw.text().len();
+        let keyword = self.span(start, self.pos);
+        self.blanks()?;
+        if self.peek() == b'{' {
+            return self.block(kw, keyword, start).map(Ok);
+        }
+        Some(Err((kw, keyword)))
     }
 
     /// `keyword { items }`, at its `{`.
@@ -125,13 +136,12 @@ impl Reader<'_, '_, '_> {
 
     /// One item of a block: a block, a setting or a value.
     fn item(&mut self) -> Option<Item> {
-        let word = self.word_here();
-        if !self.peek().is_ascii_lowercase() || is_colour_word(word) || Kw::from_text(word).is_none() {
+        let Some(kw) = self.keyword_here() else {
             let value = self.value()?;
             let span = value.span;
             return Some(Item { kind: ItemKind::Value(value), span });
-        }
-        let (kw, keyword) = match self.keyword_or_block()? {
+        };
+        let (kw, keyword) = match self.keyword_or_block(kw)? {
             Ok(block) => {
                 let span = block.span;
                 return Some(Item { kind: ItemKind::Block(block), span });
@@ -143,19 +153,6 @@ impl Reader<'_, '_, '_> {
         }
         let setting = self.setting(kw, keyword)?;
         Some(Item { kind: ItemKind::Setting(setting), span: keyword })
-    }
-
-    /// A keyword and, when a `{` follows it, its block (`Ok`); otherwise the keyword and
-    /// where it is written (`Err`), the position past the blanks after it.
-    fn keyword_or_block(&mut self) -> Option<Result<Block, (Kw, Span)>> {
-        let start = self.pos;
-        let kw = self.keyword()?;
-        let keyword = self.span(start, self.pos);
-        self.blanks()?;
-        if self.peek() == b'{' {
-            return self.block(kw, keyword, start).map(Ok);
-        }
-        Some(Err((kw, keyword)))
     }
 
     /// The values after a setting's keyword: as many as are written, comma-separated;
@@ -199,24 +196,20 @@ impl Reader<'_, '_, '_> {
         if c == b'}' || c == 0 {
             return Some(None);
         }
-        let word = self.word_here();
-        if !c.is_ascii_lowercase() || is_colour_word(word) || Kw::from_text(word).is_none() {
-            return self.value().map(Some);
-        }
+        let Some(kw) = self.keyword_here() else { return self.value().map(Some) };
         let start = self.pos;
-        let kw = match self.keyword_or_block()? {
+        match self.keyword_or_block(kw)? {
             Ok(block) => {
                 let span = block.span;
-                return Some(Some(Expr { kind: ExprKind::Block(Box::new(block)), span }));
+                Some(Some(Expr { kind: ExprKind::Block(Box::new(block)), span }))
             }
-            Err((kw, _)) => kw,
-        };
-        if kw.info().expr {
-            return None;
+            Err(_) if kw.info().expr => None,
+            Err(_) => {
+                // The next setting: the values end before its keyword.
+                self.pos = start;
+                Some(None)
+            }
         }
-        // The next setting: the values end before its keyword.
-        self.pos = start;
-        Some(None)
     }
 
     /// A value that no operator follows: what the grammar's `sum_expr` reads as one
@@ -255,8 +248,8 @@ impl Reader<'_, '_, '_> {
         match self.peek() {
             b'0'..=b'9' | b'.' => self.number(),
             b'<' => self.vector(),
+            b'a'..=b'z' if is_colour_word(self.word_here()) => self.colour(),
             b'a'..=b'z' if Kw::from_text(self.word_here()).is_none() => self.name(),
-            b'a'..=b'z' => self.colour(),
             b'A'..=b'Z' | b'_' => self.name(),
             _ => None,
         }
@@ -265,9 +258,7 @@ impl Reader<'_, '_, '_> {
     /// A declared name used as a value; `None` before a `(` (a macro call) or a `{` (an
     /// unknown block, an error).
     fn name(&mut self) -> Option<Expr> {
-        let start = self.pos;
-        let len = self.bytes[start..].iter().position(|&b| !(b.is_ascii_alphanumeric() || b == b'_'));
-        let end = start + len.unwrap_or(self.bytes.len() - start);
+        let (start, end) = (self.pos, self.word_end());
         self.pos = end;
         self.blanks()?;
         if matches!(self.peek(), b'(' | b'{') {
