@@ -341,7 +341,8 @@ impl Tracer {
             // Light fades over the length it travels inside the object, as a view ray's
             // does, except with `fade_power 0`, which dims only what is seen through the
             // object (measured in POV-Ray).
-            let entering = h.normal.dot(ray.dir) < 0.0;
+            let facing = h.normal.dot(ray.dir);
+            let entering = facing < 0.0;
             if entering {
                 entered = Some(h.t);
             } else if let (Some(from), Some(fade)) = (entered.take(), self.materials.fade(h.material))
@@ -351,12 +352,12 @@ impl Tracer {
             }
             let point = ray.at(h.t);
             let n = h.normal.normalize();
-            let normal = if n.dot(ray.dir) < 0.0 { n } else { -n };
+            let normal = if entering { n } else { -n };
             let context = PatternContext { normal, ray_dir: ray.dir, point, uv: h.uv.extend(0.0) };
             passed.filter *= self.materials.transmittance(h.material, context);
             let caustics = self.materials.caustics(h.material);
             if caustics != 0.0 {
-                passed.filter *= caustic_gain(caustics, h.normal.dot(ray.dir));
+                passed.filter *= caustic_gain(caustics, facing);
             }
         }
         passed.filter == DVec3::ZERO

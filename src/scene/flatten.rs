@@ -117,12 +117,12 @@ pub trait FlatSink {
     /// The objects flattened until [`FlatSink::end_projector`] shape a light's
     /// `projected_through` instead of being drawn; returns the projector's index.
     fn begin_projector(&mut self) -> u32;
+    fn end_projector(&mut self);
     /// A `light_group` inside the group `parent` (or [`NONE`]); returns its number, which
     /// its objects and lights then carry. Its objects see the lights of its own group
     /// and of the groups around it, and, with `global_lights`, the lights outside every
     /// group.
     fn light_group(&mut self, parent: u32, global_lights: bool) -> u32;
-    fn end_projector(&mut self);
     /// How many primitives have been received so far.
     fn count(&self) -> usize;
 }
