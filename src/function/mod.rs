@@ -331,6 +331,11 @@ pub const MAX_STACK: usize = 1 << 16;
 /// Locals are numbered by a byte.
 const MAX_LOCALS: usize = 256;
 
+thread_local! {
+    /// The stack of the functions too deep for the fixed-size ones, between calls.
+    static DEEP_STACK: std::cell::RefCell<Option<Box<[f64; MAX_STACK]>>> = const { std::cell::RefCell::new(None) };
+}
+
 impl Function {
     /// Calls the function. `args` has exactly `arity` values.
     pub fn eval(&self, args: &[f64]) -> f64 {
@@ -343,10 +348,17 @@ impl Function {
             let mut locals = [0.0; 4 * INLINE_LOCALS];
             self.run(args, &mut stack, &mut locals)
         } else {
-            let mut stack = vec![0.0; MAX_STACK].into_boxed_slice();
+            // The largest stack is kept between calls on each thread rather than made
+            // afresh for each point; a function that calls another this deep while
+            // running finds it taken and makes its own. What a run leaves in it is never
+            // read: a function reads only the values it pushed.
+            let mut stack = DEEP_STACK
+                .with(|s| s.borrow_mut().take())
+                .unwrap_or_else(|| vec![0.0; MAX_STACK].into_boxed_slice().try_into().expect("MAX_STACK values"));
             let mut locals = [0.0; MAX_LOCALS];
-            let stack: &mut [f64; MAX_STACK] = (&mut *stack).try_into().expect("MAX_STACK values");
-            self.run(args, stack, &mut locals)
+            let v = self.run(args, &mut stack, &mut locals);
+            DEEP_STACK.with(|s| *s.borrow_mut() = Some(stack));
+            v
         }
     }
 
@@ -627,6 +639,11 @@ mod tests {
             let f = deep_sum(n);
             assert_eq!(f.stack_depth(), n);
             assert_eq!(f.eval(&[]), (n * (n + 1) / 2) as f64, "{n} values");
+        }
+        // The deepest stack is reused between calls: a shallower deep function after a
+        // deeper one sees nothing the first left behind.
+        for n in [5000, 200, 5000] {
+            assert_eq!(deep_sum(n).eval(&[]), (n * (n + 1) / 2) as f64, "{n} values again");
         }
     }
 
