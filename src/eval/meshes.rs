@@ -409,11 +409,10 @@ impl<'b> MeshBody<'b> {
             }
             let mut corner_textures = [FLAT; 3];
             for (c, t) in entries[k..k + scalars].iter().enumerate() {
-                let idx = self.texture_index(i, t, file)?;
-                corner_textures[c] = idx;
-                if scalars == 1 {
-                    corner_textures = [idx; 3];
-                }
+                corner_textures[c] = self.texture_index(i, t, file)?;
+            }
+            if scalars == 1 {
+                corner_textures = [corner_textures[0]; 3];
             }
             let texture = self.face_texture(corner_textures, i, entries.get(k), file)?;
             let end = if scalars > 0 { entries[k + scalars - 1].end } else { e.end };
