@@ -51,16 +51,21 @@ impl Prim {
 }
 
 /// Bounds of a node's boxes and of their (doubled) centres, handed from a split to its
-/// children so that each node needs one pass fewer.
+/// children so that each node needs one pass fewer. Kept in vector registers' layout,
+/// as they grow by one primitive at a time.
 #[derive(Clone, Copy)]
 struct NodeBounds {
-    boxes: Box32,
+    min: Vec3A,
+    max: Vec3A,
     centres: (Vec3A, Vec3A),
 }
 
 impl NodeBounds {
+    const EMPTY: NodeBounds =
+        NodeBounds { min: Vec3A::INFINITY, max: Vec3A::NEG_INFINITY, centres: (Vec3A::INFINITY, Vec3A::NEG_INFINITY) };
+
     fn of(prims: &[Prim]) -> NodeBounds {
-        let mut b = NodeBounds { boxes: Box32::EMPTY, centres: (Vec3A::INFINITY, Vec3A::NEG_INFINITY) };
+        let mut b = NodeBounds::EMPTY;
         for p in prims {
             b.include(p);
         }
@@ -68,9 +73,20 @@ impl NodeBounds {
     }
 
     fn include(&mut self, p: &Prim) {
-        self.boxes = Box32 { min: self.boxes.min.min(p.min().into()), max: self.boxes.max.max(p.max().into()) };
-        let c = p.centre2();
+        let (lo, hi) = (p.min(), p.max());
+        self.min = self.min.min(lo);
+        self.max = self.max.max(hi);
+        let c = lo + hi;
         self.centres = (self.centres.0.min(c), self.centres.1.max(c));
+    }
+
+    fn boxes(&self) -> Box32 {
+        Box32 { min: self.min.into(), max: self.max.into() }
+    }
+
+    fn area(&self) -> f32 {
+        let d = (self.max - self.min).max(Vec3A::ZERO);
+        2.0 * (d.x * d.y + d.y * d.z + d.z * d.x)
     }
 }
 
@@ -121,7 +137,7 @@ impl Block {
         let root = NodeBounds::of(&prims);
         let mut nodes = vec![Node::default()];
         build_sequential(&mut prims, first, root, &mut nodes, 0);
-        Block { nodes, order: prims.iter().map(Prim::index).collect(), bounds: root.boxes }
+        Block { nodes, order: prims.iter().map(Prim::index).collect(), bounds: root.boxes() }
     }
 
     /// How many primitives the block holds.
@@ -152,7 +168,7 @@ impl Bvh {
         }
         let mut tail = prims_from(&bounds[covered..], covered);
         let tail_bounds = (!tail.is_empty()).then(|| NodeBounds::of(&tail));
-        let boxes: Vec<Box32> = blocks.iter().map(|b| b.bounds).chain(tail_bounds.map(|t| t.boxes)).collect();
+        let boxes: Vec<Box32> = blocks.iter().map(|b| b.bounds).chain(tail_bounds.map(|t| t.boxes())).collect();
         if !little_overlap(&boxes) {
             drop((tail, blocks));
             return Bvh::build(bounds);
@@ -167,7 +183,7 @@ impl Bvh {
         if let Some(root) = tail_bounds {
             let tree = build_subtree(&mut tail, covered, root);
             order.extend(tail.iter().map(Prim::index));
-            parts.push((root.boxes, tree));
+            parts.push((root.boxes(), tree));
         }
         drop(tail);
         let tree = join(parts);
@@ -267,7 +283,7 @@ fn build_subtree(prims: &mut [Prim], offset: usize, bounds: NodeBounds) -> Subtr
     };
     let (left, right) = prims.split_at_mut(mid);
     let (l, r) = rayon::join(|| build_subtree(left, offset, lb), || build_subtree(right, offset + mid, rb));
-    Subtree::Split { bounds: bounds.boxes, left: Box::new(l), right: Box::new(r) }
+    Subtree::Split { bounds: bounds.boxes(), left: Box::new(l), right: Box::new(r) }
 }
 
 fn interior(b: Box32, first: usize) -> Node {
@@ -276,14 +292,14 @@ fn interior(b: Box32, first: usize) -> Node {
 
 fn build_sequential(prims: &mut [Prim], offset: usize, bounds: NodeBounds, nodes: &mut Vec<Node>, at: usize) {
     let Some((mid, lb, rb)) = split(prims, &bounds) else {
-        let b = bounds.boxes;
+        let b = bounds.boxes();
         nodes[at] = Node { min: b.min.into(), first: offset as u32, max: b.max.into(), count: prims.len() as u32 };
         return;
     };
     let first = nodes.len();
     nodes.push(Node::default());
     nodes.push(Node::default());
-    nodes[at] = interior(bounds.boxes, first);
+    nodes[at] = interior(bounds.boxes(), first);
     let (left, right) = prims.split_at_mut(mid);
     build_sequential(left, offset, lb, nodes, first);
     build_sequential(right, offset + mid, rb, nodes, first + 1);
@@ -321,8 +337,8 @@ fn median_split(prims: &mut [Prim], bounds: &NodeBounds) -> Option<(usize, NodeB
     prims.select_nth_unstable_by(mid, |a, b| a.centre2()[axis].total_cmp(&b.centre2()[axis]));
     let (left, right) = (NodeBounds::of(&prims[..mid]), NodeBounds::of(&prims[mid..]));
     if n <= MAX_LEAF {
-        let cost = left.boxes.area() * mid as f32 + right.boxes.area() * (n - mid) as f32;
-        let split_cost = TRAVERSAL_COST + cost / bounds.boxes.area().max(f32::MIN_POSITIVE);
+        let cost = left.area() * mid as f32 + right.area() * (n - mid) as f32;
+        let split_cost = TRAVERSAL_COST + cost / bounds.area().max(f32::MIN_POSITIVE);
         if split_cost >= n as f32 {
             return None;
         }
@@ -365,13 +381,14 @@ fn split(prims: &mut [Prim], bounds: &NodeBounds) -> Option<(usize, NodeBounds, 
     // Large nodes are binned along their longest centroid axis only: three times less
     // work where the data is too big for the cache, at a negligible cost in quality.
     let axes: &[usize] = if n > SINGLE_AXIS_ABOVE { &[extent.max_position()] } else { &[0, 1, 2] };
-    let bins = binning.fill(prims, axes);
+    let mut bins = [[Bin::EMPTY; BINS]; 3];
+    binning.fill(prims, axes, &mut bins);
     let best =
         axes.iter().filter(|&&axis| extent[axis] > 0.0).filter_map(|&axis| binning.sweep(&bins[axis], axis)).fold(
             None,
             |best: Option<Candidate>, c| if best.as_ref().is_none_or(|b| c.cost < b.cost) { Some(c) } else { best },
         )?;
-    let split_cost = TRAVERSAL_COST + best.cost / bounds.boxes.area().max(f32::MIN_POSITIVE);
+    let split_cost = TRAVERSAL_COST + best.cost / bounds.area().max(f32::MIN_POSITIVE);
     if n <= MAX_LEAF && split_cost >= n as f32 {
         return None;
     }
@@ -392,24 +409,48 @@ impl Binning {
         Binning { cmin, scale, top: Vec3A::splat((used - 1) as f32), used }
     }
 
-    fn index(&self, c: Vec3A) -> glam::UVec3 {
-        ((c - self.cmin) * self.scale).min(self.top).as_uvec3()
+    /// The bins of a (doubled) centre along the three axes. Each lane is rounded to
+    /// the nearest integer by adding 1.5 * 2^23, which leaves the integer in the low
+    /// bits of the sum: cheaper than `as`, which tests every lane for saturation. The
+    /// half subtracted first makes bin `k` cover `k..k + 1` (a boundary itself goes to
+    /// the even side); any mapping that never decreases would do, as long as the bins
+    /// and the partition agree, so both use this one.
+    fn index(&self, c: Vec3A) -> [usize; 3] {
+        const ROUNDING: f32 = 12_582_912.0;
+        let f = ((c - self.cmin) * self.scale - Vec3A::splat(0.5)).min(self.top) + Vec3A::splat(ROUNDING);
+        let [x, y, z] = f.to_array();
+        let bin = |v: f32| (v.to_bits() & (BINS as u32 - 1)) as usize;
+        [bin(x), bin(y), bin(z)]
     }
 
-    /// One pass over the primitives fills the bins of every axis in `axes`.
-    fn fill(&self, prims: &[Prim], axes: &[usize]) -> [[Bin; BINS]; 3] {
-        let mut bins = [[Bin::EMPTY; BINS]; 3];
-        for p in prims {
+    /// One pass over the primitives fills the bins of every axis in `axes`. Even and
+    /// odd primitives go to separate sets of bins, merged at the end: neighbours in the
+    /// input often share a bin, and one set would make each update wait for the last.
+    fn fill(&self, prims: &[Prim], axes: &[usize], bins: &mut [[Bin; BINS]; 3]) {
+        let mut odd = [[Bin::EMPTY; BINS]; 3];
+        let add = |bins: &mut [[Bin; BINS]; 3], p: &Prim| {
             let (lo, hi) = (p.min(), p.max());
             let idx = self.index(lo + hi);
             for &axis in axes {
-                let b = &mut bins[axis][idx[axis] as usize & (BINS - 1)];
+                let b = &mut bins[axis][idx[axis]];
                 b.count += 1;
                 b.min = b.min.min(lo);
                 b.max = b.max.max(hi);
             }
+        };
+        let mut pairs = prims.chunks_exact(2);
+        for pair in &mut pairs {
+            add(bins, &pair[0]);
+            add(&mut odd, &pair[1]);
         }
-        bins
+        if let [last] = pairs.remainder() {
+            add(bins, last);
+        }
+        for &axis in axes {
+            for (b, o) in bins[axis].iter_mut().zip(&odd[axis]) {
+                b.add(o);
+            }
+        }
     }
 
     /// The cheapest split between bins of one axis: suffix unions from the right,
@@ -441,11 +482,10 @@ impl Binning {
     /// Moves the primitives left of the split to the front, measuring both halves on
     /// the way.
     fn partition(&self, prims: &mut [Prim], split: &Candidate) -> (usize, NodeBounds, NodeBounds) {
-        let empty = || NodeBounds { boxes: Box32::EMPTY, centres: (Vec3A::INFINITY, Vec3A::NEG_INFINITY) };
-        let (mut left, mut right) = (empty(), empty());
+        let (mut left, mut right) = (NodeBounds::EMPTY, NodeBounds::EMPTY);
         let (mut i, mut j) = (0, prims.len());
         while i < j {
-            if (self.index(prims[i].centre2())[split.axis] as usize) <= split.bin {
+            if self.index(prims[i].centre2())[split.axis] <= split.bin {
                 left.include(&prims[i]);
                 i += 1;
             } else {

@@ -64,11 +64,6 @@ impl Box32 {
     pub(super) fn union(&self, o: &Box32) -> Box32 {
         Box32 { min: self.min.min(o.min), max: self.max.max(o.max) }
     }
-
-    pub(super) fn area(&self) -> f32 {
-        let d = (self.max - self.min).max(Vec3::ZERO);
-        2.0 * (d.x * d.y + d.y * d.z + d.z * d.x)
-    }
 }
 
 impl Bvh {
