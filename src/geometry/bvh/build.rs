@@ -497,3 +497,58 @@ impl Binning {
         (i, left, right)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rounding add must give every centre a bin in range, and never a lower bin to
+    /// a larger centre, or the partition would not split where the bins were counted.
+    #[test]
+    fn bins_are_in_range_and_never_decrease() {
+        for used in [BINS / 2, BINS] {
+            let (cmin, extent) = (Vec3A::new(-3.0, 0.0, 1e-3), Vec3A::new(6.0, 1e4, 0.0));
+            let binning = Binning::new(cmin, extent, used);
+            let mut last = [0usize; 3];
+            let steps = 10_000;
+            for k in 0..=steps {
+                let c = cmin + extent * (k as f32 / steps as f32);
+                let bins = binning.index(c);
+                for axis in 0..3 {
+                    assert!(bins[axis] < used, "bin {} of {used} at {c}", bins[axis]);
+                    assert!(bins[axis] >= last[axis], "bins fell from {last:?} to {bins:?} at {c}");
+                }
+                last = bins;
+            }
+            // The ends of a spread axis land in the first and last bins; a flat axis has one.
+            assert_eq!(binning.index(cmin)[0], 0);
+            assert_eq!(binning.index(cmin + extent)[0], used - 1);
+            assert_eq!(last[2], 0);
+        }
+    }
+
+    /// Every primitive lands in one bin: the counts add up, and the partition agrees
+    /// with them about which side each primitive is on.
+    #[test]
+    fn partition_agrees_with_the_bins() {
+        let prims: Vec<Prim> = (0..1000)
+            .map(|i| {
+                let x = ((i * 7919) % 1000) as f32 * 0.01;
+                let b = Box32 { min: glam::Vec3::new(x, 0.0, 0.0), max: glam::Vec3::new(x + 0.5, 1.0, 1.0) };
+                Prim::new(&b, i)
+            })
+            .collect();
+        let bounds = NodeBounds::of(&prims);
+        let extent = bounds.centres.1 - bounds.centres.0;
+        let binning = Binning::new(bounds.centres.0, extent, BINS);
+        let mut bins = [[Bin::EMPTY; BINS]; 3];
+        binning.fill(&prims, &[0], &mut bins);
+        assert_eq!(bins[0].iter().map(|b| b.count).sum::<u32>(), 1000);
+        for bin in [0, 5, BINS - 2] {
+            let mut ps = prims.clone();
+            let (mid, _, _) = binning.partition(&mut ps, &Candidate { cost: 0.0, axis: 0, bin });
+            let expected: u32 = bins[0][..=bin].iter().map(|b| b.count).sum();
+            assert_eq!(mid as u32, expected);
+        }
+    }
+}
