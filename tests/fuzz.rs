@@ -62,6 +62,14 @@ fn run_case(text: &str) -> Result<bool, String> {
     })
 }
 
+/// Leaves the case being run on disk, so that one that kills the process (which no
+/// panic hook sees) can be found and replayed: `target/fuzz-failures/running.scn`.
+fn note_running(seed: u64, text: &str) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz-failures");
+    let _ = std::fs::create_dir_all(&dir);
+    let _ = std::fs::write(dir.join("running.scn"), format!("// fuzz seed {seed}\n{text}"));
+}
+
 fn save_failure(seed: u64, text: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fuzz-failures");
     let _ = std::fs::create_dir_all(&dir);
@@ -83,6 +91,7 @@ fn generated_scenes_never_break_an_invariant() {
     while cases.map_or(Instant::now() < deadline, |c| n < c) {
         let seed = first.wrapping_add(n);
         let text = generate::scene(seed, &bases);
+        note_running(seed, &text);
         match run_case(&text) {
             Ok(r) => rendered += u64::from(r),
             Err(message) => failures.push(format!("seed {seed} ({}): {message}", save_failure(seed, &text).display())),
