@@ -4,7 +4,7 @@
 //! of a mesh2 are read in POV-Ray's order, each checked as it arrives: counts against
 //! the entries that follow, indices against the lists they index, normals for length;
 //! every error points at the entry and names its index. Lists written as plain numbers
-//! arrive pre-read from the parser ([`NumberList`]); any other list is evaluated item
+//! are read from the source text here ([`NumberList`](crate::syntax::ast::NumberList)); any other list is evaluated item
 //! by item (so `#for` loops and expressions work) into the same entries.
 //!
 //! A mesh whose triangles carry textures of their own becomes a union of one mesh part
@@ -25,8 +25,9 @@ use crate::geometry::mesh::{FLAT, Mesh, MeshData, MeshTriangle, MeshUvs};
 use crate::geometry::smooth_triangle::SmoothTriangle;
 use crate::geometry::triangle::Triangle;
 use crate::scene::graph::{ObjectKind, ObjectNode, Primitive, Texture};
-use crate::syntax::ast::{Block, Item, ItemKind, ListElem, NumberList, Setting};
+use crate::syntax::ast::{Block, Item, ItemKind, ListElem, Setting};
 use crate::syntax::keywords::Kw;
+use crate::syntax::read_number_list;
 
 impl Evaluator<'_> {
     /// `mesh { }`, `mesh2 { }` or `height_field { }`.
@@ -749,9 +750,10 @@ impl Sink for MeshBody<'_> {
                 self.list(ev, b.kw, b.keyword, b.span, &sink.elems)
             }
             ItemKind::NumberList(l) if kw == Kw::Mesh2 => {
-                let NumberList { kw: lk, keyword, elems } = &**l;
-                self.before_modifiers(item, &format!("`{}`", lk.text()))?;
-                self.list(ev, *lk, *keyword, item.span, elems)
+                self.before_modifiers(item, &format!("`{}`", l.kw.text()))?;
+                let text = &ev.sources.get(l.body.file).text;
+                let elems = read_number_list(l, &text[l.body.start as usize..l.body.end as usize]);
+                self.list(ev, l.kw, l.keyword, item.span, &elems)
             }
             ItemKind::Setting(s) if self.setting(ev, s, item)? => Ok(()),
             ItemKind::Block(b) if matches!(b.kw, Kw::Triangle | Kw::SmoothTriangle) || is_list(b.kw) => {

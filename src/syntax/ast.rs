@@ -74,11 +74,17 @@ pub enum ItemKind {
 }
 
 /// `vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }` written with plain numbers only.
+/// The numbers stay in the source text until the list is evaluated
+/// ([`read_number_list`](super::read_number_list)): a tree of them would take
+/// about as much memory again as the text, for lists of millions of entries.
 #[derive(Debug)]
 pub struct NumberList {
     pub kw: Kw,
     pub keyword: Span,
-    pub elems: Vec<ListElem>,
+    /// The text between the braces.
+    pub body: Span,
+    /// How many numbers and vectors it holds.
+    pub len: u32,
 }
 
 /// One entry of a mesh2 list: a number (`len` 0, in `v[0]`) or a vector of `len`

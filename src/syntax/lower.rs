@@ -169,8 +169,8 @@ impl Lowerer<'_> {
         let keyword = self.span(&kw_pair);
         let kw = Kw::from_text(kw_pair.as_str()).expect("list_kw text is a keyword");
         let body = inner.next().expect("number_list: body");
-        let base = (body.as_span().start() + self.offset) as u32;
-        NumberList { kw, keyword, elems: read_number_list(body.as_str(), base) }
+        let len = list_entries(body.as_str()).count() as u32;
+        NumberList { kw, keyword, body: self.span(&body), len }
     }
 
     fn setting(&mut self, pair: Pair<'_, Rule>) -> Option<Setting> {
@@ -371,52 +371,53 @@ pub(super) fn first_rule(pairs: &mut Pairs<'_, Rule>) -> Rule {
     pairs.next().expect("grammar guarantees a leading keyword").as_rule()
 }
 
-/// The entries of a list body the `list_body` rule matched; `base` is where it starts
-/// in the file.
-fn read_number_list(text: &str, base: u32) -> Vec<ListElem> {
+/// Where each entry of a list body the `list_body` rule matched starts and ends.
+fn list_entries(text: &str) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
     let b = text.as_bytes();
-    let mut out = Vec::with_capacity(text.len() / 24);
     let mut i = 0;
-    let skip = |i: &mut usize| {
-        while *i < b.len() && matches!(b[*i], b' ' | b'\t' | b'\r' | b'\n' | b',') {
-            *i += 1;
+    std::iter::from_fn(move || {
+        while i < b.len() && matches!(b[i], b' ' | b'\t' | b'\r' | b'\n' | b',') {
+            i += 1;
         }
-    };
-    let number = |i: &mut usize| -> f64 {
-        let start = *i;
-        while *i < b.len() && matches!(b[*i], b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-') {
-            *i += 1;
-        }
-        // The grammar matched the text as a number, which Rust reads the same way.
-        text[start..*i].parse().unwrap_or(f64::NAN)
-    };
-    loop {
-        skip(&mut i);
         if i >= b.len() {
-            break;
+            return None;
         }
         let start = i;
-        let mut e = ListElem { v: [0.0; 3], len: 0, start: 0, end: 0 };
         if b[i] == b'<' {
-            i += 1;
-            while e.len < 3 {
-                skip(&mut i);
-                if b[i] == b'>' {
-                    break;
-                }
-                e.v[e.len as usize] = number(&mut i);
-                e.len += 1;
+            // The grammar matched plain numbers inside: the first `>` closes the vector.
+            while b[i] != b'>' {
+                i += 1;
             }
-            skip(&mut i);
-            i += 1; // The `>`.
+            i += 1;
         } else {
-            e.v[0] = number(&mut i);
+            while i < b.len() && matches!(b[i], b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-') {
+                i += 1;
+            }
         }
-        e.start = base + start as u32;
-        e.end = base + i as u32;
+        Some(start..i)
+    })
+}
+
+/// The entries of `list`, whose body is `text` (the file's text at `list.body`).
+pub fn read_number_list(list: &NumberList, text: &str) -> Vec<ListElem> {
+    let base = list.body.start;
+    let mut out = Vec::with_capacity(list.len as usize);
+    for range in list_entries(text) {
+        let entry = &text[range.clone()];
+        let mut e = ListElem { v: [0.0; 3], len: 0, start: base + range.start as u32, end: base + range.end as u32 };
+        // The grammar matched each number as one, which Rust reads the same way.
+        let number = |t: &str| t.trim().parse().unwrap_or(f64::NAN);
+        match entry.strip_prefix('<').and_then(|t| t.strip_suffix('>')) {
+            Some(inner) => {
+                for (slot, t) in e.v.iter_mut().zip(inner.split(',').filter(|t| !t.trim().is_empty())) {
+                    *slot = number(t);
+                    e.len += 1;
+                }
+            }
+            None => e.v[0] = number(entry),
+        }
         out.push(e);
     }
-    out.shrink_to_fit();
     out
 }
 
@@ -442,7 +443,9 @@ mod tests {
         let items = mesh2_items(text);
         let ItemKind::NumberList(l) = &items[0].kind else { panic!("{:?}", items[0].kind) };
         assert_eq!(l.kw, Kw::VertexVectors);
-        let e = &l.elems;
+        assert_eq!(l.len, 3);
+        let body = |l: &NumberList| &text[l.body.start as usize..l.body.end as usize];
+        let e = read_number_list(l, body(l));
         assert_eq!(e.len(), 3);
         assert_eq!((e[0].len, e[0].v[0]), (0, 2.0));
         assert_eq!((e[1].len, e[1].v), (3, [1.0, -2.5, 300.0]));
@@ -450,7 +453,8 @@ mod tests {
         assert_eq!(&text[e[1].start as usize..e[1].end as usize], "<1, -2.5, 3e2>");
         assert_eq!(&text[e[2].start as usize..e[2].end as usize], "<.5,+4,5.>");
         let ItemKind::NumberList(uv) = &items[1].kind else { panic!("{:?}", items[1].kind) };
-        assert_eq!((uv.elems[1].len, uv.elems[1].v), (2, [0.25, 1.0, 0.0]));
+        let e = read_number_list(uv, body(uv));
+        assert_eq!((uv.len, e[1].len, e[1].v), (2, 2, [0.25, 1.0, 0.0]));
     }
 
     /// Names, expressions, comments and bare numbers without commas fall back to the

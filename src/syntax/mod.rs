@@ -14,6 +14,7 @@ mod fast;
 pub mod intern;
 pub mod keywords;
 mod lower;
+pub use lower::read_number_list;
 mod lower_directive;
 pub(crate) mod lower_expr;
 pub mod printer;

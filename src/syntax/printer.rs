@@ -135,9 +135,7 @@ impl Printer<'_> {
                 self.line(item, t)
             }
             ItemKind::Deferred(_) => self.line(item, "(kept as text until its conditions are known)".into()),
-            ItemKind::NumberList(l) => {
-                self.line(item, format!("{} ({} numbers and vectors)", l.kw.text(), l.elems.len()))
-            }
+            ItemKind::NumberList(l) => self.line(item, format!("{} ({} numbers and vectors)", l.kw.text(), l.len)),
             ItemKind::Block(b) => {
                 self.line(item, b.kw.text().to_string());
                 self.nested(&b.items);
