@@ -111,8 +111,7 @@ impl MeshData {
         if triangles.is_empty() {
             return Err(MeshError::Empty);
         }
-        let boxes: Vec<Box32> = triangles.iter().map(|t| Box32::from_aabb(&tri_bounds(&vertices, t))).collect();
-        let mut bvh = Bvh::build(boxes);
+        let mut bvh = Bvh::build_with(triangles.len(), |i| Box32::from_aabb(&tri_bounds(&vertices, &triangles[i])));
         match uvs.as_mut().filter(|u| u.corners.len() == triangles.len()) {
             Some(u) => {
                 // The tree reorders the triangles once: their coordinates move with them.
@@ -276,10 +275,10 @@ impl Mesh {
     }
 
     fn new_part(data: Arc<MeshData>, tris: Vec<u32>, corner_weights: bool) -> Mesh {
-        let boxes: Vec<Box32> =
-            tris.iter().map(|&i| Box32::from_aabb(&tri_bounds(&data.vertices, &data.triangles[i as usize]))).collect();
         let mut tris = tris;
-        let mut bvh = Bvh::build(boxes);
+        let mut bvh = Bvh::build_with(tris.len(), |k| {
+            Box32::from_aabb(&tri_bounds(&data.vertices, &data.triangles[tris[k] as usize]))
+        });
         bvh.permute_into_leaf_order(&mut tris);
         let bounds =
             tris.iter().fold(Aabb::EMPTY, |b, &i| b.union(tri_bounds(&data.vertices, &data.triangles[i as usize])));

@@ -94,11 +94,21 @@ impl Bvh {
     /// Builds the tree over `bounds` (consumed, to keep the peak memory of a
     /// million-object build down).
     pub fn build(bounds: Vec<Box32>) -> Bvh {
-        if bounds.is_empty() {
+        let prims = prims_from(&bounds, 0);
+        drop(bounds);
+        Bvh::over(prims)
+    }
+
+    /// Builds the tree over `count` primitives whose boxes `bound` gives, without a
+    /// list of the boxes beside the build's own.
+    pub fn build_with(count: usize, bound: impl Fn(usize) -> Box32) -> Bvh {
+        Bvh::over((0..count).map(|i| Prim::new(&bound(i), i as u32)).collect())
+    }
+
+    fn over(mut prims: Vec<Prim>) -> Bvh {
+        if prims.is_empty() {
             return Bvh::default();
         }
-        let mut prims = prims_from(&bounds, 0);
-        drop(bounds);
         let root = NodeBounds::of(&prims);
         let tree = build_subtree(&mut prims, 0, root);
         let order = prims.iter().map(Prim::index).collect();
@@ -135,8 +145,7 @@ impl Block {
         debug_assert!(!bounds.is_empty());
         let mut prims = prims_from(bounds, first);
         let root = NodeBounds::of(&prims);
-        let mut nodes = vec![Node::default()];
-        build_sequential(&mut prims, first, root, &mut nodes, 0);
+        let nodes = sequential_nodes(&mut prims, first, root);
         Block { nodes, order: prims.iter().map(Prim::index).collect(), bounds: root.boxes() }
     }
 
@@ -277,9 +286,7 @@ impl Subtree {
 fn build_subtree(prims: &mut [Prim], offset: usize, bounds: NodeBounds) -> Subtree {
     let split = if prims.len() > PARALLEL_THRESHOLD { split(prims, &bounds) } else { None };
     let Some((mid, lb, rb)) = split else {
-        let mut nodes = vec![Node::default()];
-        build_sequential(prims, offset, bounds, &mut nodes, 0);
-        return Subtree::Block(nodes);
+        return Subtree::Block(sequential_nodes(prims, offset, bounds));
     };
     let (left, right) = prims.split_at_mut(mid);
     let (l, r) = rayon::join(|| build_subtree(left, offset, lb), || build_subtree(right, offset + mid, rb));
@@ -288,6 +295,17 @@ fn build_subtree(prims: &mut [Prim], offset: usize, bounds: NodeBounds) -> Subtr
 
 fn interior(b: Box32, first: usize) -> Node {
     Node { min: b.min.into(), first: first as u32, max: b.max.into(), count: 0 }
+}
+
+/// The nodes of the tree over `prims`, built on this thread. A tree over n primitives
+/// has at most 2n - 1 nodes: reserving that much up front spares the copies of a growing
+/// array (the part never written is never touched, so it costs no memory).
+fn sequential_nodes(prims: &mut [Prim], offset: usize, bounds: NodeBounds) -> Vec<Node> {
+    let mut nodes = Vec::with_capacity(2 * prims.len());
+    nodes.push(Node::default());
+    build_sequential(prims, offset, bounds, &mut nodes, 0);
+    nodes.shrink_to_fit();
+    nodes
 }
 
 fn build_sequential(prims: &mut [Prim], offset: usize, bounds: NodeBounds, nodes: &mut Vec<Node>, at: usize) {
