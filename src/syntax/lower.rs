@@ -398,24 +398,50 @@ fn list_entries(text: &str) -> impl Iterator<Item = std::ops::Range<usize>> + '_
     })
 }
 
-/// The entries of `list`, whose body is `text` (the file's text at `list.body`).
+/// The entries of `list`, whose body is `text` (the file's text at `list.body`), read in
+/// one pass.
 pub fn read_number_list(list: &NumberList, text: &str) -> Vec<ListElem> {
     let base = list.body.start;
+    let b = text.as_bytes();
     let mut out = Vec::with_capacity(list.len as usize);
-    for range in list_entries(text) {
-        let entry = &text[range.clone()];
-        let mut e = ListElem { v: [0.0; 3], len: 0, start: base + range.start as u32, end: base + range.end as u32 };
-        // The grammar matched each number as one, which Rust reads the same way.
-        let number = |t: &str| t.trim().parse().unwrap_or(f64::NAN);
-        match entry.strip_prefix('<').and_then(|t| t.strip_suffix('>')) {
-            Some(inner) => {
-                for (slot, t) in e.v.iter_mut().zip(inner.split(',').filter(|t| !t.trim().is_empty())) {
-                    *slot = number(t);
-                    e.len += 1;
-                }
-            }
-            None => e.v[0] = number(entry),
+    let mut i = 0;
+    let skip = |i: &mut usize| {
+        while *i < b.len() && matches!(b[*i], b' ' | b'\t' | b'\r' | b'\n' | b',') {
+            *i += 1;
         }
+    };
+    let number = |i: &mut usize| -> f64 {
+        let start = *i;
+        while *i < b.len() && matches!(b[*i], b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-') {
+            *i += 1;
+        }
+        // The grammar matched the text as a number, which Rust reads the same way.
+        text[start..*i].parse().unwrap_or(f64::NAN)
+    };
+    loop {
+        skip(&mut i);
+        if i >= b.len() {
+            break;
+        }
+        let start = i;
+        let mut e = ListElem { v: [0.0; 3], len: 0, start: 0, end: 0 };
+        if b[i] == b'<' {
+            i += 1;
+            while e.len < 3 {
+                skip(&mut i);
+                if b[i] == b'>' {
+                    break;
+                }
+                e.v[e.len as usize] = number(&mut i);
+                e.len += 1;
+            }
+            skip(&mut i);
+            i += 1; // The `>`.
+        } else {
+            e.v[0] = number(&mut i);
+        }
+        e.start = base + start as u32;
+        e.end = base + i as u32;
         out.push(e);
     }
     out
