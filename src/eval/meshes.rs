@@ -4,8 +4,9 @@
 //! of a mesh2 are read in POV-Ray's order, each checked as it arrives: counts against
 //! the entries that follow, indices against the lists they index, normals for length;
 //! every error points at the entry and names its index. Lists written as plain numbers
-//! are read from the source text here ([`NumberList`](crate::syntax::ast::NumberList)); any other list is evaluated item
-//! by item (so `#for` loops and expressions work) into the same entries.
+//! are read here from the source text, where the parser left them
+//! ([`NumberList`](crate::syntax::ast::NumberList)); any other list is evaluated item by
+//! item (so `#for` loops and expressions work) into the same entries.
 //!
 //! A mesh whose triangles carry textures of their own becomes a union of one mesh part
 //! per texture, all sharing the same triangle data (see `geometry::mesh`).
