@@ -80,22 +80,10 @@ impl Reader<'_, '_, '_> {
 
     /// The keyword `kw` (the one here) and, when a `{` follows it, its block (`Ok`);
     /// otherwise the keyword and where it is written (`Err`), the position past the
-    /// blanks after it. `None` for the words the grammar reads itself: a mesh2 list (read
-    /// by hand there), `default { }`, `function { }` and `pwr(`.
+    /// blanks after it. `None` for the words that are not blocks or settings here: a
+    /// mesh2 list (see [`Reader::number_list`]), `default { }`, `function { }` and `pwr(`.
     fn keyword_or_block(&mut self, kw: Kw) -> Option<Result<Block, (Kw, Span)>> {
-        let special = matches!(
-            kw,
-            Kw::VertexVectors
-                | Kw::NormalVectors
-                | Kw::UvVectors
-                | Kw::FaceIndices
-                | Kw::NormalIndices
-                | Kw::UvIndices
-                | Kw::Default
-                | Kw::Function
-                | Kw::Pwr
-        );
-        if special {
+        if is_list_keyword(kw) || matches!(kw, Kw::Default | Kw::Function | Kw::Pwr) {
             return None;
         }
         let start = self.pos;
@@ -134,13 +122,16 @@ impl Reader<'_, '_, '_> {
         Some(Block { kw, keyword, items, span: self.span(start, self.pos) })
     }
 
-    /// One item of a block: a block, a setting or a value.
+    /// One item of a block: a block, a mesh2 list, a setting or a value.
     fn item(&mut self) -> Option<Item> {
         let Some(kw) = self.keyword_here() else {
             let value = self.value()?;
             let span = value.span;
             return Some(Item { kind: ItemKind::Value(value), span });
         };
+        if is_list_keyword(kw) {
+            return self.number_list(kw);
+        }
         let (kw, keyword) = match self.keyword_or_block(kw)? {
             Ok(block) => {
                 let span = block.span;
@@ -153,6 +144,30 @@ impl Reader<'_, '_, '_> {
         }
         let setting = self.setting(kw, keyword)?;
         Some(Item { kind: ItemKind::Setting(setting), span: keyword })
+    }
+
+    /// `vertex_vectors { 2, <0, 0, 0>, <1, 0, 0> }` written with plain numbers only, as the
+    /// grammar's `number_list` rule matches it: the same spans, and the entries left in
+    /// the text for the evaluator. `None` for any other list, which the grammar reads as
+    /// an ordinary block.
+    fn number_list(&mut self, kw: Kw) -> Option<Item> {
+        let start = self.pos;
+        self.pos += kw.text().len();
+        let keyword = self.span(start, self.pos);
+        self.blanks()?;
+        if self.peek() != b'{' {
+            return None;
+        }
+        self.pos += 1;
+        self.blanks()?;
+        let body_start = self.pos;
+        let (body_len, len) = list_body(&self.bytes[body_start..])?;
+        let trimmed = self.text[body_start..body_start + body_len].trim_end().len();
+        let body = self.span(body_start, body_start + trimmed);
+        // Past the `}` the body stops at.
+        self.pos = body_start + body_len + 1;
+        let list = NumberList { kw, keyword, body, len };
+        Some(Item { kind: ItemKind::NumberList(Box::new(list)), span: self.span(start, self.pos) })
     }
 
     /// The values after a setting's keyword: as many as are written, comma-separated;
@@ -363,4 +378,111 @@ impl Reader<'_, '_, '_> {
 /// Whether `word` starts a colour this reader takes: `color`, `colour` or a colour model.
 fn is_colour_word(word: &str) -> bool {
     word == "color" || word == "colour" || ColourModel::from_text(word).is_some()
+}
+
+fn is_list_keyword(kw: Kw) -> bool {
+    matches!(
+        kw,
+        Kw::VertexVectors | Kw::NormalVectors | Kw::UvVectors | Kw::FaceIndices | Kw::NormalIndices | Kw::UvIndices
+    )
+}
+
+/// The grammar's `list_body` at the start of `b`: how many bytes it takes (up to the `}`
+/// that must follow) and how many entries it holds; `None` where the rule fails.
+fn list_body(b: &[u8]) -> Option<(usize, u32)> {
+    let mut i = list_blanks(b, 0);
+    let mut count = 0;
+    if let Some(end) = list_entry(b, i) {
+        (i, count) = (end, 1);
+        // Entries are separated by a comma, or by nothing before a `<`.
+        loop {
+            let mut k = list_blanks(b, i);
+            match b.get(k) {
+                Some(b',') => k = list_blanks(b, k + 1),
+                Some(b'<') => {}
+                _ => break,
+            }
+            let Some(end) = list_entry(b, k) else { break };
+            (i, count) = (end, count + 1);
+        }
+    }
+    i = list_blanks(b, i);
+    if b.get(i) == Some(&b',') {
+        i = list_blanks(b, i + 1);
+    }
+    (b.get(i) == Some(&b'}')).then_some((i, count))
+}
+
+/// Past the grammar's `list_ws` (no vertical tab or form feed) from `i`.
+fn list_blanks(b: &[u8], mut i: usize) -> usize {
+    while matches!(b.get(i), Some(b' ' | b'\t' | b'\r' | b'\n')) {
+        i += 1;
+    }
+    i
+}
+
+/// Past one `list_elem` (a vector of two or three numbers, or a number) from `i`.
+fn list_entry(b: &[u8], i: usize) -> Option<usize> {
+    if b.get(i) != Some(&b'<') {
+        return list_number(b, i);
+    }
+    let mut i = list_number(b, list_blanks(b, i + 1))?;
+    for component in 1..3 {
+        let comma = list_blanks(b, i);
+        if b.get(comma) != Some(&b',') {
+            // The third component is optional; the second is not.
+            if component == 1 {
+                return None;
+            }
+            break;
+        }
+        match list_number(b, list_blanks(b, comma + 1)) {
+            Some(end) => i = end,
+            None if component == 2 => break,
+            None => return None,
+        }
+    }
+    let close = list_blanks(b, i);
+    (b.get(close) == Some(&b'>')).then_some(close + 1)
+}
+
+/// Past the grammar's `list_num` from `i`: a sign, digits with a point somewhere (not
+/// alone), an exponent, and no word character or point right after.
+fn list_number(b: &[u8], mut i: usize) -> Option<usize> {
+    let digits = |i: &mut usize| {
+        let start = *i;
+        while b.get(*i).is_some_and(u8::is_ascii_digit) {
+            *i += 1;
+        }
+        *i > start
+    };
+    if matches!(b.get(i), Some(b'+' | b'-')) {
+        i += 1;
+    }
+    if digits(&mut i) {
+        if b.get(i) == Some(&b'.') {
+            i += 1;
+            digits(&mut i);
+        }
+    } else if b.get(i) == Some(&b'.') {
+        i += 1;
+        if !digits(&mut i) {
+            return None;
+        }
+    } else {
+        return None;
+    }
+    if matches!(b.get(i), Some(b'e' | b'E')) {
+        let mut e = i + 1;
+        if matches!(b.get(e), Some(b'+' | b'-')) {
+            e += 1;
+        }
+        if digits(&mut e) {
+            i = e;
+        }
+    }
+    match b.get(i) {
+        Some(c) if c.is_ascii_alphanumeric() || *c == b'_' || *c == b'.' => None,
+        _ => Some(i),
+    }
 }
