@@ -297,14 +297,12 @@ fn interior(b: Box32, first: usize) -> Node {
     Node { min: b.min.into(), first: first as u32, max: b.max.into(), count: 0 }
 }
 
-/// The nodes of the tree over `prims`, built on this thread. A tree over n primitives
-/// has at most 2n - 1 nodes: reserving that much up front spares the copies of a growing
-/// array (the part never written is never touched, so it costs no memory).
+/// The nodes of the tree over `prims`, built on this thread. (Reserving the 2n - 1 nodes
+/// a tree can have, instead of growing, was measured: the million spheres then peaked 20 MB
+/// higher, the mesh2 bench no lower.)
 fn sequential_nodes(prims: &mut [Prim], offset: usize, bounds: NodeBounds) -> Vec<Node> {
-    let mut nodes = Vec::with_capacity(2 * prims.len());
-    nodes.push(Node::default());
+    let mut nodes = vec![Node::default()];
     build_sequential(prims, offset, bounds, &mut nodes, 0);
-    nodes.shrink_to_fit();
     nodes
 }
 
