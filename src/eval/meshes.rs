@@ -744,7 +744,7 @@ impl Sink for MeshBody<'_> {
                 self.before_modifiers(item, "`texture_list`")?;
                 self.texture_list(ev, b)
             }
-            ItemKind::Block(b) if kw == Kw::Mesh2 && is_list(b.kw) => {
+            ItemKind::Block(b) if kw == Kw::Mesh2 && b.kw.is_mesh2_list() => {
                 self.before_modifiers(item, &format!("`{}`", b.kw.text()))?;
                 let mut sink = ListBody { elems: Vec::new() };
                 ev.run(&b.items, &mut sink)?;
@@ -757,7 +757,7 @@ impl Sink for MeshBody<'_> {
                 self.list(ev, l.kw, l.keyword, item.span, &elems)
             }
             ItemKind::Setting(s) if self.setting(ev, s, item)? => Ok(()),
-            ItemKind::Block(b) if matches!(b.kw, Kw::Triangle | Kw::SmoothTriangle) || is_list(b.kw) => {
+            ItemKind::Block(b) if matches!(b.kw, Kw::Triangle | Kw::SmoothTriangle) || b.kw.is_mesh2_list() => {
                 misplaced(item, &format!("`{}`", b.kw.text()), &format!("a `{}`", kw.text())).map_err(|e| {
                     e.with_help(if kw == Kw::Mesh {
                         "a mesh holds `triangle` and `smooth_triangle` blocks; lists belong in `mesh2`"
@@ -774,13 +774,6 @@ impl Sink for MeshBody<'_> {
             }
         }
     }
-}
-
-fn is_list(kw: Kw) -> bool {
-    matches!(
-        kw,
-        Kw::VertexVectors | Kw::NormalVectors | Kw::UvVectors | Kw::FaceIndices | Kw::NormalIndices | Kw::UvIndices
-    )
 }
 
 /// The body of a mesh's `triangle { }`: its points, and a texture.

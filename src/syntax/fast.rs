@@ -83,7 +83,7 @@ impl Reader<'_, '_, '_> {
     /// blanks after it. `None` for the words that are not blocks or settings here: a
     /// mesh2 list (see [`Reader::number_list`]), `default { }`, `function { }` and `pwr(`.
     fn keyword_or_block(&mut self, kw: Kw) -> Option<Result<Block, (Kw, Span)>> {
-        if is_list_keyword(kw) || matches!(kw, Kw::Default | Kw::Function | Kw::Pwr) {
+        if kw.is_mesh2_list() || matches!(kw, Kw::Default | Kw::Function | Kw::Pwr) {
             return None;
         }
         let start = self.pos;
@@ -129,7 +129,7 @@ impl Reader<'_, '_, '_> {
             let span = value.span;
             return Some(Item { kind: ItemKind::Value(value), span });
         };
-        if is_list_keyword(kw) {
+        if kw.is_mesh2_list() {
             return self.number_list(kw);
         }
         let (kw, keyword) = match self.keyword_or_block(kw)? {
@@ -380,16 +380,9 @@ fn is_colour_word(word: &str) -> bool {
     word == "color" || word == "colour" || ColourModel::from_text(word).is_some()
 }
 
-fn is_list_keyword(kw: Kw) -> bool {
-    matches!(
-        kw,
-        Kw::VertexVectors | Kw::NormalVectors | Kw::UvVectors | Kw::FaceIndices | Kw::NormalIndices | Kw::UvIndices
-    )
-}
-
 /// The grammar's `list_body` at the start of `b`: how many bytes it takes (up to the `}`
 /// that must follow) and how many entries it holds; `None` where the rule fails.
-fn list_body(b: &[u8]) -> Option<(usize, u32)> {
+pub(super) fn list_body(b: &[u8]) -> Option<(usize, u32)> {
     let mut i = list_blanks(b, 0);
     let mut count = 0;
     if let Some(end) = list_entry(b, i) {

@@ -818,6 +818,15 @@ impl Kw {
     pub fn opens_block(self) -> bool {
         self.info().block.is_some()
     }
+
+    /// Whether the word opens one of a mesh2's lists of numbers and vectors (not
+    /// `texture_list`, which holds textures).
+    pub fn is_mesh2_list(self) -> bool {
+        matches!(
+            self,
+            Kw::VertexVectors | Kw::NormalVectors | Kw::UvVectors | Kw::FaceIndices | Kw::NormalIndices | Kw::UvIndices
+        )
+    }
 }
 
 macro_rules! keyword_enum {

@@ -169,7 +169,13 @@ impl Lowerer<'_> {
         let keyword = self.span(&kw_pair);
         let kw = Kw::from_text(kw_pair.as_str()).expect("list_kw text is a keyword");
         let body = inner.next().expect("number_list: body");
-        let len = list_entries(body.as_str()).count() as u32;
+        // The grammar matched the body, so the fast path's matcher of the same rule does
+        // too, up to the `}` that follows it (the reader's tests hold the two to that); it
+        // counts the entries on the way. The count only labels the list in tree dumps.
+        let at = body.as_span();
+        let matched = super::fast::list_body(&at.get_input().as_bytes()[at.start()..]);
+        debug_assert!(matched.is_some(), "the grammar's list_body and the fast path's disagree");
+        let len = matched.map_or(0, |(_, n)| n);
         NumberList { kw, keyword, body: self.span(&body), len }
     }
 
@@ -369,33 +375,6 @@ pub(super) fn first<'i>(mut pairs: impl Iterator<Item = Pair<'i, Rule>>) -> Pair
 
 pub(super) fn first_rule(pairs: &mut Pairs<'_, Rule>) -> Rule {
     pairs.next().expect("grammar guarantees a leading keyword").as_rule()
-}
-
-/// Where each entry of a list body the `list_body` rule matched starts and ends.
-fn list_entries(text: &str) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
-    let b = text.as_bytes();
-    let mut i = 0;
-    std::iter::from_fn(move || {
-        while i < b.len() && matches!(b[i], b' ' | b'\t' | b'\r' | b'\n' | b',') {
-            i += 1;
-        }
-        if i >= b.len() {
-            return None;
-        }
-        let start = i;
-        if b[i] == b'<' {
-            // The grammar matched plain numbers inside: the first `>` closes the vector.
-            while b[i] != b'>' {
-                i += 1;
-            }
-            i += 1;
-        } else {
-            while i < b.len() && matches!(b[i], b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-') {
-                i += 1;
-            }
-        }
-        Some(start..i)
-    })
 }
 
 /// The entries of `list`, whose body is `text` (the file's text at `list.body`), read in
